@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.20)
+project(ricciquad VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(RICCIQUAD_TESTS "Build the GoogleTest suites" ON)
+option(RICCIQUAD_BENCH "Build the benchmarks" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
+find_library(GMSH_LIBRARY gmsh REQUIRED)
+
+# The core library: every algorithm lives here (DESIGN.md §2); one folder per stage.
+file(GLOB_RECURSE RICCIQUAD_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
+add_library(ricciquad_core ${RICCIQUAD_SOURCES})
+target_include_directories(ricciquad_core PUBLIC ${CMAKE_SOURCE_DIR}/include
+                                          PRIVATE ${CHOLMOD_INCLUDE_DIR} ${GMSH_INCLUDE_DIR})
+target_link_libraries(ricciquad_core PUBLIC Eigen3::Eigen
+                                     PRIVATE nlohmann_json::nlohmann_json ${CHOLMOD_LIBRARY} ${GMSH_LIBRARY})
+target_compile_options(ricciquad_core PRIVATE -Wall -Wextra)
+set_target_properties(ricciquad_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The command-line front end.
+file(GLOB RICCIQUAD_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
+add_executable(ricciquad ${RICCIQUAD_APP_SOURCES})
+target_link_libraries(ricciquad PRIVATE ricciquad_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_options(ricciquad PRIVATE -Wall -Wextra)
+
+if(RICCIQUAD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(RICCIQUAD_BENCH)
+  add_subdirectory(bench)
+endif()

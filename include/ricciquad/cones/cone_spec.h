@@ -1,0 +1,69 @@
+// Cone spec (DESIGN.md §4): the user's singularities, resolved to per-vertex target angles.
+#pragma once
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ricciquad/mesh/mesh.h"
+
+namespace rq {
+
+/// One cone as the user wrote it: a vertex index or a position, and a valence k ≥ 1.
+struct ConeEntry {
+  std::optional<int> vertex;
+  std::optional<Eigen::Vector3d> position;
+  int valence = 4;
+};
+
+/// The parsed spec: interior cones and the boundary-corner rule.
+struct ConeSpec {
+  enum class Corners { Auto, None, List };
+  std::vector<ConeEntry> cones;
+  Corners corners = Corners::Auto;
+  std::vector<ConeEntry> corner_list;   // when corners == List
+};
+
+/// Parses a cone spec from JSON text; `where` names the source in error messages. Throws
+/// InputError on unknown keys, a valence < 1, an entry with neither or both of vertex/position.
+ConeSpec parse_cone_spec(const std::string& json_text, const std::string& where);
+/// Reads and parses a cone-spec file.
+ConeSpec read_cone_spec(const std::string& path);
+
+/// One singular vertex after resolution (interior cone or boundary corner).
+struct Cone {
+  int vertex = -1;
+  int valence = 4;
+  bool boundary = false;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+};
+
+/// Every prescribed singular vertex and the target angle sum valence·π/2 at every vertex
+/// (2π inside and π on the boundary where nothing is prescribed).
+struct ConeSet {
+  std::vector<Cone> cones;            // sorted by vertex
+  VertexData<int> valence;            // 4 inside, 2 on the boundary unless prescribed
+  VertexData<double> target_angle;    // valence·π/2
+};
+
+/// Snaps positions to the nearest vertex, applies the corner rule ("auto": boundary vertices
+/// whose angle rounds to k·π/2 with k ≠ 2) and checks: vertex index in range, position not far
+/// from the surface, no two cones on one vertex, no interior cone on a boundary vertex,
+/// corners only on boundary vertices. Throws InputError naming the cone and the fix.
+ConeSet resolve_cones(const ConeSpec& spec, const Mesh& mesh, const Eigen::MatrixXd& V);
+
+/// Gauss–Bonnet totals in units of π/2: Σ(4−k) inside + Σ(2−k) on the boundary vs 4χ.
+struct GaussBonnet {
+  int prescribed = 0;
+  int required = 0;
+  bool ok() const { return prescribed == required; }
+};
+
+/// Gauss–Bonnet totals of a resolved cone set on `mesh`.
+GaussBonnet gauss_bonnet(const Mesh& mesh, const ConeSet& cones);
+
+/// Throws InputError when Gauss–Bonnet fails, stating both totals in units of π/2 and a fix
+/// (e.g. "add cones whose valences sum to 4 more").
+void require_gauss_bonnet(const Mesh& mesh, const ConeSet& cones);
+
+}  // namespace rq

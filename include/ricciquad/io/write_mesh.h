@@ -1,0 +1,28 @@
+// Mesh writers: OBJ (with per-corner uv), OFF, PLY; triangles or quads. Writes are atomic.
+#pragma once
+#include <Eigen/Core>
+#include <functional>
+#include <iosfwd>
+#include <string>
+
+namespace rq {
+
+/// Writes a file atomically: `write` fills a temporary file next to `path`, which is renamed
+/// onto `path` only when everything succeeded; a failure leaves no partial file. Throws
+/// InputError when the folder is not writable.
+void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write);
+
+/// Writes a polygon mesh (#V×3 positions, #F×k indices, k = 3 or 4) by extension (.obj .off .ply).
+/// Values are written at full double precision (17 significant digits); non-finite values
+/// are refused with InputError before anything is written.
+void write_mesh(const std::string& path, const Eigen::MatrixXd& V, const Eigen::MatrixXi& F);
+
+/// Writes an OBJ with per-corner texture coordinates: #F·k × 2 `uv`, row 3f+j (k·f+j) for
+/// corner j of face f, emitted as `vt` lines and `f v/vt` faces.
+void write_obj_with_uv(const std::string& path, const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+                       const Eigen::MatrixXd& uv);
+
+/// Writes polylines (each a k×3 point list) as an OBJ of `v` and `l` records.
+void write_polylines_obj(const std::string& path, const std::vector<Eigen::MatrixXd>& polylines);
+
+}  // namespace rq

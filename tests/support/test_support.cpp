@@ -1,0 +1,73 @@
+// Shared helpers for the GoogleTest suites.
+#include "test_support.h"
+
+#include <sys/wait.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace rq::test {
+
+std::string shared_mesh(const std::string& name) { return std::string(RQ_SHARED_MESHES) + "/" + name; }
+
+std::vector<std::string> shared_mesh_names() {
+  std::ifstream in(shared_mesh("MANIFEST.tsv"));
+  std::vector<std::string> names;
+  std::string line;
+  std::getline(in, line);   // header
+  while (std::getline(in, line))
+    if (!line.empty()) names.push_back(line.substr(0, line.find('\t')));
+  return names;
+}
+
+std::string example(const std::string& name) { return std::string(RQ_EXAMPLES_DIR) + "/" + name; }
+
+std::string temp_dir() {
+  static std::atomic<int> counter{0};
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("rq-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+namespace {
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+}  // namespace
+
+CliResult run_cli(const std::vector<std::string>& args) {
+  const std::string dir = temp_dir();
+  std::string cmd = quote(RQ_CLI);
+  for (const auto& a : args) cmd += " " + quote(a);
+  cmd += " >" + quote(dir + "/out") + " 2>" + quote(dir + "/err") + " </dev/null";
+  const int status = std::system(cmd.c_str());
+  CliResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.out = read_text(dir + "/out");
+  r.err = read_text(dir + "/err");
+  std::filesystem::remove_all(dir);
+  return r;
+}
+
+}  // namespace rq::test

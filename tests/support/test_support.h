@@ -1,0 +1,29 @@
+// Shared helpers for the GoogleTest suites: data paths, temp folders, running the CLI.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace rq::test {
+
+/// Path of a mesh in ../shared/data/meshes.
+std::string shared_mesh(const std::string& name);
+/// Every mesh file name listed in ../shared/data/meshes/MANIFEST.tsv.
+std::vector<std::string> shared_mesh_names();
+/// Path of a file in examples/.
+std::string example(const std::string& name);
+/// A fresh empty folder under the system temp dir, unique per call.
+std::string temp_dir();
+/// Writes `text` to `path`.
+void write_text(const std::string& path, const std::string& text);
+/// Reads a whole file.
+std::string read_text(const std::string& path);
+
+/// Result of running the ricciquad CLI.
+struct CliResult {
+  int exit_code = -1;
+  std::string out, err;
+};
+/// Runs build/ricciquad with `args` (shell-quoted here), capturing stdout and stderr.
+CliResult run_cli(const std::vector<std::string>& args);
+
+}  // namespace rq::test
