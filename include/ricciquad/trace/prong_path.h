@@ -1,0 +1,71 @@
+// One separatrix prong traced as a straight axis-parallel line through the uv charts of a
+// seamless map, up to a length horizon (DESIGN.md §3.3); collisions are handled elsewhere.
+#pragma once
+#include <Eigen/Core>
+#include <vector>
+
+#include "ricciquad/cut/cut_graph.h"
+#include "ricciquad/mesh/mesh.h"
+#include "ricciquad/trace/surface_point.h"
+
+namespace rq {
+
+/// The part of a prong inside one face: the chord of an axis-parallel line in the face's chart.
+struct PathPiece {
+  int face = -1;
+  int axis = 0;               // direction in the face's chart (see axis_vector)
+  double level = 0;           // fixed coordinate of the line (exact chart value)
+  double along0 = 0, along1 = 0;   // coordinate along the axis at entry and exit
+  double time0 = 0;           // uv length travelled from the prong's origin at entry
+  Halfedge edge;              // the halfedge it runs along, or idx −1 when it crosses the face
+  SurfacePoint exit;          // where it leaves the face
+  int exit_vertex = -1;       // the vertex it leaves through, if any
+  double exit_back = 0, exit_forward = 0;   // fan angles backwards/forwards at exit_vertex
+  double time1() const { return time0 + (along1 - along0); }
+};
+
+/// Where and why a traced path ends.
+struct PathEnd {
+  enum class Kind { Boundary, Node, Horizon } kind = Kind::Horizon;
+  double time = 0;
+  SurfacePoint point;
+  int vertex = -1;            // the vertex it ends at (node or boundary vertex), if any
+  Halfedge edge;              // interior halfedge of the boundary edge it ends on, if not a vertex
+  double edge_t = 0;          // position along `edge` from its tail
+  double angle = 0;           // backwards direction at the end: fan angle at a vertex, else
+                              // angle from the boundary edge's direction
+};
+
+/// A prong's start: a singular vertex and the corner and axis it leaves through.
+struct ProngStart {
+  int vertex = -1;
+  double angle = 0;           // fan angle of the direction
+  Halfedge corner;
+  int axis = 0;
+};
+
+/// The untruncated path of one prong up to its natural end or the horizon.
+struct ProngPath {
+  ProngStart start;
+  std::vector<PathPiece> pieces;
+  PathEnd end;
+};
+
+/// The seamless map the tracer runs on.
+struct TraceInput {
+  const Mesh& mesh;
+  const CornerData<Eigen::Vector2d>& uv;
+  const CutGraph& cut;
+  const VertexData<int>& valence;
+  /// Singular vertices (valence ≠ 4 inside, ≠ 2 on the boundary) stop every prong.
+  bool singular(int v) const;
+};
+
+/// Traces the prong `start` as a straight line in uv (exact sign tests against the fixed
+/// level of the line decide every exit edge and every passage through a vertex; cut edges
+/// re-express it in the next chart by the transition rotation) until it reaches the boundary,
+/// a singular vertex, or the uv length `horizon`. Each face crossing consumes one unit of
+/// `budget`; throws NumericalError naming the prong's vertex when the budget runs out.
+ProngPath trace_prong(const TraceInput& input, const ProngStart& start, double horizon, long& budget);
+
+}  // namespace rq

@@ -1,0 +1,94 @@
+// Skeleton of separatrices (DESIGN.md §3.3, issue 5 §1): the motorcycle graph of the prongs of
+// every cone and boundary corner in a seamless map, as a T-mesh of rectangular patches.
+#pragma once
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "ricciquad/core/diagnostics.h"
+#include "ricciquad/cut/cut_graph.h"
+#include "ricciquad/layout/layout.h"
+#include "ricciquad/mesh/mesh.h"
+#include "ricciquad/trace/surface_point.h"
+
+namespace rq {
+
+/// Limits of the tracer.
+struct TraceOptions {
+  /// Cap on the face crossings of all prongs together; 0 picks 8·#F + 4096 per prong.
+  long max_face_crossings = 0;
+};
+
+/// What a skeleton node is.
+enum class NodeKind {
+  Cone,          // interior vertex of valence ≠ 4
+  Corner,        // boundary vertex of valence ≠ 2
+  TJunction,     // a prong stopped on an earlier trail (3 arcs meet)
+  Crossing,      // prongs stopped on a trail from both sides (4 arcs meet)
+  BoundaryHit,   // a prong stopped at the boundary
+  LoopPoint,     // a boundary loop without any other node gets one, so its arc has ends
+};
+
+/// A node of the skeleton graph.
+struct SkeletonNode {
+  NodeKind kind = NodeKind::Cone;
+  SurfacePoint point;
+  int valence = 0;   // the prescribed valence for cones and corners
+  int degree = 0;    // arc ends at this node
+  double total_angle = 0;   // angle of the node's frame: uv cone angle, 2π, or π on a boundary edge
+};
+
+/// What a skeleton arc is.
+enum class ArcKind {
+  Separatrix,   // part of a prong's trail
+  Critical,     // a whole cone-to-cone separatrix (the paper's critical trajectory)
+  Boundary,     // a boundary run between two nodes
+};
+
+/// An arc of the skeleton graph between two nodes, as a polyline on the surface.
+struct SkeletonArc {
+  ArcKind kind = ArcKind::Separatrix;
+  int from = -1, to = -1;                 // node indices
+  std::vector<SurfacePoint> points;       // from the `from` node to the `to` node
+  double uv_length = 0;                   // length in the seamless map
+  double from_angle = 0, to_angle = 0;    // direction into the arc at each end, in the node's frame
+};
+
+/// A face of the skeleton graph: darts (arc index, forward?) around it, interior on the left.
+struct SkeletonPatch {
+  std::vector<int> arcs;
+  std::vector<char> forward;
+  std::vector<int> corner_quarters;   // interior angle at each dart's end node, in units of π/2
+  int corners = 0;                    // nodes where the interior angle is π/2
+  bool rectangle = false;             // every angle π/2 or π, and exactly 4 corners
+};
+
+/// The traced skeleton (report key `skeleton{patches,arcs,t_junctions}`).
+struct Skeleton {
+  std::vector<SkeletonNode> nodes;
+  std::vector<SkeletonArc> arcs;
+  std::vector<SkeletonPatch> patches;
+  int prongs = 0;
+  int t_junctions = 0;
+  int critical_arcs = 0;
+  bool all_rectangles = false;   // every patch a rectangle and nodes − arcs + patches == χ
+  Warnings warnings;
+};
+
+/// Traces every separatrix of the seamless map `seamless_uv` (per-corner uv on the cut mesh
+/// `cut`, transitions rotations by k·π/2 plus translations, boundary axis-aligned): k prongs
+/// from each interior vertex of valence k ≠ 4, k−1 from each boundary vertex of valence k ≠ 2,
+/// each a straight line in uv stopped at the boundary, at a cone, or on the first trail laid
+/// before it (motorcycle graph, Eppstein–Goodrich–Kim–Tamstorf 2008), with exact predicates.
+/// Throws InputError when `valence` or `seamless_uv` do not fit the mesh, NumericalError when
+/// the map is not seamless at a vertex or a prong does not stop within the face-crossing cap.
+Skeleton trace_skeleton(const Mesh& mesh, const Layout& seamless_uv, const CutGraph& cut,
+                        const VertexData<int>& valence, const TraceOptions& options = {});
+
+/// One #points×3 polyline per skeleton arc on the surface with #V×3 positions V (`--skeleton`).
+std::vector<Eigen::MatrixXd> skeleton_polylines(const Skeleton& skeleton, const Eigen::MatrixXd& V);
+
+/// Human-readable name of a node kind ("cone", "corner", "t_junction", ...).
+std::string node_kind_name(NodeKind kind);
+
+}  // namespace rq

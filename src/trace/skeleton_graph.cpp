@@ -1,0 +1,264 @@
+// Skeleton nodes and arcs: trails split at T-junctions, head-on pairs joined, boundary runs.
+#include "ricciquad/trace/skeleton_graph.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "ricciquad/trace/uv_fan.h"
+
+namespace rq {
+namespace {
+
+double wrap_angle(double a, double total) {
+  a = std::fmod(a, total);
+  return a < 0 ? a + total : a;
+}
+double axis_angle(int axis) { return wrap_angle(axis * (M_PI / 2), 2 * M_PI); }
+
+/// A node lying on a trail, where the trail is split.
+struct Split {
+  double param;
+  int node;
+  double back, forward;
+};
+
+/// A polyline point of a trail at uv length `param` from its start.
+struct TrailPoint {
+  double param;
+  SurfacePoint point;
+};
+
+class GraphBuilder {
+ public:
+  GraphBuilder(const TraceInput& in, const MotorcycleGraph& g, Skeleton& s) : in_(in), g_(g), s_(s) {}
+
+  void build() {
+    const int n = static_cast<int>(g_.paths.size());
+    end_node_.assign(static_cast<std::size_t>(n), -1);
+    end_angle_.assign(static_cast<std::size_t>(n), 0.0);
+    splits_.assign(static_cast<std::size_t>(n), {});
+    for (int v = 0; v < in_.mesh.nVertices(); ++v)
+      if (in_.singular(v))
+        vertex_node(v, in_.mesh.isBoundary(Vertex{v}) ? NodeKind::Corner : NodeKind::Cone, in_.valence[v]);
+    std::vector<int> order(static_cast<std::size_t>(n));
+    for (int p = 0; p < n; ++p) order[static_cast<std::size_t>(p)] = p;
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return stop(a).time < stop(b).time; });
+    for (int p : order) place_end(p);
+    for (int p = 0; p < n; ++p) emit_trail(p);
+    for (int i = 0; i < static_cast<int>(in_.mesh.boundaryLoops().size()); ++i) emit_boundary_loop(i);
+    for (const SkeletonArc& a : s_.arcs) {
+      ++s_.nodes[static_cast<std::size_t>(a.from)].degree;
+      ++s_.nodes[static_cast<std::size_t>(a.to)].degree;
+    }
+  }
+
+ private:
+  const ProngStop& stop(int p) const { return g_.stops[static_cast<std::size_t>(p)]; }
+  const ProngPath& path(int p) const { return g_.paths[static_cast<std::size_t>(p)]; }
+
+  int add_node(NodeKind kind, const SurfacePoint& point, int valence, double total) {
+    SkeletonNode node;
+    node.kind = kind;
+    node.point = point;
+    node.valence = valence;
+    node.total_angle = total;
+    s_.nodes.push_back(node);
+    return static_cast<int>(s_.nodes.size()) - 1;
+  }
+
+  int vertex_node(int v, NodeKind kind, int valence = 0) {
+    auto it = vertex_nodes_.find(v);
+    if (it != vertex_nodes_.end()) return it->second;
+    const double total = vertex_fan(in_.mesh, in_.uv, Vertex{v}).total;
+    return vertex_nodes_[v] = add_node(kind, vertex_point(v), valence, total);
+  }
+
+  SurfacePoint chart_point(int f, const Eigen::Vector2d& x) const {
+    const Eigen::Vector3i corners(in_.mesh.vertex(Face{f}, 0).idx, in_.mesh.vertex(Face{f}, 1).idx,
+                                  in_.mesh.vertex(Face{f}, 2).idx);
+    return face_point(f, corners, barycentric(in_.uv[3 * f], in_.uv[3 * f + 1], in_.uv[3 * f + 2], x));
+  }
+
+  void add_split(int prong, double param, int node, double back, double forward) {
+    if (param == stop(prong).time && stop(prong).kind != ProngStop::Kind::HeadOn) return;   // its end
+    auto& list = splits_[static_cast<std::size_t>(prong)];
+    for (const Split& s : list)
+      if (s.node == node) return;
+    list.push_back({param, node, back, forward});
+  }
+
+  /// Creates (or finds) the node where prong p stopped and splits the trail it stopped on.
+  void place_end(int p) {
+    const ProngStop& st = stop(p);
+    const auto i = static_cast<std::size_t>(p);
+    switch (st.kind) {
+      case ProngStop::Kind::Natural: {
+        const PathEnd& end = path(p).end;
+        end_angle_[i] = end.angle;
+        if (end.vertex >= 0) {
+          end_node_[i] = vertex_node(end.vertex, NodeKind::BoundaryHit);
+        } else {
+          end_node_[i] = add_node(NodeKind::BoundaryHit, end.point, 0, M_PI);
+          boundary_hits_[end.edge.idx].push_back({end.edge_t, end_node_[i]});
+        }
+        break;
+      }
+      case ProngStop::Kind::Crash: {
+        if (st.vertex >= 0) {
+          end_node_[i] = vertex_node(st.vertex, NodeKind::TJunction);
+          end_angle_[i] = st.back;
+          add_split(st.struck, st.struck_time, end_node_[i], st.struck_back, st.struck_forward);
+          break;
+        }
+        const ProngStop& other = stop(st.struck);
+        if (st.struck_time == other.time && other.kind == ProngStop::Kind::Crash)
+          end_node_[i] = end_node_[static_cast<std::size_t>(st.struck)];   // meets its end: a crossing
+        else
+          end_node_[i] = add_node(NodeKind::TJunction, chart_point(st.face, st.point), 0, 2 * M_PI);
+        end_angle_[i] = axis_angle(st.axis + 2);
+        add_split(st.struck, st.struck_time, end_node_[i], axis_angle(st.struck_axis + 2), axis_angle(st.struck_axis));
+        break;
+      }
+      case ProngStop::Kind::HeadOn: break;   // joined with its partner into one trail
+    }
+  }
+
+  /// The polyline of prong p's own trail, from its origin to where it stopped.
+  std::vector<TrailPoint> own_points(int p) const {
+    const ProngStop& st = stop(p);
+    std::vector<TrailPoint> pts{{0.0, vertex_point(path(p).start.vertex)}};
+    for (const PathPiece& piece : path(p).pieces)
+      if (piece.time1() < st.time) pts.push_back({piece.time1(), piece.exit});
+    SurfacePoint last;
+    if (st.kind == ProngStop::Kind::Natural) last = path(p).end.point;
+    else if (st.vertex >= 0) last = vertex_point(st.vertex);
+    else last = chart_point(st.face, st.point);
+    pts.push_back({st.time, last});
+    return pts;
+  }
+
+  /// Emits the arcs of prong p's trail (joined with its head-on partner, if any).
+  void emit_trail(int p) {
+    const ProngStop& st = stop(p);
+    if (st.kind == ProngStop::Kind::HeadOn && p > st.struck) return;   // emitted with its partner
+    std::vector<TrailPoint> pts = own_points(p);
+    std::vector<Split> splits = splits_[static_cast<std::size_t>(p)];
+    int end_node = end_node_[static_cast<std::size_t>(p)];
+    double end_angle = end_angle_[static_cast<std::size_t>(p)];
+    double length = st.time;
+    if (st.kind == ProngStop::Kind::HeadOn) {
+      const int q = st.struck;
+      length = 2 * st.time;
+      std::vector<TrailPoint> theirs = own_points(q);
+      theirs.pop_back();   // the meeting point, already the last of ours
+      for (auto it = theirs.rbegin(); it != theirs.rend(); ++it) pts.push_back({length - it->param, it->point});
+      for (const Split& s : splits_[static_cast<std::size_t>(q)])
+        splits.push_back({length - s.param, s.node, s.forward, s.back});
+      end_node = vertex_node(path(q).start.vertex, NodeKind::Cone);
+      end_angle = path(q).start.angle;
+    }
+    std::sort(splits.begin(), splits.end(), [](const Split& a, const Split& b) { return a.param < b.param; });
+    SkeletonArc arc;
+    arc.from = vertex_node(path(p).start.vertex, NodeKind::Cone);
+    arc.from_angle = path(p).start.angle;
+    arc.points.push_back(pts.front().point);
+    double param0 = 0;
+    std::size_t k = 1;
+    for (const Split& s : splits) {
+      while (k < pts.size() && pts[k].param < s.param) arc.points.push_back(pts[k++].point);
+      arc.to = s.node;
+      arc.to_angle = s.back;
+      arc.points.push_back(s_.nodes[static_cast<std::size_t>(s.node)].point);
+      arc.uv_length = s.param - param0;
+      s_.arcs.push_back(arc);
+      arc = SkeletonArc();
+      arc.from = s.node;
+      arc.from_angle = s.forward;
+      arc.points.push_back(s_.nodes[static_cast<std::size_t>(s.node)].point);
+      param0 = s.param;
+    }
+    while (k < pts.size()) arc.points.push_back(pts[k++].point);
+    arc.to = end_node;
+    arc.to_angle = end_angle;
+    arc.uv_length = length - param0;
+    const auto singular_node = [&](int node) {
+      const NodeKind kind = s_.nodes[static_cast<std::size_t>(node)].kind;
+      return kind == NodeKind::Cone || kind == NodeKind::Corner;
+    };
+    if (splits.empty() && singular_node(arc.from) && singular_node(arc.to)) arc.kind = ArcKind::Critical;
+    s_.arcs.push_back(arc);
+  }
+
+  /// Splits boundary loop i at its nodes into boundary arcs, interior on their left.
+  void emit_boundary_loop(int i) {
+    const Mesh& m = in_.mesh;
+    const std::vector<Halfedge> loop = m.boundaryLoop(i);
+    struct Station {
+      double s;
+      SurfacePoint point;
+      int node;
+    };
+    std::vector<Station> stations;
+    double s = 0;
+    for (auto it = loop.rbegin(); it != loop.rend(); ++it) {
+      const Halfedge h = m.twin(*it);   // interior halfedge, walked from tail to head
+      const int v = m.tail(h).idx;
+      auto vn = vertex_nodes_.find(v);
+      stations.push_back({s, vertex_point(v), vn == vertex_nodes_.end() ? -1 : vn->second});
+      const double len = (in_.uv[m.next(h).idx] - in_.uv[h.idx]).norm();
+      auto hits = boundary_hits_.find(h.idx);
+      if (hits != boundary_hits_.end()) {
+        auto list = hits->second;
+        std::sort(list.begin(), list.end());
+        for (const auto& [t, node] : list)
+          stations.push_back({s + t * len, s_.nodes[static_cast<std::size_t>(node)].point, node});
+      }
+      s += len;
+    }
+    const double loop_length = s;
+    auto first = std::find_if(stations.begin(), stations.end(), [](const Station& st) { return st.node >= 0; });
+    if (first == stations.end()) {
+      stations.front().node = add_node(NodeKind::LoopPoint, stations.front().point, 0,
+                                       vertex_fan(m, in_.uv, m.tail(m.twin(loop.back()))).total);
+      first = stations.begin();
+    }
+    std::rotate(stations.begin(), first, stations.end());
+    SkeletonArc arc;
+    arc.kind = ArcKind::Boundary;
+    arc.from = stations.front().node;
+    arc.points.push_back(stations.front().point);
+    double s0 = stations.front().s;
+    for (std::size_t k = 1; k <= stations.size(); ++k) {
+      const Station& st = stations[k % stations.size()];
+      arc.points.push_back(st.point);
+      if (st.node < 0) continue;
+      arc.to = st.node;
+      arc.from_angle = 0;
+      arc.to_angle = s_.nodes[static_cast<std::size_t>(st.node)].total_angle;
+      arc.uv_length = wrap_angle(st.s - s0, loop_length);
+      if (arc.uv_length == 0) arc.uv_length = loop_length;   // a loop with a single node
+      s_.arcs.push_back(arc);
+      arc.points.assign(1, st.point);
+      arc.from = st.node;
+      s0 = st.s;
+    }
+  }
+
+  const TraceInput& in_;
+  const MotorcycleGraph& g_;
+  Skeleton& s_;
+  std::map<int, int> vertex_nodes_;
+  std::map<int, std::vector<std::pair<double, int>>> boundary_hits_;   // interior halfedge → (t, node)
+  std::vector<int> end_node_;
+  std::vector<double> end_angle_;
+  std::vector<std::vector<Split>> splits_;
+};
+
+}  // namespace
+
+void skeleton_graph(const TraceInput& input, const MotorcycleGraph& graph, Skeleton& skeleton) {
+  GraphBuilder(input, graph, skeleton).build();
+}
+
+}  // namespace rq

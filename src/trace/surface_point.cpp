@@ -1,0 +1,36 @@
+// Surface points: construction, barycentric coordinates and evaluation.
+#include "ricciquad/trace/surface_point.h"
+
+namespace rq {
+
+SurfacePoint vertex_point(int v) {
+  SurfacePoint p;
+  p.vertex = v;
+  p.corners = Eigen::Vector3i::Constant(v);
+  p.bary = Eigen::Vector3d(1, 0, 0);
+  return p;
+}
+
+SurfacePoint face_point(int f, const Eigen::Vector3i& corners, const Eigen::Vector3d& bary) {
+  SurfacePoint p;
+  p.face = f;
+  p.corners = corners;
+  p.bary = bary;
+  return p;
+}
+
+Eigen::Vector3d barycentric(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                            const Eigen::Vector2d& p) {
+  auto cross = [](const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); };
+  const double area = cross(b - a, c - a);
+  return Eigen::Vector3d(cross(b - p, c - p), cross(c - p, a - p), cross(a - p, b - p)) / area;
+}
+
+Eigen::Vector3d surface_position(const SurfacePoint& point, const Eigen::MatrixXd& V) {
+  Eigen::Vector3d x = Eigen::Vector3d::Zero();
+  for (int k = 0; k < 3; ++k)
+    if (point.bary[k] != 0) x += point.bary[k] * V.row(point.corners[k]).transpose();
+  return x;
+}
+
+}  // namespace rq

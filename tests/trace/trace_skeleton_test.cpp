@@ -1,0 +1,165 @@
+// Tests of trace_skeleton over synthetic seamless maps.
+#include "ricciquad/trace/skeleton.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "ricciquad/core/error.h"
+#include "synthetic_maps.h"
+
+namespace rq {
+namespace {
+
+using test::SeamlessCase;
+
+Skeleton trace(const SeamlessCase& c) { return trace_skeleton(c.mesh, c.uv, c.cut, c.valence); }
+
+int count_kind(const Skeleton& s, NodeKind kind) {
+  int n = 0;
+  for (const SkeletonNode& node : s.nodes) n += node.kind == kind;
+  return n;
+}
+
+/// Properties every skeleton must have: arcs between valid nodes, polylines that start and end
+/// at their nodes, every patch a rectangle, Euler characteristic of the graph = the surface's.
+void expect_valid(const Skeleton& s, const SeamlessCase& c) {
+  for (const std::string& w : s.warnings.messages) ADD_FAILURE() << w;
+  EXPECT_TRUE(s.all_rectangles);
+  for (const SkeletonPatch& p : s.patches) {
+    EXPECT_TRUE(p.rectangle);
+    EXPECT_EQ(p.corners, 4);
+  }
+  const std::vector<Eigen::MatrixXd> lines = skeleton_polylines(s, c.V);
+  ASSERT_EQ(lines.size(), s.arcs.size());
+  for (std::size_t a = 0; a < s.arcs.size(); ++a) {
+    const SkeletonArc& arc = s.arcs[a];
+    ASSERT_GE(arc.from, 0);
+    ASSERT_GE(arc.to, 0);
+    ASSERT_LT(arc.from, static_cast<int>(s.nodes.size()));
+    ASSERT_LT(arc.to, static_cast<int>(s.nodes.size()));
+    EXPECT_GT(arc.uv_length, 0);
+    ASSERT_GE(lines[a].rows(), 2);
+    const Eigen::Vector3d from = surface_position(s.nodes[static_cast<std::size_t>(arc.from)].point, c.V);
+    const Eigen::Vector3d to = surface_position(s.nodes[static_cast<std::size_t>(arc.to)].point, c.V);
+    EXPECT_LT((lines[a].row(0).transpose() - from).norm(), 1e-12);
+    EXPECT_LT((lines[a].row(lines[a].rows() - 1).transpose() - to).norm(), 1e-12);
+    EXPECT_TRUE(lines[a].allFinite());
+  }
+  const int euler = c.mesh.nVertices() - c.mesh.nEdges() + c.mesh.nFaces();
+  EXPECT_EQ(static_cast<int>(s.nodes.size()) - static_cast<int>(s.arcs.size()) + static_cast<int>(s.patches.size()),
+            euler);
+  int degree_sum = 0;
+  for (const SkeletonNode& node : s.nodes) degree_sum += node.degree;
+  EXPECT_EQ(degree_sum, 2 * static_cast<int>(s.arcs.size()));
+}
+
+TEST(TraceSkeleton, RectangleWithFourCornersIsOnePatch) {
+  const SeamlessCase c = test::cell_domain(3, 2, 4, [](int, int) { return true; });
+  const Skeleton s = trace(c);
+  EXPECT_EQ(s.prongs, 0);
+  EXPECT_EQ(count_kind(s, NodeKind::Corner), 4);
+  EXPECT_EQ(s.arcs.size(), 4u);
+  ASSERT_EQ(s.patches.size(), 1u);
+  EXPECT_EQ(s.t_junctions, 0);
+  expect_valid(s, c);
+}
+
+TEST(TraceSkeleton, LShapeConcaveCornerGivesTwoProngsAlongMeshEdges) {
+  // uv = xy and prongs along grid lines: every step runs exactly along an edge or through a vertex.
+  const SeamlessCase c = test::cell_domain(2, 2, 5, [](int i, int j) { return !(i == 1 && j == 1); });
+  const Skeleton s = trace(c);
+  EXPECT_EQ(s.prongs, 2);
+  EXPECT_EQ(s.patches.size(), 3u);
+  EXPECT_EQ(count_kind(s, NodeKind::BoundaryHit), 2);
+  EXPECT_EQ(s.t_junctions, 0);
+  expect_valid(s, c);
+  for (const SkeletonArc& arc : s.arcs)
+    if (arc.kind == ArcKind::Separatrix) EXPECT_NEAR(arc.uv_length, 1.0, 1e-15);
+}
+
+TEST(TraceSkeleton, LShapeWithJitteredInteriorCrossesTrianglesObliquely) {
+  const SeamlessCase c = test::cell_domain(2, 2, 6, [](int i, int j) { return !(i == 1 && j == 1); }, 0.25);
+  const Skeleton s = trace(c);
+  EXPECT_EQ(s.prongs, 2);
+  EXPECT_EQ(s.patches.size(), 3u);
+  expect_valid(s, c);
+}
+
+class ConeDisk : public ::testing::TestWithParam<int> {};
+
+TEST_P(ConeDisk, ValenceKConeHasKProngsAndKPatches) {
+  const int k = GetParam();
+  for (double jitter : {0.0, 0.25}) {
+    const SeamlessCase c = test::cone_disk(k, 4, 0.0, jitter);
+    const Skeleton s = trace(c);
+    EXPECT_EQ(s.prongs, k);
+    EXPECT_EQ(count_kind(s, NodeKind::Cone), 1);
+    EXPECT_EQ(count_kind(s, NodeKind::Corner), k);
+    EXPECT_EQ(count_kind(s, NodeKind::BoundaryHit), k);
+    EXPECT_EQ(s.patches.size(), static_cast<std::size_t>(k));
+    EXPECT_EQ(s.t_junctions, 0);
+    expect_valid(s, c);
+  }
+}
+
+TEST_P(ConeDisk, RotatedFrameSendsProngsObliquelyThroughTriangles) {
+  const int k = GetParam();
+  const SeamlessCase c = test::cone_disk(k, 5, 0.3, 0.2);
+  TraceOptions options;
+  const Skeleton s = trace_skeleton(c.mesh, c.uv, c.cut, c.valence, options);
+  EXPECT_EQ(s.prongs, k);
+  EXPECT_EQ(s.patches.size(), static_cast<std::size_t>(k));
+  for (const SkeletonNode& node : s.nodes)
+    if (node.kind == NodeKind::BoundaryHit) EXPECT_EQ(node.point.vertex, -1);   // hits inside boundary edges
+  for (const SkeletonArc& arc : s.arcs)
+    if (arc.kind == ArcKind::Separatrix) EXPECT_GT(arc.points.size(), 5u);
+  for (const SkeletonPatch& p : s.patches) EXPECT_EQ(p.corners, 4);
+}
+
+INSTANTIATE_TEST_SUITE_P(Valences, ConeDisk, ::testing::Values(3, 5, 6));
+
+TEST(TraceSkeleton, StaircaseProngsStopOnEarlierTrails) {
+  // 4×4 cells without (0,3), (1,3), (3,0): concave corners (2,3) and (3,1). The prong of (2,3)
+  // going +u reaches (3,3) at uv length 1, before the prong of (3,1) going +v (length 2): the
+  // latter stops there; likewise (3,1) −u reaches (2,1) first. Two T-junctions, five patches.
+  auto keep = [](int i, int j) { return !((j == 3 && i <= 1) || (i == 3 && j == 0)); };
+  for (double jitter : {0.0, 0.25}) {
+    const SeamlessCase c = test::cell_domain(4, 4, 3, keep, jitter);
+    const Skeleton s = trace(c);
+    EXPECT_EQ(s.prongs, 4);
+    EXPECT_EQ(s.t_junctions, 2);
+    EXPECT_EQ(count_kind(s, NodeKind::BoundaryHit), 2);
+    EXPECT_EQ(s.patches.size(), 5u);
+    expect_valid(s, c);
+    std::multiset<double> lengths;
+    for (const SkeletonArc& arc : s.arcs)
+      if (arc.kind != ArcKind::Boundary) lengths.insert(std::round(arc.uv_length * 1e9) / 1e9);
+    // Surviving trails: 2 → split at 1 and 1 (+u of (2,3)), 3 → split 1 and 2 (−u of (3,1));
+    // stopped ones: +v of (3,1) length 2, −v of (2,3) length 2.
+    EXPECT_EQ(lengths, (std::multiset<double>{1, 1, 1, 2, 2, 2}));
+  }
+}
+
+TEST(TraceSkeleton, FlatCubeHasTwelveCriticalArcsAndSixPatches) {
+  const SeamlessCase c = test::flat_cube(3);
+  const Skeleton s = trace(c);
+  EXPECT_EQ(s.prongs, 24);
+  EXPECT_EQ(count_kind(s, NodeKind::Cone), 8);
+  EXPECT_EQ(s.arcs.size(), 12u);
+  EXPECT_EQ(s.critical_arcs, 12);
+  EXPECT_EQ(s.patches.size(), 6u);
+  for (const SkeletonArc& arc : s.arcs) EXPECT_NEAR(arc.uv_length, 2.0, 1e-12);
+  expect_valid(s, c);
+}
+
+TEST(TraceSkeleton, RejectsMismatchedInputsAndNonSeamlessMaps) {
+  SeamlessCase c = test::cell_domain(2, 2, 2, [](int, int) { return true; });
+  VertexData<int> short_valence(3, 4);
+  EXPECT_THROW(trace_skeleton(c.mesh, c.uv, c.cut, short_valence), InputError);
+  c.valence[0] = 2;   // a corner of angle π/2 declared straight
+  EXPECT_THROW(trace_skeleton(c.mesh, c.uv, c.cut, c.valence), NumericalError);
+}
+
+}  // namespace
+}  // namespace rq
