@@ -225,10 +225,11 @@ bool resolve(const TraceInput& in, MotorcycleGraph& graph, double horizon) {
 
 }  // namespace
 
-MotorcycleGraph motorcycle_graph(const TraceInput& input, const std::vector<ProngStart>& starts, long budget) {
+MotorcycleGraph motorcycle_graph(const TraceInput& input, const std::vector<ProngStart>& starts, long budget,
+                                 double initial_horizon) {
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(kAlive), hi = -lo;
   for (const Eigen::Vector2d& p : input.uv.raw()) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  double horizon = (hi - lo).norm() > 0 ? (hi - lo).norm() : 1.0;
+  double horizon = initial_horizon > 0 ? initial_horizon : (hi - lo).norm() > 0 ? (hi - lo).norm() : 1.0;
   MotorcycleGraph graph;
   for (;;) {
     long round_budget = budget;

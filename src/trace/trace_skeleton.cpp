@@ -1,13 +1,14 @@
 // trace_skeleton: prongs from every singular vertex, motorcycle graph, arcs and patches.
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "ricciquad/core/error.h"
 #include "ricciquad/trace/motorcycle_graph.h"
+#include "ricciquad/trace/prong_starts.h"
 #include "ricciquad/trace/skeleton.h"
 #include "ricciquad/trace/skeleton_graph.h"
 #include "ricciquad/trace/skeleton_patches.h"
-#include "ricciquad/trace/uv_fan.h"
 
 namespace rq {
 namespace {
@@ -28,29 +29,6 @@ void require_sizes(const Mesh& mesh, const Layout& uv, const CutGraph& cut, cons
                        "; valences must be at least 1");
 }
 
-/// The prongs of singular vertex v: directions at fan angles θ0 + j·π/2 where θ0 is the
-/// first axis direction of its first corner (j = 0..k−1 inside, 1..k−1 on the boundary);
-/// throws NumericalError when the uv angle sum does not match the valence.
-void add_prongs(const TraceInput& in, int v, std::vector<ProngStart>& starts) {
-  const VertexFan fan = vertex_fan(in.mesh, in.uv, Vertex{v});
-  const int k = in.valence[v];
-  if (std::fabs(fan.total - k * M_PI / 2) > 1e-6 * k)
-    throw NumericalError("trace: vertex " + std::to_string(v) + " has valence " + std::to_string(k) +
-                         " but its angle in the seamless map is " + std::to_string(fan.total / (M_PI / 2)) +
-                         "·π/2; the map does not realise the cone set");
-  const Halfedge c0 = fan.corners.front();
-  const Eigen::Vector2d e1 = in.uv[in.mesh.next(c0).idx] - in.uv[c0.idx];
-  int q0 = 0;
-  while (!(axis_side(e1, q0) >= 0 && axis_along(e1, q0) > 0)) ++q0;   // e1's quadrant: exactly one
-  const Eigen::Vector2d a = axis_vector(q0);
-  const double theta0 = std::atan2(e1.x() * a.y() - e1.y() * a.x(), e1.dot(a));
-  for (int j = fan.boundary ? 1 : 0; j < k; ++j) {
-    const double theta = theta0 + j * (M_PI / 2);
-    const FanDirection d = locate_fan_direction(in.mesh, in.uv, fan, theta);
-    starts.push_back({v, theta, d.corner, d.axis});
-  }
-}
-
 }  // namespace
 
 std::string node_kind_name(NodeKind kind) {
@@ -69,19 +47,7 @@ Skeleton trace_skeleton(const Mesh& mesh, const Layout& seamless_uv, const CutGr
                         const VertexData<int>& valence, const TraceOptions& options) {
   require_sizes(mesh, seamless_uv, cut, valence);
   const TraceInput in{mesh, seamless_uv.uv, cut, valence};
-  std::vector<ProngStart> starts;
-  for (int v = 0; v < mesh.nVertices(); ++v) {
-    if (in.singular(v)) {
-      add_prongs(in, v, starts);
-      continue;
-    }
-    const VertexFan fan = vertex_fan(mesh, in.uv, Vertex{v});
-    const double expected = fan.boundary ? M_PI : 2 * M_PI;
-    if (std::fabs(fan.total - expected) > 1e-6)
-      throw NumericalError("trace: regular vertex " + std::to_string(v) + " has angle " + std::to_string(fan.total) +
-                           " in the seamless map instead of " + std::to_string(expected) +
-                           "; the map is not flat there (or the vertex needs a cone)");
-  }
+  const std::vector<ProngStart> starts = prong_starts(in);
   const long budget = options.max_face_crossings > 0
                           ? options.max_face_crossings
                           : (8L * mesh.nFaces() + 4096) * static_cast<long>(std::max<std::size_t>(starts.size(), 1));

@@ -45,7 +45,7 @@ inline void finish_case(SeamlessCase& c) {
 }
 
 /// A planar domain made of the unit cells (i, j), 0 ≤ i < W, 0 ≤ j < H, with keep(i, j),
-/// each split into n×n squares and two triangles per square; uv = xy. `jitter` (< 0.3) moves
+/// each split into n×n squares and two triangles per square; uv = xy. `jitter` (≤ 0.25) moves
 /// every interior lattice vertex randomly by up to jitter/n in x and y.
 inline SeamlessCase cell_domain(int W, int H, int n, const std::function<bool(int, int)>& keep, double jitter = 0,
                                 unsigned seed = 1) {
@@ -134,10 +134,13 @@ inline SeamlessCase cone_disk(int k, int n, double frame = 0, double jitter = 0,
   std::vector<Eigen::Vector2d> corner_uv;
   const Eigen::Rotation2Dd turn_frame(frame);
   for (int i = 0; i < k; ++i) {
-    const Eigen::Rotation2Dd turn(i * M_PI / 2);
+    auto turn = [i](Eigen::Vector2d p) {   // i exact quarter turns
+      for (int r = 0; r < i % 4; ++r) p = Eigen::Vector2d(-p.y(), p.x());
+      return p;
+    };
     auto emit = [&](std::array<int, 2> p, std::array<int, 2> q, std::array<int, 2> r) {
       tris.push_back({id(i, p[0], p[1]), id(i, q[0], q[1]), id(i, r[0], r[1])});
-      for (const auto& s : {p, q, r}) corner_uv.push_back(turn_frame * (turn * local_of(i, s[0], s[1])));
+      for (const auto& s : {p, q, r}) corner_uv.push_back(turn_frame * turn(local_of(i, s[0], s[1])));
     };
     for (int b = 0; b < n; ++b)
       for (int a = 0; a < n; ++a) {
@@ -156,8 +159,9 @@ inline SeamlessCase cone_disk(int k, int n, double frame = 0, double jitter = 0,
 }
 
 /// The surface of the cube [−1,1]³ (n×n squares per side) with each side's own planar frame
-/// as its uv: every cube edge is a cut, every cube corner a cone of valence 3.
-inline SeamlessCase flat_cube(int n) {
+/// as its uv, turned by `frame` radians: every cube edge is a cut, every cube corner a cone of
+/// valence 3; with frame ≠ 0 the prongs cross the sides obliquely.
+inline SeamlessCase flat_cube(int n, double frame = 0) {
   SeamlessCase c;
   const TriangleArrays cube = cube_surface(n, false);
   c.V = cube.V;
@@ -173,7 +177,7 @@ inline SeamlessCase flat_cube(int n) {
     const Eigen::Vector2d offset(4.0 * axis, normal[axis] > 0 ? 0.0 : 4.0);
     for (int k = 0; k < 3; ++k) {
       const Eigen::Vector3d p = c.V.row(c.F(f, k)).transpose();
-      c.uv.uv[3 * f + k] = Eigen::Vector2d(p.dot(t1), p.dot(t2)) + offset;
+      c.uv.uv[3 * f + k] = Eigen::Rotation2Dd(frame) * Eigen::Vector2d(p.dot(t1), p.dot(t2)) + offset;
     }
   }
   finish_case(c);

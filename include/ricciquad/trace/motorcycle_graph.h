@@ -28,11 +28,12 @@ struct MotorcycleGraph {
   std::vector<ProngStop> stops;
 };
 
-/// Traces every prong of `starts` with a doubling uv-length horizon (starting at the uv
-/// bounding-box diagonal) and resolves the collisions in time order: a prong stops where it
+/// Traces every prong of `starts` with a doubling uv-length horizon (starting at
+/// `initial_horizon`, or the uv bounding-box diagonal when it is 0) and resolves the collisions in time order: a prong stops where it
 /// crosses a trail that was there first (exact point-in-triangle tests with orient2d; ties go
 /// to the lower prong index), two prongs running head-on along one line join where they meet.
 /// `budget` caps the face crossings of one round; NumericalError when it is exhausted.
-MotorcycleGraph motorcycle_graph(const TraceInput& input, const std::vector<ProngStart>& starts, long budget);
+MotorcycleGraph motorcycle_graph(const TraceInput& input, const std::vector<ProngStart>& starts, long budget,
+                                 double initial_horizon = 0);
 
 }  // namespace rq
