@@ -67,6 +67,7 @@ class ProngTracer {
   ProngPath run() {
     corner_ = path_.start.corner;
     axis_ = path_.start.axis;
+    origin_ = axis_along(in_.uv[corner_.idx], axis_);
     const Mesh& m = in_.mesh;
     for (;;) {   // at a vertex, leaving through corner_ along axis_
       if (time_ > horizon_) return finish_horizon();
@@ -110,6 +111,7 @@ class ProngTracer {
         const double la = axis_level(a, next_axis), lb = axis_level(b, next_axis);
         level = std::clamp(axis_level(xg, next_axis), std::min(la, lb), std::max(la, lb));
         if (next_axis % 2 == 0) xg.y() = level; else xg.x() = level;
+        origin_ = axis_along(xg, next_axis) - time_;
       }
       axis = next_axis;
       const int side_a = sign(axis_level(a, axis) - level);
@@ -148,7 +150,7 @@ class ProngTracer {
     piece.axis = axis;
     piece.level = level;
     piece.along0 = axis_along(entry, axis);
-    piece.time0 = time_;
+    piece.origin = origin_;
     return piece;
   }
 
@@ -197,6 +199,8 @@ class ProngTracer {
       path_.end.angle = back;
       return false;
     }
+    if (next.axis != axis || in_.uv[next.corner.idx] != in_.uv[corner_at(in_.mesh, g, v).idx])
+      origin_ = axis_along(in_.uv[next.corner.idx], next.axis) - time_;   // another chart beyond v
     corner_ = next.corner;
     axis_ = next.axis;
     return true;
@@ -222,7 +226,8 @@ class ProngTracer {
   double horizon_;
   long& budget_;
   ProngPath path_;
-  double time_ = 0;
+  double time_ = 0;     // uv length travelled so far
+  double origin_ = 0;   // the prong's origin in the current chart (see PathPiece::origin)
   Halfedge corner_;
   int axis_ = 0;
 };

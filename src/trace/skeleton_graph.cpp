@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <string>
 
+#include "ricciquad/core/error.h"
 #include "ricciquad/trace/uv_fan.h"
 
 namespace rq {
@@ -48,6 +50,9 @@ class GraphBuilder {
     for (int p = 0; p < n; ++p) emit_trail(p);
     for (int i = 0; i < static_cast<int>(in_.mesh.boundaryLoops().size()); ++i) emit_boundary_loop(i);
     for (const SkeletonArc& a : s_.arcs) {
+      if (a.from < 0 || a.to < 0)
+        throw NumericalError("trace: a separatrix ended without a node (inconsistent collision order near " +
+                             std::to_string(a.points.size()) + "-point arc); please report this mesh");
       ++s_.nodes[static_cast<std::size_t>(a.from)].degree;
       ++s_.nodes[static_cast<std::size_t>(a.to)].degree;
     }
@@ -112,16 +117,28 @@ class GraphBuilder {
           break;
         }
         const ProngStop& other = stop(st.struck);
+        const std::pair<int, double> place = trail_place(st.struck, st.struck_time);
+        const auto known = crash_nodes_.find(place);
         if (st.struck_time == other.time && other.kind == ProngStop::Kind::Crash)
           end_node_[i] = end_node_[static_cast<std::size_t>(st.struck)];   // meets its end: a crossing
+        else if (known != crash_nodes_.end())
+          end_node_[i] = known->second;   // met from the other side too: a crossing
         else
-          end_node_[i] = add_node(NodeKind::TJunction, chart_point(st.face, st.point), 0, 2 * M_PI);
+          end_node_[i] = crash_nodes_[place] = add_node(NodeKind::TJunction, chart_point(st.face, st.point), 0, 2 * M_PI);
         end_angle_[i] = axis_angle(st.axis + 2);
         add_split(st.struck, st.struck_time, end_node_[i], axis_angle(st.struck_axis + 2), axis_angle(st.struck_axis));
         break;
       }
       case ProngStop::Kind::HeadOn: break;   // joined with its partner into one trail
     }
+  }
+
+  /// The trail holding prong p's point at time t, and the point's position along it (a joined
+  /// head-on pair is one trail from the lower prong's origin).
+  std::pair<int, double> trail_place(int p, double t) const {
+    const ProngStop& st = stop(p);
+    if (st.kind != ProngStop::Kind::HeadOn || p < st.struck) return {p, t};
+    return {st.struck, 2 * st.time - t};
   }
 
   /// The polyline of prong p's own trail, from its origin to where it stopped.
@@ -159,6 +176,9 @@ class GraphBuilder {
       end_angle = path(q).start.angle;
     }
     std::sort(splits.begin(), splits.end(), [](const Split& a, const Split& b) { return a.param < b.param; });
+    // A node met from both halves of a joined pair (a crossing) splits the trail once.
+    splits.erase(std::unique(splits.begin(), splits.end(), [](const Split& a, const Split& b) { return a.node == b.node; }),
+                 splits.end());
     SkeletonArc arc;
     arc.from = vertex_node(path(p).start.vertex, NodeKind::Cone);
     arc.from_angle = path(p).start.angle;
@@ -249,6 +269,7 @@ class GraphBuilder {
   const MotorcycleGraph& g_;
   Skeleton& s_;
   std::map<int, int> vertex_nodes_;
+  std::map<std::pair<int, double>, int> crash_nodes_;   // trail_place → node of a crash inside a face
   std::map<int, std::vector<std::pair<double, int>>> boundary_hits_;   // interior halfedge → (t, node)
   std::vector<int> end_node_;
   std::vector<double> end_angle_;

@@ -44,7 +44,7 @@ TEST(ProngPath, ObliqueProngCrossesTheCutAndKeepsItsLengthAcrossCharts) {
     EXPECT_NEAR(p.end.time, 1 / std::cos(frame), 1e-12);   // centre to the square's outer side
     double sum = 0;
     for (const PathPiece& piece : p.pieces) {
-      EXPECT_NEAR(piece.time0, sum, 1e-12);
+      EXPECT_NEAR(piece.time0(), sum, 1e-12);
       EXPECT_GE(piece.along1, piece.along0);
       sum += piece.along1 - piece.along0;
     }
@@ -59,7 +59,7 @@ TEST(ProngPath, HorizonAndBudgetStopTheTrace) {
   const ProngPath p = trace_prong(in, s, 0.4, budget);
   EXPECT_EQ(p.end.kind, PathEnd::Kind::Horizon);
   EXPECT_GT(p.end.time, 0.4);
-  EXPECT_LE(p.pieces.back().time0, 0.4);
+  EXPECT_LE(p.pieces.back().time0(), 0.4);
   long tiny = 2;
   EXPECT_THROW(trace_prong(in, s, 100.0, tiny), NumericalError);
 }

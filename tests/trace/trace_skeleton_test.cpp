@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <random>
+#include <set>
 
 #include "ricciquad/core/error.h"
 #include "synthetic_maps.h"
@@ -168,6 +170,42 @@ TEST_P(TurnedCube, ObliqueProngsFormAMotorcycleGraphOfRectangles) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Frames, TurnedCube, ::testing::Values(0.1, 0.35, 0.7, 1.2, -0.4));
+
+TEST(TraceSkeleton, RandomPolyominoesGiveRectangularSkeletons) {
+  // Random rectilinear domains (grown from one cell; pinched ones are rejected by the mesh):
+  // with uv = xy every prong runs along mesh edges and through vertices, and many meet in exact
+  // ties — head-on pairs of concave corners, crossings of two critical arcs, triple meetings.
+  // With jitter the same domains are crossed obliquely. Every patch must be a rectangle.
+  int traced = 0, crossings = 0, critical = 0;
+  for (unsigned seed = 1; seed <= 240; ++seed) {
+    std::mt19937 rng(seed);
+    std::set<std::pair<int, int>> cells{{3, 3}};
+    const std::size_t target = 8 + seed % 20;
+    while (cells.size() < target) {
+      auto it = cells.begin();
+      std::advance(it, static_cast<long>(rng() % cells.size()));
+      const int d = static_cast<int>(rng() % 4);
+      const int i = it->first + (d == 0) - (d == 1), j = it->second + (d == 2) - (d == 3);
+      if (i >= 0 && j >= 0 && i < 6 && j < 6) cells.insert({i, j});
+    }
+    SeamlessCase c;
+    try {
+      c = test::cell_domain(6, 6, 1 + static_cast<int>(seed % 3), [&](int i, int j) { return cells.count({i, j}) > 0; },
+                            seed % 3 == 0 ? 0.0 : 0.2, seed);
+    } catch (const InputError&) {
+      continue;   // two cells touching only at a corner: not a manifold
+    }
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const Skeleton s = trace(c);
+    expect_valid(s, c);
+    ++traced;
+    crossings += count_kind(s, NodeKind::Crossing);
+    critical += s.critical_arcs;
+  }
+  EXPECT_GT(traced, 200);
+  EXPECT_GT(crossings, 20);   // the sweep does exercise the tie cases
+  EXPECT_GT(critical, 200);
+}
 
 TEST(TraceSkeleton, FaceCrossingCapStopsTheTracerWithANumericalError) {
   const SeamlessCase c = test::flat_cube(5, 0.35);

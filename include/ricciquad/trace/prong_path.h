@@ -16,12 +16,16 @@ struct PathPiece {
   int axis = 0;               // direction in the face's chart (see axis_vector)
   double level = 0;           // fixed coordinate of the line (exact chart value)
   double along0 = 0, along1 = 0;   // coordinate along the axis at entry and exit
-  double time0 = 0;           // uv length travelled from the prong's origin at entry
+  double origin = 0;          // along-coordinate of the prong's origin continued straight into
+                              // this chart: the uv length travelled at `along` is along − origin,
+                              // one subtraction, so every chart without a cut in between gives
+                              // bit-identical times at the same point (exact ties stay ties)
   Halfedge edge;              // the halfedge it runs along, or idx −1 when it crosses the face
   SurfacePoint exit;          // where it leaves the face
   int exit_vertex = -1;       // the vertex it leaves through, if any
   double exit_back = 0, exit_forward = 0;   // fan angles backwards/forwards at exit_vertex
-  double time1() const { return time0 + (along1 - along0); }
+  double time0() const { return along0 - origin; }
+  double time1() const { return along1 - origin; }
 };
 
 /// Where and why a traced path ends.
