@@ -64,9 +64,11 @@ struct Triangles {
   std::vector<int> source;                // soup face index per triangle
 };
 
-bool has_repeated_vertex(std::vector<int> face) {
-  std::sort(face.begin(), face.end());
-  return std::adjacent_find(face.begin(), face.end()) != face.end();
+bool has_repeated_vertex(const std::vector<int>& face) {
+  if (face.size() == 3) return face[0] == face[1] || face[1] == face[2] || face[0] == face[2];
+  std::vector<int> sorted = face;
+  std::sort(sorted.begin(), sorted.end());
+  return std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
 }
 
 std::string face_vertices(const std::vector<int>& face) {

@@ -17,7 +17,8 @@ struct EdgeGroups {
 };
 
 /// Groups the halfedges of the #F×3 triangles F (indices in 0..n_vertices−1) by undirected edge,
-/// by a counting sort on the smaller endpoint then a sort of each (small) bucket: O(F + V).
+/// by two stable counting sorts (larger endpoint, then smaller): O(F + V). Within a group the
+/// halfedges are in increasing order.
 EdgeGroups group_halfedges_by_edge(const Eigen::MatrixXi& F, int n_vertices);
 
 /// Tail vertex of triangle halfedge h = 3t+k.
