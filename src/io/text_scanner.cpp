@@ -7,12 +7,6 @@
 
 namespace rq {
 
-namespace {
-
-bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
-
-}  // namespace
-
 LineScanner::LineScanner(std::string_view text, bool strip_comments)
     : text_(text), strip_comments_(strip_comments) {}
 
@@ -30,15 +24,6 @@ bool LineScanner::next(std::string_view& line) {
     const std::size_t hash = line.find('#');
     if (hash != std::string_view::npos) line = line.substr(0, hash);
   }
-  return true;
-}
-
-bool TokenScanner::next(std::string_view& token) {
-  while (offset_ < line_.size() && is_blank(line_[offset_])) ++offset_;
-  if (offset_ >= line_.size()) return false;
-  const std::size_t start = offset_;
-  while (offset_ < line_.size() && !is_blank(line_[offset_])) ++offset_;
-  token = line_.substr(start, offset_ - start);
   return true;
 }
 

@@ -31,10 +31,18 @@ class LineScanner {
 class TokenScanner {
  public:
   explicit TokenScanner(std::string_view line) : line_(line) {}
-  /// Next token; false when the line has none left.
-  bool next(std::string_view& token);
+  /// Next token; false when the line has none left (inline: the readers' innermost loop).
+  bool next(std::string_view& token) {
+    while (offset_ < line_.size() && is_separator(line_[offset_])) ++offset_;
+    if (offset_ >= line_.size()) return false;
+    const std::size_t start = offset_;
+    while (offset_ < line_.size() && !is_separator(line_[offset_])) ++offset_;
+    token = line_.substr(start, offset_ - start);
+    return true;
+  }
 
  private:
+  static bool is_separator(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
   std::string_view line_;
   std::size_t offset_ = 0;
 };
