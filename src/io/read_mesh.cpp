@@ -13,12 +13,13 @@ namespace rq {
 
 namespace {
 
-/// The file's bytes, read with one fread; InputError when missing, a folder, or unreadable.
+/// The file's bytes, read with one fread; InputError when missing, not a regular file, or unreadable.
 std::string file_contents(const std::string& path) {
   std::error_code error;
   const auto status = std::filesystem::status(path, error);
   if (!std::filesystem::exists(status)) throw InputError(path + ": file not found (check the path)");
   if (std::filesystem::is_directory(status)) throw InputError(path + ": is a folder, not a mesh file");
+  if (!std::filesystem::is_regular_file(status)) throw InputError(path + ": is not a regular file (give a mesh file)");
   const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!file) throw InputError(path + ": cannot open the file for reading (check its permissions)");
   // One read into a buffer of the file's size, then whatever a growing file still holds.

@@ -55,8 +55,9 @@ std::vector<int> read_face(TokenScanner& tokens, const std::string& file, int li
     long long index = 0;
     if (!tokens.next(token))
       throw error_at_line(file, line, "face announces " + std::to_string(n) + " vertices, found " + std::to_string(i));
-    if (!parse_integer(token, index) || index < -kMaxVertexIndex || index > kMaxVertexIndex)
-      throw error_at_line(file, line, "vertex index " + quoted_token(token) + " is not an integer");
+    if (!parse_integer(token, index)) throw error_at_line(file, line, "vertex index " + quoted_token(token) + " is not an integer");
+    if (index < -kMaxVertexIndex || index > kMaxVertexIndex)
+      throw error_at_line(file, line, "vertex index " + std::string(token) + " is too large");
     face.push_back(static_cast<int>(index));
   }
   return face;

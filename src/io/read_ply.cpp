@@ -146,6 +146,49 @@ Layout find_layout(const PlyHeader& header, const std::string& file) {
   return layout;
 }
 
+/// What one instance contributes: its position (vertex element) or its polygon (face element).
+struct InstanceGeometry {
+  std::array<double, 3> position{};
+  std::vector<int> face;
+};
+
+/// The `count` vertex indices of one face.
+template <typename Values>
+std::vector<int> read_face_indices(Values& values, PlyScalar type, long long count, const Instance& at) {
+  std::vector<int> face;
+  face.reserve(static_cast<std::size_t>(count < 16 ? count : 16));
+  for (long long j = 0; j < count; ++j) {
+    const double index = values.read(type, at);
+    if (std::abs(index) > static_cast<double>(kMaxVertexIndex))
+      throw values.error(at, "vertex index " + std::to_string(static_cast<long long>(index)) + " is too large");
+    face.push_back(static_cast<int>(index));
+  }
+  if (face.size() < 3) throw values.error(at, "face has " + std::to_string(face.size()) + " vertices (a face needs at least 3)");
+  return face;
+}
+
+/// Reads every property of one instance, keeping x,y,z of a vertex and the index list of a face.
+template <typename Values>
+void read_instance(Values& values, const Instance& at, const Layout& layout, bool is_vertex, bool is_face,
+                   InstanceGeometry& geometry) {
+  const auto& properties = at.element->properties;
+  for (std::size_t k = 0; k < properties.size(); ++k) {
+    const PlyProperty& property = properties[k];
+    if (!property.is_list) {
+      const double value = values.read(property.value_type, at);
+      if (is_vertex)
+        for (int axis = 0; axis < 3; ++axis)
+          if (layout.xyz[axis] == static_cast<int>(k)) geometry.position[axis] = value;
+      continue;
+    }
+    const auto count = static_cast<long long>(values.read(property.count_type, at));
+    if (count < 0) throw values.error(at, "negative list length " + std::to_string(count));
+    if (is_face && layout.face_list == static_cast<int>(k)) geometry.face = read_face_indices(values, property.value_type, count, at);
+    else values.skip(property.value_type, count, at);
+  }
+}
+
+/// Reads all elements in header order from `values` (ascii tokens or binary bytes).
 template <typename Values>
 PolygonSoup read_body(const PlyHeader& header, const Layout& layout, std::size_t body_size, Values& values,
                       const std::string& file) {
@@ -161,36 +204,11 @@ PolygonSoup read_body(const PlyHeader& header, const Layout& layout, std::size_t
     const bool is_face = static_cast<int>(e) == layout.face_element;
     if (is_vertex) positions.reserve(static_cast<std::size_t>(element.count));
     if (is_face) soup.faces.reserve(static_cast<std::size_t>(element.count));
+    InstanceGeometry geometry;
     for (long long i = 0; i < element.count; ++i) {
-      const Instance at{&element, i};
-      std::array<double, 3> p{};
-      for (std::size_t k = 0; k < element.properties.size(); ++k) {
-        const PlyProperty& property = element.properties[k];
-        if (!property.is_list) {
-          const double value = values.read(property.value_type, at);
-          for (int axis = 0; axis < 3; ++axis)
-            if (is_vertex && layout.xyz[axis] == static_cast<int>(k)) p[axis] = value;
-          continue;
-        }
-        const double count = values.read(property.count_type, at);
-        if (count < 0) throw values.error(at, "negative list length " + std::to_string(static_cast<long long>(count)));
-        if (!(is_face && layout.face_list == static_cast<int>(k))) {
-          values.skip(property.value_type, static_cast<long long>(count), at);
-          continue;
-        }
-        std::vector<int> face;
-        face.reserve(static_cast<std::size_t>(count < 16 ? count : 16));
-        for (long long j = 0; j < static_cast<long long>(count); ++j) {
-          const double index = values.read(property.value_type, at);
-          if (std::abs(index) > static_cast<double>(kMaxVertexIndex))
-            throw values.error(at, "vertex index " + std::to_string(static_cast<long long>(index)) + " is too large");
-          face.push_back(static_cast<int>(index));
-        }
-        if (face.size() < 3)
-          throw values.error(at, "face has " + std::to_string(face.size()) + " vertices (a face needs at least 3)");
-        soup.faces.push_back(std::move(face));
-      }
-      if (is_vertex) positions.add(p);
+      read_instance(values, Instance{&element, i}, layout, is_vertex, is_face, geometry);
+      if (is_vertex) positions.add(geometry.position);
+      if (is_face) soup.faces.push_back(std::move(geometry.face));
     }
   }
   if (values.has_trailing_data())

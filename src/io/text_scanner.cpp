@@ -8,7 +8,10 @@
 namespace rq {
 
 LineScanner::LineScanner(std::string_view text, bool strip_comments)
-    : text_(text), strip_comments_(strip_comments) {}
+    : text_(text), strip_comments_(strip_comments) {
+  constexpr std::string_view kUtf8ByteOrderMark = "\xEF\xBB\xBF";   // some editors start text files with it
+  if (text_.substr(0, 3) == kUtf8ByteOrderMark) offset_ = 3;
+}
 
 bool LineScanner::next(std::string_view& line) {
   if (offset_ >= text_.size()) return false;

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <sys/stat.h>
 
 #include "ricciquad/core/error.h"
 #include "test_support.h"
@@ -105,6 +106,8 @@ TEST(ReadMesh, FileProblemsAreInputErrors) {
   EXPECT_EQ(read_error(dir + "/noext"), dir + "/noext: unknown extension (none) (use .obj .off .ply .stl)");
   std::filesystem::create_directories(dir + "/folder.obj");
   EXPECT_EQ(read_error(dir + "/folder.obj"), dir + "/folder.obj: is a folder, not a mesh file");
+  ASSERT_EQ(::mkfifo((dir + "/pipe.obj").c_str(), 0600), 0);   // reading it would block forever
+  EXPECT_EQ(read_error(dir + "/pipe.obj"), dir + "/pipe.obj: is not a regular file (give a mesh file)");
 }
 
 TEST(ReadMesh, ErrorsNameThePathAndLine) {

@@ -71,6 +71,7 @@ TEST(ReadOff, MalformedInputNamesFileAndLine) {
   EXPECT_EQ(off_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n"), "bad.off line 6: face announces 4 vertices, found 3");
   EXPECT_EQ(off_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n"), "bad.off line 6: face has 2 vertices (a face needs at least 3)");
   EXPECT_EQ(off_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 two\n"), "bad.off line 6: vertex index 'two' is not an integer");
+  EXPECT_EQ(off_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 4294967296\n"), "bad.off line 6: vertex index 4294967296 is too large");
   EXPECT_EQ(off_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\nthree 0 1 2\n"), "bad.off line 6: face size 'three' is not an integer");
   const std::string overcounted = "OFF\n1000000 1 0\n0 0 0\n";
   EXPECT_EQ(off_error(overcounted), "bad.off line 2: the header announces 1000000 vertices and 1 faces, more than a file of " +

@@ -34,6 +34,10 @@ TEST(LineScanner, SplitsLfAndCrlfAndNumbersLines) {
   EXPECT_FALSE(lines.next(line));
 }
 
+TEST(LineScanner, SkipsAUtf8ByteOrderMark) {
+  EXPECT_EQ(all_lines("\xEF\xBB\xBFv 1 2 3\n", false), (std::vector<std::string>{"v 1 2 3"}));
+}
+
 TEST(LineScanner, StripsCommentsOnlyWhenAsked) {
   EXPECT_EQ(all_lines("v 1 # note\n# all\n", true), (std::vector<std::string>{"v 1 ", ""}));
   EXPECT_EQ(all_lines("comment # kept\n", false), (std::vector<std::string>{"comment # kept"}));

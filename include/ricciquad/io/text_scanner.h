@@ -8,8 +8,9 @@
 
 namespace rq {
 
-/// Walks a text buffer line by line (LF or CRLF), numbering lines from 1; optionally drops
-/// everything from a '#' to the end of the line (OBJ and OFF comments).
+/// Walks a text buffer line by line (LF or CRLF), numbering lines from 1, skipping a leading
+/// UTF-8 byte-order mark; optionally drops everything from a '#' to the end of the line
+/// (OBJ and OFF comments).
 class LineScanner {
  public:
   LineScanner(std::string_view text, bool strip_comments);
