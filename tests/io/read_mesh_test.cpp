@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <random>
 #include <sstream>
 #include <sys/stat.h>
 
@@ -58,6 +59,38 @@ TEST(ReadMesh, EverySharedMeshHasTheManifestCounts) {
     EXPECT_FALSE(soup.from_stl);
     for (const auto& face : soup.faces)
       for (int v : face) ASSERT_TRUE(v >= 0 && v < soup.V.rows());
+  }
+}
+
+/// Reads `bytes` as a file called `name`; true when it gave a soup, false for an InputError.
+/// Any other exception escapes and fails the calling test.
+bool reads_or_input_error(const std::string& dir, const std::string& name, const std::string& bytes) {
+  const std::string path = dir + "/" + name;
+  test::write_text(path, bytes);
+  try {
+    read_mesh(path);
+    return true;
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
+TEST(ReadMesh, DamagedSharedMeshesGiveASoupOrAnInputError) {
+  const std::string dir = test::temp_dir();
+  std::mt19937 rng(11);
+  for (const std::string& name : test::shared_mesh_names()) {
+    SCOPED_TRACE(name);
+    const std::string bytes = test::read_text(test::shared_mesh(name));
+    std::uniform_int_distribution<std::size_t> position(0, bytes.size() - 1);
+    std::uniform_int_distribution<int> byte(0, 255);
+    int refused = 0;
+    for (int trial = 0; trial < 8; ++trial) {
+      refused += !reads_or_input_error(dir, name, bytes.substr(0, position(rng)));
+      std::string damaged = bytes;
+      damaged[position(rng)] = static_cast<char>(byte(rng));
+      reads_or_input_error(dir, name, damaged);
+    }
+    EXPECT_GT(refused, 0);   // a cut through the vertex or face block breaks the counts or a line
   }
 }
 

@@ -137,6 +137,14 @@ TEST(ReadPly, TruncatedBinaryNamesTheElement) {
   EXPECT_EQ(ply_error(whole + "x"), "bad.ply: unexpected data after the last element (the header's counts do not match the data)");
 }
 
+TEST(ReadPly, EveryTruncationOfABinaryFileIsAnInputError) {
+  for (bool big_endian : {false, true}) {
+    const std::string whole = mixed_binary_ply(big_endian);
+    for (std::size_t size = 0; size < whole.size(); ++size)
+      EXPECT_THROW(read_ply(whole.substr(0, size), "cut.ply"), InputError) << size;
+  }
+}
+
 TEST(ReadPly, ImpossibleCountsAreRefusedBeforeAllocating) {
   const std::string header =
       "ply\nformat binary_little_endian 1.0\nelement vertex 2000000000\nproperty float x\nproperty float y\nproperty float z\n"

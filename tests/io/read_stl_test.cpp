@@ -77,6 +77,12 @@ TEST(ReadStl, TruncatedBinaryIsAnError) {
   EXPECT_EQ(stl_error("abc"), "bad.stl: truncated STL (3 bytes: neither ASCII 'solid ...' nor an 84-byte binary header)");
 }
 
+TEST(ReadStl, EveryTruncationOfABinaryFileIsAnInputError) {
+  const std::string whole = binary_stl("x");
+  for (std::size_t size = 0; size < whole.size(); ++size)
+    EXPECT_THROW(read_stl(whole.substr(0, size), "cut.stl"), InputError) << size;
+}
+
 TEST(ReadStl, MalformedAsciiNamesTheLine) {
   EXPECT_EQ(stl_error("solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0\n"),
             "bad.stl line 5: expected 3 coordinates, found 2");
