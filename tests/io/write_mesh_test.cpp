@@ -78,16 +78,28 @@ TEST(WriteMesh, RoundTripsAreBitExactForTrianglesAndQuads) {
     }
 }
 
-TEST(WriteMesh, RoundTripsASharedMesh) {
-  const PolygonSoup original = read_mesh(test::shared_mesh("eight.off"));
-  Eigen::MatrixXi F(original.faces.size(), 3);
-  for (std::size_t f = 0; f < original.faces.size(); ++f)
-    for (int j = 0; j < 3; ++j) F(f, j) = original.faces[f][j];
-  const std::string path = test::temp_dir() + "/eight.ply";
-  write_mesh(path, original.V, F);
-  const PolygonSoup again = read_mesh(path);
-  expect_bit_exact(original.V, again.V);
-  expect_same_faces(F, again);
+TEST(WriteMesh, EverySharedTriangleMeshRoundTrips) {
+  const std::string dir = test::temp_dir();
+  int tested = 0;
+  for (const std::string& name : test::shared_mesh_names()) {
+    const PolygonSoup original = read_mesh(test::shared_mesh(name));
+    bool triangles = true;
+    for (const auto& face : original.faces) triangles = triangles && face.size() == 3;
+    if (!triangles) continue;   // double-torus-example.off has quads and n-gons
+    Eigen::MatrixXi F(original.faces.size(), 3);
+    for (std::size_t f = 0; f < original.faces.size(); ++f)
+      for (int j = 0; j < 3; ++j) F(f, j) = original.faces[f][j];
+    for (const char* extension : {".obj", ".off", ".ply"}) {
+      SCOPED_TRACE(name + " as " + extension);
+      const std::string path = dir + "/again" + extension;
+      write_mesh(path, original.V, F);
+      const PolygonSoup again = read_mesh(path);
+      expect_bit_exact(original.V, again.V);
+      expect_same_faces(F, again);
+    }
+    ++tested;
+  }
+  EXPECT_EQ(tested, static_cast<int>(test::shared_mesh_names().size()) - 1);
 }
 
 TEST(WriteMesh, RefusesNonFiniteValuesBeforeWritingAnything) {
