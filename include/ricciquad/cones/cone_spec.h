@@ -46,10 +46,19 @@ struct ConeSet {
   VertexData<double> target_angle;    // valence·π/2
 };
 
+/// Boundary corners read off the geometry ("corners": "auto"): a boundary vertex whose interior
+/// angle θ (sum of its corner angles) lies within π/8 of k·π/2 for an integer k ≥ 1, k ≠ 2, is a
+/// corner of valence k. Angles farther than π/8 from every multiple count as straight, so a coarse
+/// polygonal circle (e.g. 120° at a hexagon's vertices) gets no corners; list such vertices in
+/// `corners` to decide. V is #V×3. Sorted by vertex.
+std::vector<Cone> auto_corners(const Mesh& mesh, const Eigen::MatrixXd& V);
+
 /// Snaps positions to the nearest vertex, applies the corner rule ("auto": boundary vertices
 /// whose angle rounds to k·π/2 with k ≠ 2) and checks: vertex index in range, position not far
 /// from the surface, no two cones on one vertex, no interior cone on a boundary vertex,
 /// corners only on boundary vertices. Throws InputError naming the cone and the fix.
+/// A position snaps when the nearest vertex is within max(1% of the bounding-box diagonal, the
+/// mean edge length): a point on the surface is always about an edge length from some vertex.
 ConeSet resolve_cones(const ConeSpec& spec, const Mesh& mesh, const Eigen::MatrixXd& V);
 
 /// Gauss–Bonnet totals in units of π/2: Σ(4−k) inside + Σ(2−k) on the boundary vs 4χ.
