@@ -57,5 +57,54 @@ TEST(TriangulateDomain, RectangleWithTwoHoles) {
   }
 }
 
+TEST(TriangulateDomain, ListedCornersBecomeBoundaryVerticesWhereverTheyLie) {
+  const DomainSpec spec = parse_domain_spec(R"({
+    "outer": {"polygon": [[0, 0], [4, 0], [4, 2], [0, 2]]},
+    "holes": [{"circle": {"center": [1, 1], "radius": 0.4}},
+              {"polygon": [[2.5, 0.5], [3.5, 0.5], [3.5, 1.5], [2.5, 1.5]]}],
+    "mesh_size": 0.1,
+    "corners": [{"position": [0, 0], "valence": 1}, {"position": [2, 0], "valence": 3},
+                {"position": [1.4, 1], "valence": 1}, {"position": [1, 0.6], "valence": 3},
+                {"position": [1.2828427, 1.2828427], "valence": 2}, {"position": [3, 0.5], "valence": 1}]})", "test");
+  const DomainMesh d = triangulate_domain(spec);
+  const Mesh mesh(static_cast<int>(d.V.rows()), d.F);
+  EXPECT_EQ(mesh.nVertices() - mesh.nEdges() + mesh.nFaces(), -1);
+  EXPECT_EQ(mesh.boundaryLoops().size(), 3u);
+  ASSERT_EQ(d.cones.corner_list.size(), 6u);
+  const double circle_tolerance = 1e-6 * std::sqrt(20.0);
+  for (std::size_t i = 0; i < d.cones.corner_list.size(); ++i) {
+    const ConeEntry& c = d.cones.corner_list[i];
+    ASSERT_TRUE(c.vertex.has_value());
+    EXPECT_FALSE(c.position.has_value());
+    EXPECT_TRUE(mesh.isBoundary(Vertex{*c.vertex})) << "corner " << i;
+    EXPECT_EQ(c.valence, spec.cones.corner_list[i].valence);
+    const Eigen::Vector2d p = d.V.row(*c.vertex).head<2>(), asked = spec.cones.corner_list[i].position->head<2>();
+    if (i == 2 || i == 3 || i == 4) {
+      EXPECT_NEAR((p - Eigen::Vector2d(1, 1)).norm(), 0.4, 1e-12) << "corner " << i;
+      EXPECT_LE((p - asked).norm(), circle_tolerance) << "corner " << i;
+    } else {
+      EXPECT_EQ(p, asked) << "corner " << i;
+    }
+  }
+}
+
+TEST(TriangulateDomain, MeshSizeGivesAboutTheExpectedVertexCount) {
+  const DomainSpec spec = parse_domain_spec(R"({"outer": {"polygon": [[0, 0], [3, 0], [3, 1], [0, 1]]},
+                                                "mesh_size": 0.05})", "test");
+  const DomainMesh d = triangulate_domain(spec);
+  EXPECT_NEAR(static_cast<double>(d.V.rows()), expected_vertices(spec, 0.05), 0.1 * expected_vertices(spec, 0.05));
+}
+
+TEST(TriangulateDomain, RefusesSpecsWithoutSizeOrWithVertexCones) {
+  DomainSpec spec = parse_domain_spec(R"({"outer": {"polygon": [[0, 0], [1, 0], [0, 1]]}, "target_vertices": 50})", "t");
+  spec.target_vertices = 0;
+  EXPECT_THROW(triangulate_domain(spec), InputError);
+  spec.target_vertices = 50;
+  ConeEntry by_vertex;
+  by_vertex.vertex = 3;
+  spec.cones.cones.push_back(by_vertex);
+  EXPECT_THROW(triangulate_domain(spec), InputError);
+}
+
 }  // namespace
 }  // namespace rq
