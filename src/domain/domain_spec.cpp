@@ -14,9 +14,14 @@ using spec_json::format;
 
 std::string point_text(const Eigen::Vector2d& p) { return "(" + format(p.x()) + ", " + format(p.y()) + ")"; }
 
+/// Coordinates beyond this bound are refused, so areas and lengths never overflow.
+constexpr double kMaxCoordinate = 1e9;
+
 Eigen::Vector2d point2(const nlohmann::json& value, const std::string& context) {
   const Eigen::Vector3d p = spec_json::point(value, context);
   if (p.z() != 0) throw InputError(context + " must be a planar point [x, y] (z = 0), got " + value.dump());
+  if (p.cwiseAbs().maxCoeff() > kMaxCoordinate)
+    throw InputError(context + " has a coordinate beyond ±1e9: rescale the domain");
   return p.head<2>();
 }
 
@@ -58,7 +63,8 @@ DomainHole hole(const nlohmann::json& value, const std::string& context) {
     throw InputError(context + ".circle needs \"center\": [x, y] and \"radius\": r");
   h.center = point2(c["center"], context + ".circle.center");
   h.radius = spec_json::number(c["radius"], context + ".circle.radius");
-  if (!(h.radius > 0)) throw InputError(context + ".circle.radius must be > 0, got " + format(h.radius));
+  if (!(h.radius > 0) || h.radius > kMaxCoordinate)
+    throw InputError(context + ".circle.radius must be > 0 (and at most 1e9), got " + format(h.radius));
   return h;
 }
 

@@ -85,5 +85,40 @@ TEST(GaussBonnet, LargeDeficitListsSeveralWaysToFixIt) {
   EXPECT_NE(e.find("fall short of 4 by 8 in total (e.g. 8 of valence 3, or 4 of valence 2)"), std::string::npos) << e;
 }
 
+/// The 6×3 grid on [0,6]×[0,3] without the unit squares at (1,1) and (4,1): χ = −1, three loops.
+TriangleArrays grid_with_two_square_holes() {
+  TriangleArrays g = grid_rectangle(6, 3, 6.0, 3.0);
+  Eigen::MatrixXi F(g.F.rows() - 4, 3);
+  int k = 0;
+  for (int f = 0; f < g.F.rows(); ++f) {
+    const Eigen::Vector3d c = (g.V.row(g.F(f, 0)) + g.V.row(g.F(f, 1)) + g.V.row(g.F(f, 2))).transpose() / 3;
+    const bool in_hole = c.y() > 1 && c.y() < 2 && ((c.x() > 1 && c.x() < 2) || (c.x() > 4 && c.x() < 5));
+    if (!in_hole) F.row(k++) = g.F.row(f);
+  }
+  g.F = F;
+  return g;
+}
+
+TEST(GaussBonnet, SquareHolesBalanceTheirReflexCornersAgainstTheOuterOnes) {
+  const Case c(grid_with_two_square_holes());
+  const ConeSet automatic = c.cones("{}");
+  EXPECT_EQ(automatic.cones.size(), 12u);   // 4 outer corners of valence 1, 8 hole corners of valence 3
+  const GaussBonnet gb = gauss_bonnet(c.mesh, automatic);
+  EXPECT_EQ(gb.prescribed, -4);
+  EXPECT_EQ(gb.required, -4);
+}
+
+TEST(GaussBonnet, OuterCornersAloneOnAnAnnulusPairAskForNegativeCurvature) {
+  const Case c(grid_with_two_square_holes());
+  const std::string e = error_of(c, c.cones(R"({"corners": [{"vertex": 0, "valence": 1}, {"vertex": 6, "valence": 1},
+                                                            {"vertex": 21, "valence": 1}, {"vertex": 27, "valence": 1}]})"));
+  EXPECT_NE(e.find("0 interior cone(s) and 4 boundary corner(s) prescribe total curvature 4"), std::string::npos) << e;
+  EXPECT_NE(e.find("χ = -1 requires 4χ = -4"), std::string::npos) << e;
+  EXPECT_NE(e.find("exceed 4 by 8 in total (e.g. one of valence 12, 2 of valence 8, 4 of valence 6, or 8 of valence 5)"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("remove boundary corners of valence 1"), std::string::npos) << e;
+}
+
 }  // namespace
 }  // namespace rq

@@ -74,6 +74,8 @@ TEST(DomainSpec, RefusesBadPolygons) {
   EXPECT_NE(e.find("point 2 repeats point 1"), std::string::npos) << e;
   e = error_of(R"({"outer": {"polygon": [[0, 0], [1, 0], [1, 1, 2]]}})");
   EXPECT_NE(e.find("outer.polygon[2] must be a planar point"), std::string::npos) << e;
+  e = error_of(R"({"outer": {"polygon": [[0, 0], [1e200, 0], [0, 1]]}})");
+  EXPECT_NE(e.find("outer.polygon[1] has a coordinate beyond ±1e9"), std::string::npos) << e;
 }
 
 TEST(DomainSpec, RefusesHolesOutsideOrOverlapping) {
@@ -93,7 +95,7 @@ TEST(DomainSpec, RefusesHolesOutsideOrOverlapping) {
                R"(, "holes": [{"polygon": [[0.5, 0.5], [1.5, 0.5], [1.5, 1.5], [0.5, 1.5]]}, {"polygon": [[1, 1], [2, 1], [2, 1.8]]}]})");
   EXPECT_NE(e.find("holes[0] and holes[1] overlap"), std::string::npos) << e;
   e = error_of("{" + kOuter + R"(, "holes": [{"circle": {"center": [1, 1], "radius": -1}}]})");
-  EXPECT_NE(e.find("holes[0].circle.radius must be > 0, got -1"), std::string::npos) << e;
+  EXPECT_NE(e.find("holes[0].circle.radius must be > 0 (and at most 1e9), got -1"), std::string::npos) << e;
   e = error_of("{" + kOuter + R"(, "holes": [{"circle": {"center": [1, 1], "radius": 0.1}, "polygon": []}]})");
   EXPECT_NE(e.find("exactly one of \"polygon\" or \"circle\""), std::string::npos) << e;
 }
