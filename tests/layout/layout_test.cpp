@@ -1,0 +1,146 @@
+// Layout: isometric, non-inverted, accurate on large meshes, aligned to the first chain.
+#include "ricciquad/layout/layout.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "flat_meshes.h"
+#include "ricciquad/core/error.h"
+#include "ricciquad/mesh/generators.h"
+#include "ricciquad/mesh/intrinsic_geometry.h"
+
+namespace rq {
+namespace {
+
+double signed_area(const Layout& l, int f) {
+  const Eigen::Vector2d a = l.uv[3 * f], b = l.uv[3 * f + 1], c = l.uv[3 * f + 2];
+  return 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+}
+
+/// Largest |uv edge length − metric length| / metric length over all interior halfedges.
+double max_relative_length_error(const Mesh& mesh, const EdgeData<double>& lengths, const Layout& l) {
+  double worst = 0;
+  for (int h = 0; h < mesh.nInteriorHalfedges(); ++h) {
+    const double uv_length = (l.uv[mesh.next(Halfedge{h}).idx] - l.uv[h]).norm();
+    worst = std::max(worst, std::abs(uv_length - lengths[mesh.edge(Halfedge{h})]) / lengths[mesh.edge(Halfedge{h})]);
+  }
+  return worst;
+}
+
+/// Largest |angle sum from uv − angle sum from lengths| / angle sum over all vertices.
+double max_relative_angle_sum_error(const Mesh& mesh, const EdgeData<double>& lengths, const Layout& l) {
+  CornerData<double> uv_angles(static_cast<std::size_t>(mesh.nCorners()));
+  for (int c = 0; c < mesh.nCorners(); ++c) {
+    const Halfedge h{c};
+    const Eigen::Vector2d u = l.uv[mesh.next(h).idx] - l.uv[c], v = l.uv[mesh.prev(h).idx] - l.uv[c];
+    uv_angles[c] = std::atan2(u.x() * v.y() - u.y() * v.x(), u.dot(v));
+  }
+  const VertexData<double> from_uv = angle_sums(mesh, uv_angles);
+  const VertexData<double> from_lengths = angle_sums(mesh, corner_angles(mesh, lengths));
+  double worst = 0;
+  for (int v = 0; v < mesh.nVertices(); ++v)
+    worst = std::max(worst, std::abs(from_uv[v] - from_lengths[v]) / from_lengths[v]);
+  return worst;
+}
+
+CutGraph no_cut(const Mesh& mesh) { return {EdgeData<char>(static_cast<std::size_t>(mesh.nEdges()), 0)}; }
+
+TEST(Layout, FlatSquareReproducesTheGridUpToARigidMotion) {
+  const TriangleArrays g = grid_rectangle(5, 3, 2.5, 1.5);
+  const Mesh mesh(static_cast<int>(g.V.rows()), g.F);
+  const EdgeData<double> lengths = edge_lengths(mesh, g.V);
+  const Layout l = layout(mesh, lengths, no_cut(mesh));
+  std::vector<Eigen::Vector2d> grid_points, uv_points;
+  for (int c = 0; c < mesh.nCorners(); ++c) {
+    grid_points.push_back(g.V.row(mesh.vertex(Corner{c}).idx).head<2>().transpose());
+    uv_points.push_back(l.uv[c]);
+  }
+  const RigidMotion motion = fit_rigid_motion(grid_points, uv_points);
+  for (std::size_t i = 0; i < grid_points.size(); ++i)
+    EXPECT_LT((motion.apply(grid_points[i]) - uv_points[i]).norm(), 1e-14);
+  EXPECT_LT(quarter_turn_distance(motion.rotation), 1e-15);
+  // The first chain (between two corners of the rectangle) runs along +u from the origin.
+  const std::vector<BoundaryChain> chains = boundary_chains(mesh, no_cut(mesh), singular_vertices(mesh, lengths));
+  ASSERT_EQ(chains.size(), 4u);
+  const std::vector<Eigen::Vector2d> first = path_uv(mesh, l, chains.front().halfedges);
+  EXPECT_LT(first.front().norm(), 1e-15);
+  for (std::size_t i = 1; i < first.size(); ++i) {
+    EXPECT_NEAR(first[i].y(), 0.0, 1e-15);
+    EXPECT_GT(first[i].x(), first[i - 1].x());
+  }
+}
+
+TEST(Layout, CornersOfOneCutVertexShareTheirUv) {
+  const test::FlatMesh m = test::flat_torus(7, 5, 1.0, 1.3, 0.4);
+  const CutGraph cut = cut_graph(m.mesh, m.lengths, {});
+  const Layout l = layout(m.mesh, m.lengths, cut);
+  const CutVertices cv = cut_vertices(m.mesh, cut);
+  std::vector<int> first(static_cast<std::size_t>(cv.count), -1);
+  for (int c = 0; c < m.mesh.nCorners(); ++c) {
+    if (first[cv.id[c]] < 0) first[cv.id[c]] = c;
+    EXPECT_EQ(l.uv[c], l.uv[first[cv.id[c]]]);
+  }
+}
+
+TEST(Layout, PerturbedPlanarGridOf20kFacesStaysAccurate) {
+  TriangleArrays g = grid_rectangle(100, 100, 1.0, 1.0);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jitter(-0.3 / 100, 0.3 / 100);
+  for (int v = 0; v < g.V.rows(); ++v) {
+    const double x = g.V(v, 0), y = g.V(v, 1);
+    if (x > 0 && x < 1) g.V(v, 0) += jitter(rng);
+    if (y > 0 && y < 1) g.V(v, 1) += jitter(rng);
+  }
+  const Mesh mesh(static_cast<int>(g.V.rows()), g.F);
+  ASSERT_EQ(mesh.nFaces(), 20000);
+  const EdgeData<double> lengths = edge_lengths(mesh, g.V);
+  const Layout l = layout(mesh, lengths, no_cut(mesh));
+  EXPECT_LT(max_relative_angle_sum_error(mesh, lengths, l), 1e-11);
+  EXPECT_LT(max_relative_length_error(mesh, lengths, l), 1e-11);
+  for (int f = 0; f < mesh.nFaces(); ++f) ASSERT_GT(signed_area(l, f), 0) << "face " << f;
+}
+
+TEST(Layout, CubeOf20kFacesIsIsometricAndNotInverted) {
+  const TriangleArrays cube = cube_surface(41, false);
+  const Mesh mesh(static_cast<int>(cube.V.rows()), cube.F);
+  ASSERT_GT(mesh.nFaces(), 20000);
+  const EdgeData<double> lengths = edge_lengths(mesh, cube.V);
+  std::vector<int> cones;
+  for (int v = 0; v < cube.V.rows(); ++v)
+    if (cube.V.row(v).cwiseAbs().minCoeff() == 1.0) cones.push_back(v);
+  const Layout l = layout(mesh, lengths, cut_graph(mesh, lengths, cones));
+  EXPECT_LT(max_relative_angle_sum_error(mesh, lengths, l), 1e-11);
+  EXPECT_LT(max_relative_length_error(mesh, lengths, l), 1e-12);
+  for (int f = 0; f < mesh.nFaces(); ++f) ASSERT_GT(signed_area(l, f), 0) << "face " << f;
+}
+
+TEST(Layout, ConeFanIsIsometricAndNotInverted) {
+  const test::FlatMesh m = test::cone_fan(30, 6, 2 * M_PI * 0.9);
+  const Layout l = layout(m.mesh, m.lengths, cut_graph(m.mesh, m.lengths, {0}));
+  EXPECT_LT(max_relative_length_error(m.mesh, m.lengths, l), 1e-13);
+  for (int f = 0; f < m.mesh.nFaces(); ++f) EXPECT_GT(signed_area(l, f), 0) << "face " << f;
+}
+
+TEST(Layout, ClosedSurfaceIsAlignedToItsFirstCutSegment) {
+  const test::FlatMesh m = test::flat_torus(6, 5, 1.0, 1.0, 0.3);
+  const CutGraph cut = cut_graph(m.mesh, m.lengths, {});
+  const VertexData<char> singular = singular_vertices(m.mesh, m.lengths);
+  const Layout l = layout(m.mesh, m.lengths, cut, singular);
+  const std::vector<CutSegment> segments = cut_segments(m.mesh, cut, singular);
+  ASSERT_FALSE(segments.empty());
+  const std::vector<Eigen::Vector2d> side = path_uv(m.mesh, l, segments.front().halfedges);
+  EXPECT_LT(side.front().norm(), 1e-15);
+  EXPECT_NEAR(chord_direction(side), 0.0, 1e-15);
+}
+
+TEST(Layout, CutThatLeavesNoDiskIsRefused) {
+  const test::FlatMesh m = test::flat_torus(5, 5, 1.0, 1.0, 0.0);
+  EXPECT_THROW(layout(m.mesh, m.lengths, no_cut(m.mesh)), InputError);
+  EXPECT_THROW(layout(m.mesh, EdgeData<double>(4, 1.0), no_cut(m.mesh)), InputError);
+  EXPECT_THROW(layout(m.mesh, m.lengths, cut_graph(m.mesh, m.lengths, {}), VertexData<char>(2, 0)), InputError);
+}
+
+}  // namespace
+}  // namespace rq
