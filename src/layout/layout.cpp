@@ -53,18 +53,8 @@ int central_face(const Mesh& mesh, const CutGraph& cut) {
   return best;
 }
 
-/// The point c with |ac| = length at the angle ∠bac = angle, counter-clockwise from a→b.
-Eigen::Vector2d place_by_angle(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double angle, double length,
-                               int face) {
-  const Eigen::Vector2d ab = b - a;
-  const double norm = ab.norm();
-  if (!(norm > 0 && std::isfinite(norm)))
-    throw NumericalError("layout: face " + std::to_string(face) +
-                         " has a collapsed edge in the plane; the metric is degenerate there (refine the mesh)");
-  const Eigen::Vector2d u = ab / norm;
-  const double c = std::cos(angle), s = std::sin(angle);
-  return a + length * Eigen::Vector2d(c * u.x() - s * u.y(), s * u.x() + c * u.y());
-}
+/// The unit vector at angle `angle`.
+Eigen::Vector2d unit(double angle) { return Eigen::Vector2d(std::cos(angle), std::sin(angle)); }
 
 /// Angle at corner(h) of its face from the lengths (opposite edge(next(h))).
 double corner_angle(const Mesh& mesh, const EdgeData<double>& lengths, Halfedge h) {
@@ -93,27 +83,38 @@ Layout layout(const Mesh& mesh, const EdgeData<double>& lengths, const CutGraph&
   if (static_cast<int>(search.order.size()) != mesh.nFaces())
     throw InputError("layout: the cut splits the surface into several pieces; cut it with cut_graph()");
 
-  std::vector<Eigen::Vector2d> position(static_cast<std::size_t>(cut_vertex.count));
-  std::vector<char> placed(static_cast<std::size_t>(cut_vertex.count), 0);
-  auto place = [&](Halfedge h, const Eigen::Vector2d& p) {
-    const int id = cut_vertex.id[mesh.corner(h)];
-    if (placed[id]) return;
-    position[id] = p;
-    placed[id] = 1;
+  // Every halfedge's direction angle is propagated through the face tree (turning by π minus
+  // the interior angle at each corner) rather than re-measured from placed points, so rounding
+  // adds up instead of being amplified along the search; each cut vertex is placed once.
+  std::vector<double> direction(static_cast<std::size_t>(mesh.nInteriorHalfedges()), 0.0);
+  auto turn_around_face = [&](Halfedge h) {
+    const Halfedge n = mesh.next(h), p = mesh.prev(h);
+    direction[n.idx] = std::remainder(direction[h.idx] + M_PI - corner_angle(mesh, lengths, n), 2 * M_PI);
+    direction[p.idx] = std::remainder(direction[n.idx] + M_PI - corner_angle(mesh, lengths, p), 2 * M_PI);
   };
-  auto at = [&](Halfedge h) { return position[cut_vertex.id[mesh.corner(h)]]; };
+  std::vector<Eigen::Vector2d> position(static_cast<std::size_t>(cut_vertex.count), Eigen::Vector2d::Zero());
+  std::vector<char> placed(static_cast<std::size_t>(cut_vertex.count), 0);
+  auto id = [&](Halfedge h) { return cut_vertex.id[mesh.corner(h)]; };
+  // Places tail(prev(h)) from tail(h) along the reversed direction of prev(h).
+  auto place_third = [&](Halfedge h) {
+    const Halfedge p = mesh.prev(h);
+    if (placed[id(p)]) return;
+    position[id(p)] = position[id(h)] + lengths[mesh.edge(p)] * unit(direction[p.idx] + M_PI);
+    placed[id(p)] = 1;
+  };
 
-  const int root = search.order.front();
-  const Halfedge r = mesh.halfedge(Face{root});
-  place(r, Eigen::Vector2d::Zero());
-  place(mesh.next(r), Eigen::Vector2d(lengths[mesh.edge(r)], 0.0));
-  place(mesh.prev(r), place_by_angle(at(r), at(mesh.next(r)), corner_angle(mesh, lengths, r),
-                                     lengths[mesh.edge(mesh.prev(r))], root));
+  const Halfedge r = mesh.halfedge(Face{search.order.front()});
+  turn_around_face(r);
+  placed[id(r)] = 1;
+  position[id(mesh.next(r))] = Eigen::Vector2d(lengths[mesh.edge(r)], 0.0);
+  placed[id(mesh.next(r))] = 1;
+  place_third(r);
   for (std::size_t i = 1; i < search.order.size(); ++i) {
-    // Entered through t: its two endpoints are placed; the third vertex follows from the angle at tail(t).
+    // Entered through t, whose twin's direction and both endpoints are known.
     const Halfedge t{search.entry[search.order[i]]};
-    place(mesh.prev(t), place_by_angle(at(t), at(mesh.next(t)), corner_angle(mesh, lengths, t),
-                                       lengths[mesh.edge(mesh.prev(t))], search.order[i]));
+    direction[t.idx] = std::remainder(direction[mesh.twin(t).idx] + M_PI, 2 * M_PI);
+    turn_around_face(t);
+    place_third(t);
   }
 
   Layout out;
