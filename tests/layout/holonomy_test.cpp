@@ -104,6 +104,20 @@ TEST(Holonomy, ConeOfNineTenthsTurnRotatesByItsDeficit) {
   EXPECT_LT((RigidMotion{s.rotation, s.translation}.apply(apex) - apex).norm(), 1e-12);
 }
 
+TEST(Holonomy, ConeOfValenceFiveRotatesByAQuarterTurn) {
+  const test::FlatMesh m = test::cone_fan(50, 4, 5 * M_PI / 2);   // angle excess: curvature −π/2
+  VertexData<char> singular(static_cast<std::size_t>(m.mesh.nVertices()), 0);
+  singular[0] = 1;
+  const CutGraph cut = cut_graph(m.mesh, m.lengths, {0});
+  const Layout l = layout(m.mesh, m.lengths, cut, singular);
+  const Holonomy h = holonomy(m.mesh, cut, l, singular);
+  ASSERT_EQ(h.segments.size(), 1u);
+  EXPECT_NEAR(std::abs(h.segments.front().rotation), M_PI / 2, 1e-12);
+  EXPECT_NE(h.segments.front().quarter_turns, 0);
+  EXPECT_NE(h.segments.front().quarter_turns, 2);
+  EXPECT_LT(h.max_rotation_error, 1e-12);
+}
+
 TEST(Holonomy, EdgeTransitionMatchesItsSegmentAndIsTrivialOffTheCut) {
   const TriangleArrays cube = cube_surface(3, false);
   const Mesh mesh(static_cast<int>(cube.V.rows()), cube.F);

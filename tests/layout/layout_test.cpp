@@ -116,11 +116,13 @@ TEST(Layout, CubeOf20kFacesIsIsometricAndNotInverted) {
   for (int f = 0; f < mesh.nFaces(); ++f) ASSERT_GT(signed_area(l, f), 0) << "face " << f;
 }
 
-TEST(Layout, ConeFanIsIsometricAndNotInverted) {
-  const test::FlatMesh m = test::cone_fan(30, 6, 2 * M_PI * 0.9);
-  const Layout l = layout(m.mesh, m.lengths, cut_graph(m.mesh, m.lengths, {0}));
-  EXPECT_LT(max_relative_length_error(m.mesh, m.lengths, l), 1e-13);
-  for (int f = 0; f < m.mesh.nFaces(); ++f) EXPECT_GT(signed_area(l, f), 0) << "face " << f;
+TEST(Layout, ConeFansAreIsometricAndNotInverted) {
+  for (double cone_angle : {2 * M_PI * 0.9, 2.5 * M_PI}) {
+    const test::FlatMesh m = test::cone_fan(30, 6, cone_angle);
+    const Layout l = layout(m.mesh, m.lengths, cut_graph(m.mesh, m.lengths, {0}));
+    EXPECT_LT(max_relative_length_error(m.mesh, m.lengths, l), 1e-13);
+    for (int f = 0; f < m.mesh.nFaces(); ++f) EXPECT_GT(signed_area(l, f), 0) << "face " << f;
+  }
 }
 
 TEST(Layout, ClosedSurfaceIsAlignedToItsFirstCutSegment) {
