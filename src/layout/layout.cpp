@@ -1,0 +1,138 @@
+// Isometric immersion of the cut surface, breadth-first over faces from a central face.
+#include "ricciquad/layout/layout.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "ricciquad/core/error.h"
+#include "ricciquad/mesh/intrinsic_geometry.h"
+
+namespace rq {
+
+namespace {
+
+/// Breadth-first search over faces across non-cut interior edges.
+struct FaceSearch {
+  std::vector<int> order;        // faces in visiting order
+  std::vector<int> entry;        // per face: the halfedge in it through which it was entered (−1 at the root)
+  std::vector<int> depth;        // per face: dual distance to the root (−1 when unreached)
+};
+
+FaceSearch face_search(const Mesh& mesh, const CutGraph& cut, int root) {
+  FaceSearch s;
+  s.entry.assign(static_cast<std::size_t>(mesh.nFaces()), -1);
+  s.depth.assign(static_cast<std::size_t>(mesh.nFaces()), -1);
+  s.depth[root] = 0;
+  s.order.push_back(root);
+  for (std::size_t i = 0; i < s.order.size(); ++i) {
+    const int f = s.order[i];
+    for (int k = 0; k < 3; ++k) {
+      const Halfedge t = mesh.twin(Halfedge{3 * f + k});
+      if (mesh.isBoundary(t) || cut.is_cut[mesh.edge(t)]) continue;
+      const int g = mesh.face(t).idx;
+      if (s.depth[g] >= 0) continue;
+      s.depth[g] = s.depth[f] + 1;
+      s.entry[g] = t.idx;
+      s.order.push_back(g);
+    }
+  }
+  return s;
+}
+
+int deepest(const FaceSearch& s) { return s.order.back(); }
+
+/// A face near the dual centre (double sweep: the face minimising the larger distance to the
+/// two ends of an approximate diameter), so the layout's error accumulates over few steps.
+int central_face(const Mesh& mesh, const CutGraph& cut) {
+  const FaceSearch from_a = face_search(mesh, cut, deepest(face_search(mesh, cut, 0)));
+  const FaceSearch from_b = face_search(mesh, cut, deepest(from_a));
+  int best = 0;
+  for (int f = 1; f < mesh.nFaces(); ++f)
+    if (std::max(from_a.depth[f], from_b.depth[f]) < std::max(from_a.depth[best], from_b.depth[best])) best = f;
+  return best;
+}
+
+/// The unit vector at angle `angle`.
+Eigen::Vector2d unit(double angle) { return Eigen::Vector2d(std::cos(angle), std::sin(angle)); }
+
+/// Angle at corner(h) of its face from the lengths (opposite edge(next(h))).
+double corner_angle(const Mesh& mesh, const EdgeData<double>& lengths, Halfedge h) {
+  return triangle_angle(lengths[mesh.edge(mesh.next(h))], lengths[mesh.edge(h)], lengths[mesh.edge(mesh.prev(h))]);
+}
+
+/// Rotates and translates `layout` so `points` (a polyline in it) starts at the origin along +u.
+void align_to(Layout& layout, const std::vector<Eigen::Vector2d>& points) {
+  const RigidMotion motion{-chord_direction(points), Eigen::Vector2d::Zero()};
+  const Eigen::Vector2d origin = motion.apply(points.front());
+  for (Eigen::Vector2d& p : layout.uv.raw()) p = motion.apply(p) - origin;
+}
+
+}  // namespace
+
+Layout layout(const Mesh& mesh, const EdgeData<double>& lengths, const CutGraph& cut,
+              const VertexData<char>& singular) {
+  require_edge_lengths(mesh, lengths, "layout");
+  require_vertex_flags(mesh, singular);
+  const int euler = cut_surface_euler(mesh, cut);
+  if (euler != 1)
+    throw InputError("layout: the cut surface has Euler characteristic " + std::to_string(euler) +
+                     " instead of 1 (a disk); cut the mesh with cut_graph() first");
+  const CutVertices cut_vertex = cut_vertices(mesh, cut);
+  const FaceSearch search = face_search(mesh, cut, central_face(mesh, cut));
+  if (static_cast<int>(search.order.size()) != mesh.nFaces())
+    throw InputError("layout: the cut splits the surface into several pieces; cut it with cut_graph()");
+
+  // Every halfedge's direction angle is propagated through the face tree (turning by π minus
+  // the interior angle at each corner) rather than re-measured from placed points, so rounding
+  // adds up instead of being amplified along the search; each cut vertex is placed once.
+  std::vector<double> direction(static_cast<std::size_t>(mesh.nInteriorHalfedges()), 0.0);
+  auto turn_around_face = [&](Halfedge h) {
+    const Halfedge n = mesh.next(h), p = mesh.prev(h);
+    direction[n.idx] = std::remainder(direction[h.idx] + M_PI - corner_angle(mesh, lengths, n), 2 * M_PI);
+    direction[p.idx] = std::remainder(direction[n.idx] + M_PI - corner_angle(mesh, lengths, p), 2 * M_PI);
+  };
+  std::vector<Eigen::Vector2d> position(static_cast<std::size_t>(cut_vertex.count), Eigen::Vector2d::Zero());
+  std::vector<char> placed(static_cast<std::size_t>(cut_vertex.count), 0);
+  auto id = [&](Halfedge h) { return cut_vertex.id[mesh.corner(h)]; };
+  // Places tail(prev(h)) from tail(h) along the reversed direction of prev(h).
+  auto place_third = [&](Halfedge h) {
+    const Halfedge p = mesh.prev(h);
+    if (placed[id(p)]) return;
+    position[id(p)] = position[id(h)] + lengths[mesh.edge(p)] * unit(direction[p.idx] + M_PI);
+    placed[id(p)] = 1;
+  };
+
+  const Halfedge r = mesh.halfedge(Face{search.order.front()});
+  turn_around_face(r);
+  placed[id(r)] = 1;
+  position[id(mesh.next(r))] = Eigen::Vector2d(lengths[mesh.edge(r)], 0.0);
+  placed[id(mesh.next(r))] = 1;
+  place_third(r);
+  for (std::size_t i = 1; i < search.order.size(); ++i) {
+    // Entered through t, whose twin's direction and both endpoints are known.
+    const Halfedge t{search.entry[search.order[i]]};
+    direction[t.idx] = std::remainder(direction[mesh.twin(t).idx] + M_PI, 2 * M_PI);
+    turn_around_face(t);
+    place_third(t);
+  }
+
+  Layout out;
+  out.uv = CornerData<Eigen::Vector2d>(static_cast<std::size_t>(mesh.nCorners()), Eigen::Vector2d::Zero());
+  for (int c = 0; c < mesh.nCorners(); ++c) out.uv[c] = position[cut_vertex.id[c]];
+
+  const std::vector<BoundaryChain> chains = boundary_chains(mesh, cut, singular);
+  if (!chains.empty()) {
+    align_to(out, path_uv(mesh, out, chains.front().halfedges));
+  } else {
+    const std::vector<CutSegment> segments = cut_segments(mesh, cut, singular);
+    if (!segments.empty()) align_to(out, path_uv(mesh, out, segments.front().halfedges));
+  }
+  return out;
+}
+
+Layout layout(const Mesh& mesh, const EdgeData<double>& lengths, const CutGraph& cut) {
+  return layout(mesh, lengths, cut, singular_vertices(mesh, lengths));
+}
+
+}  // namespace rq
