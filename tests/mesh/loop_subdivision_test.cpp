@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "local_mesh_reader.h"
 #include "ricciquad/core/error.h"
+#include "ricciquad/io/read_mesh.h"
 #include "ricciquad/mesh/mesh.h"
 #include "ricciquad/mesh/topology.h"
 #include "ricciquad/mesh/validate.h"
@@ -148,7 +148,7 @@ TEST(LoopSubdivision, BadArgumentsAreInputErrors) {
 }
 
 TEST(LoopSubdivision, SharedEightThreeTimesReachesThePaperSize) {
-  const ValidatedMesh eight = require_valid(test::read_local_mesh(test::shared_mesh("eight.off")));
+  const ValidatedMesh eight = require_valid(read_mesh(test::shared_mesh("eight.off")));
   const TriangleArrays s = loop_subdivision(eight.V, eight.F, 3);
   const Topology t = topology_of(s);
   EXPECT_EQ(t.faces, eight.F.rows() * 64);

@@ -10,8 +10,8 @@
 #include <random>
 #include <sstream>
 
-#include "local_mesh_reader.h"
 #include "ricciquad/core/error.h"
+#include "ricciquad/io/read_mesh.h"
 #include "ricciquad/mesh/generators.h"
 #include "ricciquad/mesh/mesh.h"
 #include "ricciquad/mesh/topology.h"
@@ -356,22 +356,46 @@ TEST(ValidateSharedMeshes, EveryCleanMeshIsAcceptedWithItsEulerCharacteristic) {
   ASSERT_GE(chi.size(), 10u);
   for (const std::string& name : test::shared_mesh_names()) {
     if (name == "cow_nonmanifold.obj") continue;
-    const ValidatedMesh m = validate(test::read_local_mesh(test::shared_mesh(name)));
+    const ValidatedMesh m = validate(read_mesh(test::shared_mesh(name)));
     ASSERT_TRUE(m.ok()) << name << "\n" << all_messages(m);
     EXPECT_EQ(euler(m), chi.at(name)) << name;
     if (name != "double-torus-example.off") EXPECT_TRUE(m.findings.empty()) << name << "\n" << all_messages(m);
   }
 }
 
+// End to end through the STL reader: a closed octahedron written as an ASCII STL (every
+// triangle with its own three corners) is welded back to 6 vertices, χ = 2.
+TEST(ValidateStl, AsciiStlOctahedronIsWelded) {
+  const Eigen::Matrix<double, 6, 3> P = (Eigen::Matrix<double, 6, 3>() << 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1).finished();
+  const int faces[8][3] = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  std::ostringstream stl;
+  stl << "solid octahedron\n";
+  for (const auto& f : faces) {
+    stl << " facet normal 0 0 0\n  outer loop\n";
+    for (int v : f) stl << "   vertex " << P(v, 0) << " " << P(v, 1) << " " << P(v, 2) << "\n";
+    stl << "  endloop\n endfacet\n";
+  }
+  stl << "endsolid octahedron\n";
+  const std::string path = test::temp_dir() + "/octahedron.stl";
+  test::write_text(path, stl.str());
+  const PolygonSoup soup = read_mesh(path);
+  ASSERT_TRUE(soup.from_stl);
+  const ValidatedMesh m = validate(soup);
+  EXPECT_TRUE(m.ok()) << all_messages(m);
+  EXPECT_EQ(count_findings(m, Severity::Warning, {"welded 18 coincident vertices"}), 1) << all_messages(m);
+  EXPECT_EQ(m.V.rows(), 6);
+  EXPECT_EQ(euler(m), 2);
+}
+
 TEST(ValidateSharedMeshes, DoubleTorusPolygonsAreTriangulated) {
-  const ValidatedMesh m = validate(test::read_local_mesh(test::shared_mesh("double-torus-example.off")));
+  const ValidatedMesh m = validate(read_mesh(test::shared_mesh("double-torus-example.off")));
   EXPECT_TRUE(m.ok()) << all_messages(m);
   EXPECT_EQ(count_findings(m, Severity::Warning, {"triangulated 202 quads and 18 polygons"}), 1) << all_messages(m);
   EXPECT_EQ(euler(m), -2);
 }
 
 TEST(ValidateSharedMeshes, PinchedCowIsRejectedAtItsNonManifoldVertex) {
-  const ValidatedMesh m = validate(test::read_local_mesh(test::shared_mesh("cow_nonmanifold.obj")));
+  const ValidatedMesh m = validate(read_mesh(test::shared_mesh("cow_nonmanifold.obj")));
   EXPECT_FALSE(m.ok());
   EXPECT_EQ(count_findings(m, Severity::Error, {"non-manifold", "vertex"}), 1) << all_messages(m);
   EXPECT_NE(m.error_summary().find("non-manifold"), std::string::npos);
