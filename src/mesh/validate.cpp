@@ -71,12 +71,6 @@ bool has_repeated_vertex(const std::vector<int>& face) {
   return std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
 }
 
-std::string face_vertices(const std::vector<int>& face) {
-  std::string s;
-  for (std::size_t i = 0; i < face.size(); ++i) s += (i ? " " : "") + str(face[i]);
-  return s;
-}
-
 // Faces whose indices are all valid (at least 3, in range); errors for the others.
 std::vector<char> check_face_indices(const PolygonSoup& soup, FindingLog& log) {
   const int nV = static_cast<int>(soup.V.rows());
@@ -144,7 +138,7 @@ Triangles triangulate_faces(const PolygonSoup& soup, const std::vector<char>& us
     for (int v : soup.faces[f]) face.push_back(weld[v]);
     if (has_repeated_vertex(face)) {
       log.error("faces with a repeated vertex",
-                "face " + str(fi) + " repeats a vertex (vertices " + face_vertices(face) + ")" +
+                "face " + str(fi) + " repeats a vertex (vertices " + index_list(face) + ")" +
                     (soup.from_stl ? " after welding coincident vertices" : "") +
                     "; remove the face or fix its indices");
       continue;

@@ -29,11 +29,16 @@ struct ValidatedMesh {
 };
 
 /// Checks and repairs: NaN/inf coordinates, empty mesh, indices out of range, repeated vertex
-/// in a face, zero-area faces, polygon faces (convex ones fan-triangulated with a warning,
-/// others an error), STL duplicate vertices (welded), unreferenced vertices (dropped with a
-/// warning), non-manifold edges and vertices, inconsistent orientation (re-oriented with a
-/// warning when orientable, an error otherwise), several connected components (an error).
-/// Never throws for bad geometry: every problem becomes a Finding.
+/// in a face, zero-area faces (area ≤ 1e-14·bbox diagonal²), polygon faces (planar simple ones
+/// triangulated in place with one summary warning: convex ones as fans, others by ear clipping;
+/// self-intersecting, far-from-planar or degenerate ones an error), STL duplicate vertices
+/// (welded within 1e-12·bbox diagonal), unreferenced vertices (dropped with a warning),
+/// non-manifold edges and vertices, inconsistent orientation (re-oriented with a warning when
+/// orientable, keeping the majority's orientation per component; an error otherwise), several
+/// connected components (an error). Kept vertices and faces stay in input order, so a clean mesh
+/// comes back unchanged. Messages quote 0-based soup vertex and face indices; beyond 5 errors of
+/// one kind a single "... and N more" finding counts the rest. The soup's own (reader) warnings
+/// are not copied into `findings`. Never throws for bad geometry: every problem becomes a Finding.
 ValidatedMesh validate(const PolygonSoup& soup);
 
 /// validate() that throws InputError with error_summary() unless the mesh is accepted.
