@@ -147,6 +147,27 @@ TEST(LoopSubdivision, BadArgumentsAreInputErrors) {
   EXPECT_EQ(same.F, g.F);
 }
 
+// Property over the shared meshes: one round keeps χ, genus and the number of boundary loops,
+// planar meshes stay exactly planar.
+TEST(LoopSubdivision, SharedMeshesKeepTheirTopology) {
+  int planar = 0;
+  for (const std::string& name : test::shared_mesh_names()) {
+    if (name == "cow_nonmanifold.obj") continue;
+    const ValidatedMesh m = require_valid(read_mesh(test::shared_mesh(name)));
+    const Topology before = topology(Mesh(static_cast<int>(m.V.rows()), m.F), m.V);
+    const TriangleArrays s = loop_subdivision(m.V, m.F, 1);
+    const Topology after = topology_of(s);
+    EXPECT_EQ(after.euler, before.euler) << name;
+    EXPECT_EQ(after.genus, before.genus) << name;
+    EXPECT_EQ(after.boundary_loop_sizes.size(), before.boundary_loop_sizes.size()) << name;
+    if (m.V.col(2).cwiseAbs().maxCoeff() == 0.0) {
+      EXPECT_EQ(s.V.col(2).cwiseAbs().maxCoeff(), 0.0) << name;
+      ++planar;
+    }
+  }
+  EXPECT_EQ(planar, 2);   // mouth.obj and robot.obj
+}
+
 TEST(LoopSubdivision, SharedEightThreeTimesReachesThePaperSize) {
   const ValidatedMesh eight = require_valid(read_mesh(test::shared_mesh("eight.off")));
   const TriangleArrays s = loop_subdivision(eight.V, eight.F, 3);
