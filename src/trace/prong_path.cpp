@@ -13,17 +13,6 @@ namespace {
 
 int sign(double x) { return (x > 0) - (x < 0); }
 
-/// Normalizes an angle into [0, 2π).
-double wrap_angle(double a) {
-  a = std::fmod(a, 2 * M_PI);
-  return a < 0 ? a + 2 * M_PI : a;
-}
-
-/// Vertex indices of face f in corner order.
-Eigen::Vector3i face_vertices(const Mesh& mesh, int f) {
-  return {mesh.vertex(Face{f}, 0).idx, mesh.vertex(Face{f}, 1).idx, mesh.vertex(Face{f}, 2).idx};
-}
-
 /// The corner of face f at vertex v.
 Halfedge corner_at(const Mesh& mesh, int f, int v) {
   for (int k = 0; k < 3; ++k)
@@ -53,7 +42,7 @@ SurfacePoint edge_point(const Mesh& mesh, Halfedge h, double t) {
   Eigen::Vector3d bary = Eigen::Vector3d::Zero();
   bary[h.idx % 3] = 1 - t;
   bary[mesh.next(h).idx % 3] = t;
-  return face_point(f, face_vertices(mesh, f), bary);
+  return face_point(f, face_vertex_indices(mesh, f), bary);
 }
 
 /// State machine of one trace: at a vertex leaving through a corner, or crossing an edge.
@@ -177,7 +166,7 @@ class ProngTracer {
     double forward = 0;
     FanDirection next;
     if (!stops) {
-      forward = std::fmod(back + M_PI, fan.total);
+      forward = wrap_angle(back + M_PI, fan.total);
       next = locate_fan_direction(in_.mesh, in_.uv, fan, forward);
     }
     if (piece) {

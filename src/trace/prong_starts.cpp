@@ -11,7 +11,7 @@ namespace rq {
 namespace {
 
 /// The prongs of singular vertex v: directions at fan angles θ0 + j·π/2 where θ0 is the
-/// first axis direction of its first corner (j = 0..k−1 inside, 1..k−1 on the boundary);
+/// angle of the axis nearest to its first edge (j = 0..k−1 inside, 1..k−1 on the boundary);
 /// throws NumericalError when the uv angle sum does not match the valence.
 void add_prongs(const TraceInput& in, int v, std::vector<ProngStart>& starts) {
   const VertexFan fan = vertex_fan(in.mesh, in.uv, Vertex{v});
@@ -22,8 +22,9 @@ void add_prongs(const TraceInput& in, int v, std::vector<ProngStart>& starts) {
                          "·π/2; the map does not realise the cone set");
   const Halfedge c0 = fan.corners.front();
   const Eigen::Vector2d e1 = in.uv[in.mesh.next(c0).idx] - in.uv[c0.idx];
-  int q0 = 0;
-  while (!(axis_side(e1, q0) >= 0 && axis_along(e1, q0) > 0)) ++q0;   // e1's quadrant: exactly one
+  // The axis nearest to the first edge: on a boundary that edge is the boundary itself, which a
+  // numerically aligned map may tilt either way by rounding.
+  const int q0 = static_cast<int>(std::lround(std::atan2(e1.y(), e1.x()) / (M_PI / 2)));
   const Eigen::Vector2d a = axis_vector(q0);
   const double theta0 = std::atan2(e1.x() * a.y() - e1.y() * a.x(), e1.dot(a));
   for (int j = fan.boundary ? 1 : 0; j < k; ++j) {

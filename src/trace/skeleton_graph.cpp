@@ -12,11 +12,8 @@
 namespace rq {
 namespace {
 
-double wrap_angle(double a, double total) {
-  a = std::fmod(a, total);
-  return a < 0 ? a + total : a;
-}
-double axis_angle(int axis) { return wrap_angle(axis * (M_PI / 2), 2 * M_PI); }
+/// Chart angle of axis direction q.
+double axis_angle(int axis) { return wrap_angle(axis * (M_PI / 2)); }
 
 /// A node lying on a trail, where the trail is split.
 struct Split {
@@ -80,9 +77,8 @@ class GraphBuilder {
   }
 
   SurfacePoint chart_point(int f, const Eigen::Vector2d& x) const {
-    const Eigen::Vector3i corners(in_.mesh.vertex(Face{f}, 0).idx, in_.mesh.vertex(Face{f}, 1).idx,
-                                  in_.mesh.vertex(Face{f}, 2).idx);
-    return face_point(f, corners, barycentric(in_.uv[3 * f], in_.uv[3 * f + 1], in_.uv[3 * f + 2], x));
+    const Eigen::Vector3d bary = barycentric(in_.uv[3 * f], in_.uv[3 * f + 1], in_.uv[3 * f + 2], x);
+    return face_point(f, face_vertex_indices(in_.mesh, f), bary);
   }
 
   void add_split(int prong, double param, int node, double back, double forward) {

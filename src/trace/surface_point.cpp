@@ -19,6 +19,10 @@ SurfacePoint face_point(int f, const Eigen::Vector3i& corners, const Eigen::Vect
   return p;
 }
 
+Eigen::Vector3i face_vertex_indices(const Mesh& mesh, int f) {
+  return {mesh.vertex(Face{f}, 0).idx, mesh.vertex(Face{f}, 1).idx, mesh.vertex(Face{f}, 2).idx};
+}
+
 Eigen::Vector3d barycentric(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
                             const Eigen::Vector2d& p) {
   auto cross = [](const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); };

@@ -17,9 +17,7 @@ void require_sizes(const Mesh& mesh, const Layout& uv, const CutGraph& cut, cons
   if (static_cast<int>(uv.uv.size()) != mesh.nCorners())
     throw InputError("trace: the seamless map has " + std::to_string(uv.uv.size()) + " corner uvs but the mesh has " +
                      std::to_string(mesh.nCorners()) + " corners; pass the layout of this mesh");
-  if (static_cast<int>(cut.is_cut.size()) != mesh.nEdges())
-    throw InputError("trace: the cut graph has " + std::to_string(cut.is_cut.size()) + " edges but the mesh has " +
-                     std::to_string(mesh.nEdges()) + "; pass the cut graph of this mesh");
+  require_cut_matches(mesh, cut);
   if (static_cast<int>(valence.size()) != mesh.nVertices())
     throw InputError("trace: the valence array has " + std::to_string(valence.size()) + " entries but the mesh has " +
                      std::to_string(mesh.nVertices()) + " vertices; pass ConeSet::valence of this mesh");

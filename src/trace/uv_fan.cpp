@@ -18,6 +18,11 @@ int wrap4(long q) { return static_cast<int>(((q % 4) + 4) % 4); }
 
 }  // namespace
 
+double wrap_angle(double a, double total) {
+  a = std::fmod(a, total);
+  return a < 0 ? a + total : a;
+}
+
 Eigen::Vector2d axis_vector(int q) {
   switch (wrap4(q)) {
     case 0: return {1, 0};

@@ -88,6 +88,21 @@ TEST(TraceSkeleton, LShapeWithJitteredInteriorCrossesTrianglesObliquely) {
   expect_valid(s, c);
 }
 
+TEST(TraceSkeleton, MapTiltedByRoundingErrorsIsTracedConsistently) {
+  // A seamless map whose axes are off the mesh edges by ±1e-13 rad (what a numerical solver
+  // delivers): the prongs now graze along the grid lines through thin slivers of triangles.
+  for (double tilt : {1e-13, -1e-13, 3e-9}) {
+    SeamlessCase c = test::cell_domain(2, 2, 4, [](int i, int j) { return !(i == 1 && j == 1); });
+    for (Eigen::Vector2d& p : c.uv.uv.raw()) p = Eigen::Rotation2Dd(tilt) * p;
+    const Skeleton s = trace(c);
+    EXPECT_EQ(s.prongs, 2);
+    EXPECT_EQ(s.patches.size(), 3u);
+    expect_valid(s, c);
+    for (const SkeletonArc& arc : s.arcs)
+      if (arc.kind == ArcKind::Separatrix) EXPECT_NEAR(arc.uv_length, 1.0, 1e-8);
+  }
+}
+
 class ConeDisk : public ::testing::TestWithParam<int> {};
 
 TEST_P(ConeDisk, ValenceKConeHasKProngsAndKPatches) {

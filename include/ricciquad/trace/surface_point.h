@@ -3,6 +3,8 @@
 #pragma once
 #include <Eigen/Core>
 
+#include "ricciquad/mesh/mesh.h"
+
 namespace rq {
 
 /// A point of the surface; self-contained (it carries the face's vertex indices), so it can
@@ -18,6 +20,8 @@ struct SurfacePoint {
 SurfacePoint vertex_point(int v);
 /// The surface point of face f (vertices a, b, c) with barycentric coordinates bary.
 SurfacePoint face_point(int f, const Eigen::Vector3i& corners, const Eigen::Vector3d& bary);
+/// Vertex indices of face f in corner order (the `corners` of its face points).
+Eigen::Vector3i face_vertex_indices(const Mesh& mesh, int f);
 /// Barycentric coordinates of the planar point p in the triangle (a, b, c) (signed areas).
 Eigen::Vector3d barycentric(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
                             const Eigen::Vector2d& p);

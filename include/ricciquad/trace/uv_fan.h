@@ -2,6 +2,7 @@
 // tracer (each face's corner uv is its chart; cut edges change charts by quarter turns).
 #pragma once
 #include <Eigen/Core>
+#include <cmath>
 #include <vector>
 
 #include "ricciquad/cut/cut_graph.h"
@@ -9,6 +10,8 @@
 
 namespace rq {
 
+/// The angle a reduced into [0, total) (total = 2π by default, or a fan's angle).
+double wrap_angle(double a, double total = 2 * M_PI);
 /// Unit axis direction q (mod 4): 0 = +u, 1 = +v, 2 = −u, 3 = −v.
 Eigen::Vector2d axis_vector(int q);
 /// The coordinate a line of axis q keeps fixed (v for q even, u for q odd) — exact.
