@@ -64,6 +64,9 @@ Skeleton trace_skeleton(const Mesh& mesh, const Layout& seamless_uv, const CutGr
   const int graph_euler = static_cast<int>(skeleton.nodes.size()) - static_cast<int>(skeleton.arcs.size()) +
                           static_cast<int>(skeleton.patches.size());
   skeleton.all_rectangles = !skeleton.patches.empty() && graph_euler == euler;
+  if (skeleton.nodes.empty())
+    skeleton.warnings.add("trace: the surface has no cone, no corner and no boundary, so the skeleton is empty; "
+                          "prescribe cones to get a quad layout");
   if (graph_euler != euler)
     skeleton.warnings.add("trace: the skeleton has nodes − arcs + patches = " + std::to_string(graph_euler) +
                           " but the surface has Euler characteristic " + std::to_string(euler) +

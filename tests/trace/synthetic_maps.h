@@ -184,4 +184,23 @@ inline SeamlessCase flat_cube(int n, double frame = 0) {
   return c;
 }
 
+/// The torus of revolution (n×m quads) with the flat unwrapped grid as uv: no cone at all,
+/// the two seams are cuts with pure translations.
+inline SeamlessCase flat_torus(int n, int m) {
+  SeamlessCase c;
+  const TriangleArrays t = torus(n, m, 2.0, 0.7);
+  c.V = t.V;
+  c.F = t.F;
+  c.uv.uv = CornerData<Eigen::Vector2d>(static_cast<std::size_t>(3 * c.F.rows()));
+  int f = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j) {   // the generator's quad (i, j): faces (a, b, d) and (a, d, c)
+      const Eigen::Vector2d a(i, j), b(i + 1, j), cc(i, j + 1), d(i + 1, j + 1);
+      c.uv.uv[3 * f] = a, c.uv.uv[3 * f + 1] = b, c.uv.uv[3 * f + 2] = d, ++f;
+      c.uv.uv[3 * f] = a, c.uv.uv[3 * f + 1] = d, c.uv.uv[3 * f + 2] = cc, ++f;
+    }
+  finish_case(c);
+  return c;
+}
+
 }  // namespace rq::test

@@ -229,6 +229,16 @@ TEST(TraceSkeleton, FaceCrossingCapStopsTheTracerWithANumericalError) {
   EXPECT_THROW(trace_skeleton(c.mesh, c.uv, c.cut, c.valence, options), NumericalError);
 }
 
+TEST(TraceSkeleton, SurfaceWithoutConesOrBoundaryGivesAnEmptySkeletonAndSaysSo) {
+  const SeamlessCase c = test::flat_torus(8, 5);
+  const Skeleton s = trace(c);
+  EXPECT_EQ(s.prongs, 0);
+  EXPECT_TRUE(s.nodes.empty());
+  EXPECT_TRUE(s.patches.empty());
+  EXPECT_FALSE(s.all_rectangles);
+  EXPECT_FALSE(s.warnings.messages.empty());
+}
+
 TEST(TraceSkeleton, RejectsMismatchedInputsAndNonSeamlessMaps) {
   SeamlessCase c = test::cell_domain(2, 2, 2, [](int, int) { return true; });
   VertexData<int> short_valence(3, 4);
