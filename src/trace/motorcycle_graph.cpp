@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <limits>
 #include <map>
+#include <optional>
 #include <queue>
 
 #include "ricciquad/trace/robust_predicates.h"
@@ -277,10 +278,10 @@ class Resolver {
   void head_on(const Event& e, Candidates& queue) {
     const int p = e.prong, q = e.stop.struck;
     if (stop_time_[static_cast<std::size_t>(q)] != kAlive) return;
-    const Event* mine = tie_blocker(p, q, e.time, -1, queue);
-    const Event* theirs = tie_blocker(q, p, e.time, mine ? mine->stop.struck : -1, queue);
-    if (mine || theirs) {
-      for (const Event* b : {mine, theirs})
+    const std::optional<Event> mine = tie_blocker(p, q, e.time, -1, queue);
+    const std::optional<Event> theirs = tie_blocker(q, p, e.time, mine ? mine->stop.struck : -1, queue);
+    if (mine || theirs) {   // copies: applying one crash may queue more candidates
+      for (const std::optional<Event>& b : {mine, theirs})
         if (b) apply_crash(*b, queue);
       return;
     }
@@ -293,12 +294,12 @@ class Resolver {
 
   /// A crash candidate of p, no later than `time`, on a trail (other than the partner's, and
   /// equal to `only` when given) that is there and did not itself end on the pair's line.
-  const Event* tie_blocker(int p, int partner, double time, int only, const Candidates& queue) const {
+  std::optional<Event> tie_blocker(int p, int partner, double time, int only, const Candidates& queue) const {
     for (const Event& c : queue.crashes_of(p))
       if (c.time <= time && c.stop.struck != partner && c.stop.struck != p && (only < 0 || c.stop.struck == only) &&
           reached(c.stop.struck, c.stop.struck_time, p) && reached(c.stop.struck, c.stop.struck_time, partner))
-        return &c;
-    return nullptr;
+        return c;
+    return std::nullopt;
   }
 
   void apply_crash(const Event& e, Candidates& queue) {
