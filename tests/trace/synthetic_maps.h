@@ -160,12 +160,22 @@ inline SeamlessCase cone_disk(int k, int n, double frame = 0, double jitter = 0,
 
 /// The surface of the cube [−1,1]³ (n×n squares per side) with each side's own planar frame
 /// as its uv, turned by `frame` radians: every cube edge is a cut, every cube corner a cone of
-/// valence 3; with frame ≠ 0 the prongs cross the sides obliquely.
-inline SeamlessCase flat_cube(int n, double frame = 0) {
+/// valence 3; with frame ≠ 0 the prongs cross the sides obliquely. `jitter` (≤ 0.25) moves the
+/// vertices inside the sides within their side by up to jitter·(2/n).
+inline SeamlessCase flat_cube(int n, double frame = 0, double jitter = 0, unsigned seed = 1) {
   SeamlessCase c;
   const TriangleArrays cube = cube_surface(n, false);
   c.V = cube.V;
   c.F = cube.F;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int v = 0; v < c.V.rows() && jitter > 0; ++v) {
+    int on_side = 0;
+    for (int k = 0; k < 3; ++k) on_side += std::fabs(c.V(v, k)) == 1.0;
+    if (on_side != 1) continue;   // on a cube edge or corner: stays
+    for (int k = 0; k < 3; ++k)
+      if (std::fabs(c.V(v, k)) != 1.0) c.V(v, k) += u(rng) * jitter * 2.0 / n;
+  }
   c.uv.uv = CornerData<Eigen::Vector2d>(static_cast<std::size_t>(3 * c.F.rows()));
   for (int f = 0; f < c.F.rows(); ++f) {
     const Eigen::Vector3d centroid = (c.V.row(c.F(f, 0)) + c.V.row(c.F(f, 1)) + c.V.row(c.F(f, 2))).transpose() / 3;

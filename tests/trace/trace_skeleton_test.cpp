@@ -175,13 +175,15 @@ class TurnedCube : public ::testing::TestWithParam<double> {};
 TEST_P(TurnedCube, ObliqueProngsFormAMotorcycleGraphOfRectangles) {
   // The cross field turned against the cube's edges: the 24 prongs spiral over the sides and
   // every one of them stops on an earlier trail (no boundary, no head-on pair).
-  const SeamlessCase c = test::flat_cube(5, GetParam());
-  const Skeleton s = trace(c);
-  EXPECT_EQ(s.prongs, 24);
-  EXPECT_EQ(s.critical_arcs, 0);
-  EXPECT_EQ(s.t_junctions + 2 * count_kind(s, NodeKind::Crossing), 24);
-  EXPECT_EQ(static_cast<int>(s.patches.size()), 2 - 8 + 24);   // χ − cones + prongs
-  expect_valid(s, c);
+  for (double jitter : {0.0, 0.2}) {   // jitter: the sides' inner vertices moved off the grid
+    const SeamlessCase c = test::flat_cube(5, GetParam(), jitter);
+    const Skeleton s = trace(c);
+    EXPECT_EQ(s.prongs, 24);
+    EXPECT_EQ(s.critical_arcs, 0);
+    EXPECT_EQ(s.t_junctions + 2 * count_kind(s, NodeKind::Crossing), 24);
+    EXPECT_EQ(static_cast<int>(s.patches.size()), 2 - 8 + 24);   // χ − cones + prongs
+    expect_valid(s, c);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Frames, TurnedCube, ::testing::Values(0.1, 0.35, 0.7, 1.2, -0.4));
