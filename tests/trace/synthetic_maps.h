@@ -89,6 +89,18 @@ inline SeamlessCase cell_domain(int W, int H, int n, const std::function<bool(in
   return c;
 }
 
+/// A planar triangulation (V #V×3 with z = 0, F counter-clockwise) with uv = xy.
+inline SeamlessCase planar_map(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F) {
+  SeamlessCase c;
+  c.V = V;
+  c.F = F;
+  c.uv.uv = CornerData<Eigen::Vector2d>(static_cast<std::size_t>(3 * F.rows()));
+  for (int f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) c.uv.uv[3 * f + k] = V.row(F(f, k)).head<2>().transpose();
+  finish_case(c);
+  return c;
+}
+
 /// k unit squares glued around a centre vertex into a disk (the centre is a cone of valence k),
 /// each an n×n grid; square i's uv is its local frame turned by i·π/2 (so the only cut is the
 /// spoke between the last and the first square), then the whole map is turned by `frame`

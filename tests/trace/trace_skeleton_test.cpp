@@ -8,6 +8,7 @@
 #include <set>
 
 #include "ricciquad/core/error.h"
+#include "ricciquad/domain/domain.h"
 #include "synthetic_maps.h"
 
 namespace rq {
@@ -222,6 +223,41 @@ TEST(TraceSkeleton, RandomPolyominoesGiveRectangularSkeletons) {
   EXPECT_GT(traced, 200);
   EXPECT_GT(crossings, 20);   // the sweep does exercise the tie cases
   EXPECT_GT(critical, 200);
+}
+
+TEST(TraceSkeleton, GmshTriangulatedDomainWithASquareHole) {
+  // An unstructured Frontal-Delaunay mesh of [0,4]×[0,3] minus [1,2]×[1,2] with uv = xy: the
+  // hole's corners are concave (valence 3); their 8 prongs run through arbitrary triangles to the
+  // outer boundary, cutting the annulus into 8 rectangles.
+  const DomainSpec spec = parse_domain_spec(
+      R"({"outer": {"polygon": [[0,0],[4,0],[4,3],[0,3]]},
+          "holes": [{"polygon": [[1,1],[2,1],[2,2],[1,2]]}], "mesh_size": 0.15})",
+      "test");
+  const DomainMesh dm = triangulate_domain(spec);
+  const SeamlessCase c = test::planar_map(dm.V, dm.F);
+  const Skeleton s = trace(c);
+  EXPECT_EQ(s.prongs, 8);
+  EXPECT_EQ(count_kind(s, NodeKind::Corner), 8);
+  EXPECT_EQ(count_kind(s, NodeKind::BoundaryHit), 8);
+  EXPECT_EQ(s.patches.size(), 8u);
+  expect_valid(s, c);
+  std::multiset<double> lengths;   // to x=0, y=0, y=3: 1 each; to x=4: 2
+  for (const SkeletonArc& arc : s.arcs)
+    if (arc.kind == ArcKind::Separatrix) lengths.insert(std::round(arc.uv_length * 1e9) / 1e9);
+  EXPECT_EQ(lengths, (std::multiset<double>{1, 1, 1, 1, 1, 1, 2, 2}));
+}
+
+TEST(TraceSkeleton, GmshTriangulatedStaircaseHasTwoTJunctions) {
+  // The staircase of StaircaseProngsStopOnEarlierTrails, meshed by Gmsh instead of a grid.
+  const DomainSpec spec = parse_domain_spec(
+      R"({"outer": {"polygon": [[0,0],[3,0],[3,1],[4,1],[4,4],[2,4],[2,3],[0,3]]}, "mesh_size": 0.2})", "test");
+  const DomainMesh dm = triangulate_domain(spec);
+  const SeamlessCase c = test::planar_map(dm.V, dm.F);
+  const Skeleton s = trace(c);
+  EXPECT_EQ(s.prongs, 4);
+  EXPECT_EQ(s.t_junctions, 2);
+  EXPECT_EQ(s.patches.size(), 5u);
+  expect_valid(s, c);
 }
 
 TEST(TraceSkeleton, FaceCrossingCapStopsTheTracerWithANumericalError) {
