@@ -5,6 +5,7 @@
 #include <string>
 
 #include "ricciquad/core/error.h"
+#include "ricciquad/layout/layout.h"
 #include "ricciquad/trace/robust_predicates.h"
 
 namespace rq {
@@ -62,8 +63,7 @@ int chart_rotation(const Mesh& mesh, const CornerData<Eigen::Vector2d>& uv, cons
   const Halfedge t = mesh.twin(h);
   const Eigen::Vector2d here = uv[mesh.next(h).idx] - uv[h.idx];
   const Eigen::Vector2d there = uv[t.idx] - uv[mesh.next(t).idx];
-  const double turn = std::atan2(cross(here, there), here.dot(there));
-  return wrap4(std::lround(turn / kQuarter));
+  return nearest_quarter_turns(std::atan2(cross(here, there), here.dot(there)));
 }
 
 VertexFan vertex_fan(const Mesh& mesh, const CornerData<Eigen::Vector2d>& uv, Vertex v) {

@@ -9,6 +9,8 @@
 
 #include "ricciquad/core/error.h"
 #include "ricciquad/domain/domain.h"
+#include "ricciquad/layout/layout.h"
+#include "ricciquad/mesh/intrinsic_geometry.h"
 #include "synthetic_maps.h"
 
 namespace rq {
@@ -254,6 +256,23 @@ TEST(TraceSkeleton, GmshTriangulatedStaircaseHasTwoTJunctions) {
   const DomainMesh dm = triangulate_domain(spec);
   const SeamlessCase c = test::planar_map(dm.V, dm.F);
   const Skeleton s = trace(c);
+  EXPECT_EQ(s.prongs, 4);
+  EXPECT_EQ(s.t_junctions, 2);
+  EXPECT_EQ(s.patches.size(), 5u);
+  expect_valid(s, c);
+}
+
+TEST(TraceSkeleton, TracesTheLayoutStageOutputOfAFlatDomain) {
+  // Pipeline check: the layout stage lays the staircase out from its edge lengths alone (a
+  // rigid motion of the plane, rounded), and the tracer runs on that uv.
+  const DomainSpec spec = parse_domain_spec(
+      R"({"outer": {"polygon": [[0,0],[3,0],[3,1],[4,1],[4,4],[2,4],[2,3],[0,3]]}, "mesh_size": 0.25})", "test");
+  const DomainMesh dm = triangulate_domain(spec);
+  SeamlessCase c = test::planar_map(dm.V, dm.F);
+  const EdgeData<double> lengths = edge_lengths(c.mesh, c.V);
+  c.cut = cut_graph(c.mesh, lengths, {});
+  c.uv = layout(c.mesh, lengths, c.cut);
+  const Skeleton s = trace_skeleton(c.mesh, c.uv, c.cut, c.valence);
   EXPECT_EQ(s.prongs, 4);
   EXPECT_EQ(s.t_junctions, 2);
   EXPECT_EQ(s.patches.size(), 5u);
