@@ -163,8 +163,7 @@ DomainSpec parse_domain_spec(const std::string& json_text, const std::string& wh
   }
   spec.cones = spec_json::cone_members(root, context);
 
-  const double diagonal = (spec.outer.colwise().maxCoeff() - spec.outer.colwise().minCoeff()).norm();
-  const double eps = 1e-6 * diagonal;
+  const double eps = domain_tolerance(spec);
   for (std::size_t i = 0; i < spec.holes.size(); ++i) {
     require_inside_outer(spec, spec.holes[i], "holes[" + std::to_string(i) + "]", eps);
     for (std::size_t j = 0; j < i; ++j)
@@ -194,6 +193,10 @@ DomainSpec parse_domain_spec(const std::string& json_text, const std::string& wh
     spec.target_vertices = static_cast<int>(n);
   }
   return spec;
+}
+
+double domain_tolerance(const DomainSpec& spec) {
+  return 1e-6 * (spec.outer.colwise().maxCoeff() - spec.outer.colwise().minCoeff()).norm();
 }
 
 DomainSpec read_domain_spec(const std::string& path) { return parse_domain_spec(spec_json::read_file(path), path); }

@@ -243,8 +243,7 @@ DomainMesh triangulate_domain(const DomainSpec& spec, const ProgressSink& progre
   if (!(spec.mesh_size > 0) && spec.target_vertices <= 0)
     throw InputError("domain: set mesh_size > 0 or target_vertices > 0");
   if (spec.outer.rows() < 3) throw InputError("domain: the outer polygon needs at least 3 points");
-  const double diagonal = (spec.outer.colwise().maxCoeff() - spec.outer.colwise().minCoeff()).norm();
-  const double eps = 1e-6 * diagonal;
+  const double eps = domain_tolerance(spec);
 
   std::vector<Eigen::Vector2d> corners;
   for (const ConeEntry& c : spec.cones.corner_list) {

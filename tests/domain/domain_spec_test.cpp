@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "ricciquad/core/error.h"
 #include "test_support.h"
 
@@ -114,6 +116,10 @@ TEST(DomainSpec, RefusesConesOutsideTheDomainAndCornersOffTheBoundary) {
   e = error_of("{" + kOuter + R"(, "corners": [{"position": [2, 0.5], "valence": 1}]})");
   EXPECT_NE(e.find("corners[0] at (2, 0.5) is 0.5 away from the domain boundary"), std::string::npos) << e;
   EXPECT_EQ(error_of("{" + kOuter + ", " + kTwoCircles + R"(, "corners": [{"position": [1.4, 1], "valence": 3}]})"), "");
+}
+
+TEST(DomainSpec, ToleranceScalesWithTheOuterPolygon) {
+  EXPECT_DOUBLE_EQ(domain_tolerance(parse_domain_spec("{" + kOuter + "}", "d")), 1e-6 * std::sqrt(20.0));
 }
 
 TEST(DomainSpec, ReadsFiles) {

@@ -71,7 +71,7 @@ TEST(TriangulateDomain, ListedCornersBecomeBoundaryVerticesWhereverTheyLie) {
   EXPECT_EQ(mesh.nVertices() - mesh.nEdges() + mesh.nFaces(), -1);
   EXPECT_EQ(mesh.boundaryLoops().size(), 3u);
   ASSERT_EQ(d.cones.corner_list.size(), 6u);
-  const double circle_tolerance = 1e-6 * std::sqrt(20.0);
+  const double circle_tolerance = domain_tolerance(spec);
   for (std::size_t i = 0; i < d.cones.corner_list.size(); ++i) {
     const ConeEntry& c = d.cones.corner_list[i];
     ASSERT_TRUE(c.vertex.has_value());

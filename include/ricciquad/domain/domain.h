@@ -38,6 +38,9 @@ constexpr int kMaxDomainVertices = 5000000;
 DomainSpec parse_domain_spec(const std::string& json_text, const std::string& where);
 /// Reads and parses a domain-spec file.
 DomainSpec read_domain_spec(const std::string& path);
+/// Distance under which a point counts as on the boundary (or two points as one): 1e-6 times
+/// the outer polygon's bounding-box diagonal.
+double domain_tolerance(const DomainSpec& spec);
 
 /// Area of the domain: the outer polygon minus its holes.
 double domain_area(const DomainSpec& spec);
