@@ -20,18 +20,24 @@ constexpr double kMaxCoordinate = 1e9;
 Eigen::Vector2d point2(const nlohmann::json& value, const std::string& context) {
   const Eigen::Vector3d p = spec_json::point(value, context);
   if (p.z() != 0) throw InputError(context + " must be a planar point [x, y] (z = 0), got " + value.dump());
-  if (p.cwiseAbs().maxCoeff() > kMaxCoordinate)
-    throw InputError(context + " has a coordinate beyond ±1e9: rescale the domain");
   return p.head<2>();
 }
 
 Eigen::MatrixXd polygon(const nlohmann::json& value, const std::string& context) {
-  if (!value.is_array() || value.size() < 3)
-    throw InputError(context + " must list at least 3 points [[x, y], ...], got " +
-                     (value.is_array() ? std::to_string(value.size()) + " point(s)" : value.dump()));
+  if (!value.is_array())
+    throw InputError(context + " must list at least 3 points [[x, y], ...], got " + value.dump());
   Eigen::MatrixXd P(static_cast<int>(value.size()), 2);
   for (std::size_t i = 0; i < value.size(); ++i)
     P.row(static_cast<int>(i)) = point2(value[i], context + "[" + std::to_string(i) + "]").transpose();
+  return P;
+}
+
+void check_polygon(const Eigen::MatrixXd& P, const std::string& context) {
+  if (P.rows() < 3 || P.cols() != 2)
+    throw InputError(context + " must list at least 3 points [[x, y], ...], got " + std::to_string(P.rows()) +
+                     " point(s)");
+  if (!P.allFinite() || P.cwiseAbs().maxCoeff() > kMaxCoordinate)
+    throw InputError(context + " has a coordinate that is not finite or beyond ±1e9: rescale the domain");
   const int n = static_cast<int>(P.rows());
   for (int i = 0; i < n; ++i)
     if (P.row(i) == P.row((i + 1) % n))
@@ -45,7 +51,6 @@ Eigen::MatrixXd polygon(const nlohmann::json& value, const std::string& context)
                      "): reorder the points so the outline does not cross itself");
   }
   if (polygon_signed_area(P) == 0) throw InputError(context + " has zero area: its points are collinear");
-  return P;
 }
 
 DomainHole hole(const nlohmann::json& value, const std::string& context) {
@@ -63,8 +68,6 @@ DomainHole hole(const nlohmann::json& value, const std::string& context) {
     throw InputError(context + ".circle needs \"center\": [x, y] and \"radius\": r");
   h.center = point2(c["center"], context + ".circle.center");
   h.radius = spec_json::number(c["radius"], context + ".circle.radius");
-  if (!(h.radius > 0) || h.radius > kMaxCoordinate)
-    throw InputError(context + ".circle.radius must be > 0 (and at most 1e9), got " + format(h.radius));
   return h;
 }
 
@@ -102,7 +105,7 @@ void require_inside_outer(const DomainSpec& spec, const DomainHole& h, const std
                                    distance_to_polygon(spec.outer, h.center) > h.radius + eps
                              : !outlines_meet(spec.outer, h.polygon) && point_in_polygon(spec.outer, h.polygon.row(0).transpose());
   if (!inside)
-    throw InputError("domain spec: " + label + " is not strictly inside the outer polygon: move or shrink it so it "
+    throw InputError(label + " is not strictly inside the outer polygon: move or shrink it so it "
                      "stays clear of the outer boundary");
 }
 
@@ -116,9 +119,11 @@ double signed_distance_to_boundary(const DomainSpec& spec, const Eigen::Vector2d
 
 void check_cone_positions(const DomainSpec& spec, const std::string& where, double eps) {
   const auto planar = [&](const ConeEntry& e, const std::string& label) {
-    if (e.vertex)
-      throw InputError(where + ": " + label + " gives a vertex index, unknown before meshing: give \"position\": [x, y]");
-    if (e.position->z() != 0) throw InputError(where + ": " + label + ".position must be planar (z = 0)");
+    if (e.vertex || !e.position)
+      throw InputError(where + ": " + label + (e.vertex ? " gives a vertex index, unknown before meshing" : " has no position") +
+                       ": give \"position\": [x, y]");
+    if (e.position->z() != 0 || !e.position->allFinite())
+      throw InputError(where + ": " + label + ".position must be a finite planar point (z = 0)");
     return Eigen::Vector2d(e.position->head<2>());
   };
   for (std::size_t i = 0; i < spec.cones.cones.size(); ++i) {
@@ -163,27 +168,12 @@ DomainSpec parse_domain_spec(const std::string& json_text, const std::string& wh
   }
   spec.cones = spec_json::cone_members(root, context);
 
-  const double eps = domain_tolerance(spec);
-  for (std::size_t i = 0; i < spec.holes.size(); ++i) {
-    require_inside_outer(spec, spec.holes[i], "holes[" + std::to_string(i) + "]", eps);
-    for (std::size_t j = 0; j < i; ++j)
-      if (holes_meet(spec.holes[j], spec.holes[i], eps))
-        throw InputError(context + ": holes[" + std::to_string(j) + "] and holes[" + std::to_string(i) +
-                         "] overlap or touch: move them apart or make them smaller");
-  }
-  check_cone_positions(spec, context, eps);
-
   const bool has_size = root.contains("mesh_size"), has_count = root.contains("target_vertices");
   if (has_size && has_count)
     throw InputError(context + ": give either \"mesh_size\" or \"target_vertices\", not both");
   if (has_size) {
     spec.mesh_size = spec_json::number(root["mesh_size"], context + ": mesh_size");
     if (!(spec.mesh_size > 0)) throw InputError(context + ": mesh_size must be > 0, got " + format(spec.mesh_size));
-    const double n = expected_vertices(spec, spec.mesh_size);
-    if (n > kMaxDomainVertices)
-      throw InputError(context + ": mesh_size " + format(spec.mesh_size) + " would give about " + format(n) +
-                       " vertices (limit " + std::to_string(kMaxDomainVertices) + "): use mesh_size ≥ " +
-                       format(mesh_size_for_vertices(spec, kMaxDomainVertices)));
   } else {
     const double n = has_count ? spec_json::number(root["target_vertices"], context + ": target_vertices")
                                : kDefaultDomainVertices;
@@ -192,7 +182,43 @@ DomainSpec parse_domain_spec(const std::string& json_text, const std::string& wh
                        std::to_string(kMaxDomainVertices) + ", got " + format(n));
     spec.target_vertices = static_cast<int>(n);
   }
+  check_domain_spec(spec, context);
   return spec;
+}
+
+void check_domain_spec(const DomainSpec& spec, const std::string& where) {
+  check_polygon(spec.outer, where + ": outer.polygon");
+  for (std::size_t i = 0; i < spec.holes.size(); ++i) {
+    const DomainHole& h = spec.holes[i];
+    const std::string label = where + ": holes[" + std::to_string(i) + "]";
+    if (h.polygon.rows() > 0) {
+      check_polygon(h.polygon, label + ".polygon");
+    } else if (!(h.radius > 0) || h.radius > kMaxCoordinate || !h.center.allFinite() ||
+               h.center.cwiseAbs().maxCoeff() > kMaxCoordinate) {
+      throw InputError(label + ".circle.radius must be > 0 (and at most 1e9, center within ±1e9), got " +
+                       format(h.radius));
+    }
+  }
+  const double eps = domain_tolerance(spec);
+  for (std::size_t i = 0; i < spec.holes.size(); ++i) {
+    require_inside_outer(spec, spec.holes[i], where + ": holes[" + std::to_string(i) + "]", eps);
+    for (std::size_t j = 0; j < i; ++j)
+      if (holes_meet(spec.holes[j], spec.holes[i], eps))
+        throw InputError(where + ": holes[" + std::to_string(j) + "] and holes[" + std::to_string(i) +
+                         "] overlap or touch: move them apart or make them smaller");
+  }
+  check_cone_positions(spec, where, eps);
+  if ((spec.mesh_size > 0) == (spec.target_vertices > 0))
+    throw InputError(where + ": set exactly one of mesh_size > 0 or target_vertices > 0");
+  if (spec.target_vertices > kMaxDomainVertices)
+    throw InputError(where + ": target_vertices must be at most " + std::to_string(kMaxDomainVertices));
+  if (spec.mesh_size > 0) {
+    const double n = expected_vertices(spec, spec.mesh_size);
+    if (n > kMaxDomainVertices)
+      throw InputError(where + ": mesh_size " + format(spec.mesh_size) + " would give about " + format(n) +
+                       " vertices (limit " + std::to_string(kMaxDomainVertices) + "): use mesh_size ≥ " +
+                       format(mesh_size_for_vertices(spec, kMaxDomainVertices)));
+  }
 }
 
 double domain_tolerance(const DomainSpec& spec) {

@@ -11,6 +11,7 @@
 #include "ricciquad/core/error.h"
 #include "ricciquad/domain/domain.h"
 #include "ricciquad/domain/polygon.h"
+#include "ricciquad/mesh/mesh.h"
 
 namespace rq {
 namespace {
@@ -108,6 +109,9 @@ class GmshSession {
     gmsh::option::setNumber("General.Terminal", 0);
     gmsh::option::setNumber("General.Verbosity", 0);
     gmsh::option::setNumber("General.NumThreads", 1);
+    // Gmsh meshes surfaces inside OpenMP regions, where a thrown exception terminates the process:
+    // let it abort meshing and record the error instead, and read the error after each step.
+    gmsh::option::setNumber("General.AbortOnError", 1);
   }
   ~GmshSession() { gmsh::finalize(); }
   GmshSession(const GmshSession&) = delete;
@@ -121,26 +125,31 @@ class GmshSession {
   std::lock_guard<std::mutex> lock_;
 };
 
+/// Gmsh's last recorded error, or "" when there is none.
 std::string gmsh_error() {
   std::string message;
   try {
     gmsh::logger::getLastError(message);
   } catch (...) {
+    message = "unknown Gmsh error";
   }
-  return message.empty() ? "no message from Gmsh" : message;
+  return message;
 }
 
-/// Runs `step`, turning anything Gmsh throws into an error of type E that says what failed.
+/// Runs `step`; anything Gmsh throws or records as an error becomes an E that says what failed.
 template <class E, class Step>
 void guarded(const std::string& what, Step step) {
+  std::string message;
   try {
     step();
-  } catch (const rq::Error&) {
-    throw;
+    message = gmsh_error();
   } catch (...) {
-    throw E("domain: Gmsh failed to " + what + " (" + gmsh_error() +
-            "): check that holes, cones and corners are well separated compared to the mesh size");
+    message = gmsh_error();
+    if (message.empty()) message = "no message from Gmsh";
   }
+  if (!message.empty())
+    throw E("domain: Gmsh failed to " + what + " (" + message +
+            "): check that holes, cones and corners are well separated compared to the mesh size");
 }
 
 /// One Gmsh run at uniform size h. Cones are embedded points; corners are points on the loops.
@@ -216,6 +225,19 @@ DomainMesh mesh_with_size(const DomainSpec& spec, const std::vector<BoundaryLoop
     if (twice_area < 0) std::swap(out.F(f, 1), out.F(f, 2));
   }
 
+  // The triangulation must be the domain: one manifold piece with one boundary loop per hole + 1.
+  try {
+    const Mesh check(n, out.F);
+    const int chi = check.nVertices() - check.nEdges() + check.nFaces();
+    if (chi != 1 - static_cast<int>(spec.holes.size()) || check.boundaryLoops().size() != spec.holes.size() + 1)
+      throw NumericalError("domain: Gmsh's triangulation has Euler characteristic " + std::to_string(chi) + " and " +
+                           std::to_string(check.boundaryLoops().size()) + " boundary loops instead of " +
+                           std::to_string(1 - static_cast<int>(spec.holes.size())) + " and " +
+                           std::to_string(spec.holes.size() + 1));
+  } catch (const InputError& e) {
+    throw NumericalError(std::string("domain: Gmsh's triangulation is not a manifold mesh (") + e.what() + ")");
+  }
+
   // Each cone and corner is the node Gmsh placed on its geometric point.
   const auto vertex_of_point = [&](int point) {
     std::vector<std::size_t> tags;
@@ -240,18 +262,11 @@ DomainMesh mesh_with_size(const DomainSpec& spec, const std::vector<BoundaryLoop
 }  // namespace
 
 DomainMesh triangulate_domain(const DomainSpec& spec, const ProgressSink& progress) {
-  if (!(spec.mesh_size > 0) && spec.target_vertices <= 0)
-    throw InputError("domain: set mesh_size > 0 or target_vertices > 0");
-  if (spec.outer.rows() < 3) throw InputError("domain: the outer polygon needs at least 3 points");
+  check_domain_spec(spec, "domain");
   const double eps = domain_tolerance(spec);
 
   std::vector<Eigen::Vector2d> corners;
-  for (const ConeEntry& c : spec.cones.corner_list) {
-    if (!c.position) throw InputError("domain: corners must be given by position in a domain spec");
-    corners.push_back(c.position->head<2>());
-  }
-  for (const ConeEntry& c : spec.cones.cones)
-    if (!c.position) throw InputError("domain: cones must be given by position in a domain spec");
+  for (const ConeEntry& c : spec.cones.corner_list) corners.push_back(c.position->head<2>());
   std::vector<bool> placed(corners.size(), false);
   std::vector<BoundaryLoop> loops{polygon_loop(spec.outer, corners, eps, placed)};
   for (const DomainHole& h : spec.holes)

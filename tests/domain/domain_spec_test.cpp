@@ -77,7 +77,7 @@ TEST(DomainSpec, RefusesBadPolygons) {
   e = error_of(R"({"outer": {"polygon": [[0, 0], [1, 0], [1, 1, 2]]}})");
   EXPECT_NE(e.find("outer.polygon[2] must be a planar point"), std::string::npos) << e;
   e = error_of(R"({"outer": {"polygon": [[0, 0], [1e200, 0], [0, 1]]}})");
-  EXPECT_NE(e.find("outer.polygon[1] has a coordinate beyond ±1e9"), std::string::npos) << e;
+  EXPECT_NE(e.find("outer.polygon has a coordinate that is not finite or beyond ±1e9"), std::string::npos) << e;
 }
 
 TEST(DomainSpec, RefusesHolesOutsideOrOverlapping) {
@@ -97,7 +97,8 @@ TEST(DomainSpec, RefusesHolesOutsideOrOverlapping) {
                R"(, "holes": [{"polygon": [[0.5, 0.5], [1.5, 0.5], [1.5, 1.5], [0.5, 1.5]]}, {"polygon": [[1, 1], [2, 1], [2, 1.8]]}]})");
   EXPECT_NE(e.find("holes[0] and holes[1] overlap"), std::string::npos) << e;
   e = error_of("{" + kOuter + R"(, "holes": [{"circle": {"center": [1, 1], "radius": -1}}]})");
-  EXPECT_NE(e.find("holes[0].circle.radius must be > 0 (and at most 1e9), got -1"), std::string::npos) << e;
+  EXPECT_NE(e.find("holes[0].circle.radius must be > 0"), std::string::npos) << e;
+  EXPECT_NE(e.find("got -1"), std::string::npos) << e;
   e = error_of("{" + kOuter + R"(, "holes": [{"circle": {"center": [1, 1], "radius": 0.1}, "polygon": []}]})");
   EXPECT_NE(e.find("exactly one of \"polygon\" or \"circle\""), std::string::npos) << e;
 }
@@ -116,6 +117,29 @@ TEST(DomainSpec, RefusesConesOutsideTheDomainAndCornersOffTheBoundary) {
   e = error_of("{" + kOuter + R"(, "corners": [{"position": [2, 0.5], "valence": 1}]})");
   EXPECT_NE(e.find("corners[0] at (2, 0.5) is 0.5 away from the domain boundary"), std::string::npos) << e;
   EXPECT_EQ(error_of("{" + kOuter + ", " + kTwoCircles + R"(, "corners": [{"position": [1.4, 1], "valence": 3}]})"), "");
+}
+
+TEST(DomainSpec, CheckRefusesSpecsBuiltInCodeThatTheParserWouldRefuse) {
+  DomainSpec spec = parse_domain_spec("{" + kOuter + ", " + kTwoCircles + "}", "d");
+  EXPECT_NO_THROW(check_domain_spec(spec, "code"));
+  spec.holes[1].center = Eigen::Vector2d(1.2, 1);
+  EXPECT_THROW(check_domain_spec(spec, "code"), InputError);
+  spec.holes[1].center = Eigen::Vector2d(5, 1);
+  EXPECT_THROW(check_domain_spec(spec, "code"), InputError);
+  spec.holes.pop_back();
+  spec.target_vertices = 0;
+  EXPECT_THROW(check_domain_spec(spec, "code"), InputError);
+  spec.target_vertices = 100;
+  ConeEntry nowhere;
+  nowhere.position = Eigen::Vector3d(NAN, 1, 0);
+  spec.cones.cones.push_back(nowhere);
+  try {
+    check_domain_spec(spec, "code");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("code: cones[0].position must be a finite planar point"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(DomainSpec, ToleranceScalesWithTheOuterPolygon) {

@@ -38,6 +38,11 @@ constexpr int kMaxDomainVertices = 5000000;
 DomainSpec parse_domain_spec(const std::string& json_text, const std::string& where);
 /// Reads and parses a domain-spec file.
 DomainSpec read_domain_spec(const std::string& path);
+/// The geometric checks of parse_domain_spec for a spec built in code (triangulate_domain runs
+/// them too): valid polygons and circles, holes strictly inside and disjoint, cones strictly
+/// inside, corners on the boundary, exactly one size setting within kMaxDomainVertices.
+/// Throws InputError prefixed by `where`.
+void check_domain_spec(const DomainSpec& spec, const std::string& where);
 /// Distance under which a point counts as on the boundary (or two points as one): 1e-6 times
 /// the outer polygon's bounding-box diagonal.
 double domain_tolerance(const DomainSpec& spec);
