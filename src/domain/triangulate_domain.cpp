@@ -277,9 +277,10 @@ DomainMesh triangulate_domain(const DomainSpec& spec, const ProgressSink& progre
       throw InputError("domain: corners[" + std::to_string(k) + "] at " + spec_json::format(*spec.cones.corner_list[k].position) +
                        " is not on the domain boundary");
 
-  // Gmsh's Frontal-Delaunay edges come out about 2% shorter than the requested size (measured on
-  // the examples: 4% more vertices than the equilateral estimate), so the size asked for is scaled.
-  constexpr double kGmshSizeFactor = 1.02;
+  // Gmsh's Frontal-Delaunay edges come out shorter than the requested size (measured: 4–5% more
+  // vertices than the equilateral estimate on the examples), so the size asked for is scaled; the
+  // examples then land within 1% of 10,500, a unit square within 3% of 2,000.
+  constexpr double kGmshSizeFactor = 1.015;
   const auto size_for = [&](double n) { return kGmshSizeFactor * mesh_size_for_vertices(spec, static_cast<int>(n)); };
   double h = spec.mesh_size > 0 ? spec.mesh_size : size_for(spec.target_vertices);
   if (expected_vertices(spec, h) > kMaxDomainVertices)
