@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "ricciquad/cones/cone_spec.h"
 #include "ricciquad/domain/domain.h"
@@ -51,6 +52,22 @@ TEST_P(RectHolesExample, MeshesAndSatisfiesGaussBonnet) {
     EXPECT_TRUE(has_cone(4 - c.position.x(), c.position.y(), c.valence)) << c.position.transpose();
     EXPECT_TRUE(has_cone(c.position.x(), 2 - c.position.y(), c.valence)) << c.position.transpose();
   }
+}
+
+TEST(Examples, EveryJsonFileParsesAsADomainOrConeSpec) {
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(test::example(""))) {
+    const std::string name = entry.path().filename().string();
+    if (entry.path().extension() != ".json") continue;
+    const bool cone_spec = name.size() > 11 && name.substr(name.size() - 11) == ".cones.json";
+    if (cone_spec) {
+      EXPECT_NO_THROW(read_cone_spec(entry.path().string())) << name;
+    } else {
+      EXPECT_NO_THROW(read_domain_spec(entry.path().string())) << name;
+    }
+    ++files;
+  }
+  EXPECT_GE(files, 7);
 }
 
 INSTANTIATE_TEST_SUITE_P(Paper, RectHolesExample,
