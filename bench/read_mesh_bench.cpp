@@ -1,4 +1,5 @@
-// Reader/writer speed on a 1M-vertex grid, 17-digit and 6-digit text (issue 2 §4: a 1M-vertex OBJ loads in well under a second).
+// Reader/writer speed on a 1M-vertex grid, 17-digit and 6-digit text (issue 2 §4: a 1M-vertex OBJ loads in well
+// under a second).
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -30,8 +31,10 @@ const std::string& six_digit_obj() {
     const rq::TriangleArrays grid = rq::grid_rectangle(999, 999, 1.0, 1.0);
     path = (std::filesystem::temp_directory_path() / "rq-bench-grid6.obj").string();
     std::FILE* out = std::fopen(path.c_str(), "w");
-    for (Eigen::Index v = 0; v < grid.V.rows(); ++v) std::fprintf(out, "v %.6f %.6f %.6f\n", grid.V(v, 0), grid.V(v, 1), grid.V(v, 2));
-    for (Eigen::Index f = 0; f < grid.F.rows(); ++f) std::fprintf(out, "f %d %d %d\n", grid.F(f, 0) + 1, grid.F(f, 1) + 1, grid.F(f, 2) + 1);
+    for (Eigen::Index v = 0; v < grid.V.rows(); ++v)
+      std::fprintf(out, "v %.6f %.6f %.6f\n", grid.V(v, 0), grid.V(v, 1), grid.V(v, 2));
+    for (Eigen::Index f = 0; f < grid.F.rows(); ++f)
+      std::fprintf(out, "f %d %d %d\n", grid.F(f, 0) + 1, grid.F(f, 1) + 1, grid.F(f, 2) + 1);
     std::fclose(out);
   }
   return path;

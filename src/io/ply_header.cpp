@@ -11,11 +11,11 @@ namespace {
 
 bool scalar_from_name(std::string_view name, PlyScalar& type) {
   static const std::pair<std::string_view, PlyScalar> names[] = {
-      {"char", PlyScalar::Int8},     {"int8", PlyScalar::Int8},       {"uchar", PlyScalar::UInt8},
-      {"uint8", PlyScalar::UInt8},   {"short", PlyScalar::Int16},     {"int16", PlyScalar::Int16},
-      {"ushort", PlyScalar::UInt16}, {"uint16", PlyScalar::UInt16},   {"int", PlyScalar::Int32},
-      {"int32", PlyScalar::Int32},   {"uint", PlyScalar::UInt32},     {"uint32", PlyScalar::UInt32},
-      {"float", PlyScalar::Float32}, {"float32", PlyScalar::Float32}, {"double", PlyScalar::Float64},
+      {"char", PlyScalar::Int8},      {"int8", PlyScalar::Int8},       {"uchar", PlyScalar::UInt8},
+      {"uint8", PlyScalar::UInt8},    {"short", PlyScalar::Int16},     {"int16", PlyScalar::Int16},
+      {"ushort", PlyScalar::UInt16},  {"uint16", PlyScalar::UInt16},   {"int", PlyScalar::Int32},
+      {"int32", PlyScalar::Int32},    {"uint", PlyScalar::UInt32},     {"uint32", PlyScalar::UInt32},
+      {"float", PlyScalar::Float32},  {"float32", PlyScalar::Float32}, {"double", PlyScalar::Float64},
       {"float64", PlyScalar::Float64}};
   for (const auto& [n, t] : names)
     if (n == name) {
@@ -30,7 +30,9 @@ PlyScalar read_scalar_type(TokenScanner& tokens, const std::string& file, int li
   PlyScalar type{};
   if (!tokens.next(token)) throw error_at_line(file, line, "property declaration is missing its type");
   if (!scalar_from_name(token, type))
-    throw error_at_line(file, line, "unknown PLY type " + quoted_token(token) + " (use char uchar short ushort int uint float double)");
+    throw error_at_line(
+        file, line,
+        "unknown PLY type " + quoted_token(token) + " (use char uchar short ushort int uint float double)");
   return type;
 }
 
@@ -57,17 +59,27 @@ PlyFormat read_format(TokenScanner& tokens, const std::string& file, int line) {
   if (token == "ascii") return PlyFormat::Ascii;
   if (token == "binary_little_endian") return PlyFormat::BinaryLittleEndian;
   if (token == "binary_big_endian") return PlyFormat::BinaryBigEndian;
-  throw error_at_line(file, line, "unknown PLY format " + quoted_token(token) + " (use ascii, binary_little_endian or binary_big_endian)");
+  throw error_at_line(
+      file, line,
+      "unknown PLY format " + quoted_token(token) + " (use ascii, binary_little_endian or binary_big_endian)");
 }
 
 }  // namespace
 
 std::size_t ply_scalar_size(PlyScalar type) {
   switch (type) {
-    case PlyScalar::Int8: case PlyScalar::UInt8: return 1;
-    case PlyScalar::Int16: case PlyScalar::UInt16: return 2;
-    case PlyScalar::Int32: case PlyScalar::UInt32: case PlyScalar::Float32: return 4;
-    case PlyScalar::Float64: return 8;
+    case PlyScalar::Int8:
+    case PlyScalar::UInt8:
+      return 1;
+    case PlyScalar::Int16:
+    case PlyScalar::UInt16:
+      return 2;
+    case PlyScalar::Int32:
+    case PlyScalar::UInt32:
+    case PlyScalar::Float32:
+      return 4;
+    case PlyScalar::Float64:
+      return 8;
   }
   return 8;
 }
@@ -83,7 +95,8 @@ int PlyElement::property_index(std::string_view wanted) const {
 PlyHeader parse_ply_header(std::string_view bytes, const std::string& file) {
   LineScanner lines(bytes, /*strip_comments=*/false);
   std::string_view line, keyword;
-  if (!lines.next(line) || line != "ply") throw InputError(file + ": not a PLY file (the first line must be 'ply')");
+  if (!lines.next(line) || line != "ply")
+    throw InputError(file + ": not a PLY file (the first line must be 'ply')");
   PlyHeader header;
   bool has_format = false;
   while (lines.next(line)) {
@@ -96,7 +109,8 @@ PlyHeader parse_ply_header(std::string_view bytes, const std::string& file) {
     } else if (keyword == "element") {
       std::string_view name, count;
       PlyElement element;
-      if (!tokens.next(name) || !tokens.next(count) || !parse_integer(count, element.count) || element.count < 0)
+      if (!tokens.next(name) || !tokens.next(count) || !parse_integer(count, element.count) ||
+          element.count < 0)
         throw error_at_line(file, n, "expected 'element <name> <count>' with a non-negative count");
       element.name = std::string(name);
       header.elements.push_back(std::move(element));

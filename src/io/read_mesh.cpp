@@ -19,7 +19,8 @@ std::string file_contents(const std::string& path) {
   const auto status = std::filesystem::status(path, error);
   if (!std::filesystem::exists(status)) throw InputError(path + ": file not found (check the path)");
   if (std::filesystem::is_directory(status)) throw InputError(path + ": is a folder, not a mesh file");
-  if (!std::filesystem::is_regular_file(status)) throw InputError(path + ": is not a regular file (give a mesh file)");
+  if (!std::filesystem::is_regular_file(status))
+    throw InputError(path + ": is not a regular file (give a mesh file)");
   const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!file) throw InputError(path + ": cannot open the file for reading (check its permissions)");
   // One read into a buffer of the file's size, then whatever a growing file still holds.
@@ -37,10 +38,14 @@ std::string file_contents(const std::string& path) {
 PolygonSoup read_mesh(const std::string& path) {
   const std::string extension = lowercase_extension(path);
   PolygonSoup (*reader)(std::string_view, const std::string&) = nullptr;
-  if (extension == ".obj") reader = &read_obj;
-  else if (extension == ".off") reader = &read_off;
-  else if (extension == ".ply") reader = &read_ply;
-  else if (extension == ".stl") reader = &read_stl;
+  if (extension == ".obj")
+    reader = &read_obj;
+  else if (extension == ".off")
+    reader = &read_off;
+  else if (extension == ".ply")
+    reader = &read_ply;
+  else if (extension == ".stl")
+    reader = &read_stl;
   else
     throw InputError(path + ": unknown extension " + (extension.empty() ? std::string("(none)") : extension) +
                      " (use .obj .off .ply .stl)");

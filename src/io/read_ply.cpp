@@ -34,7 +34,8 @@ class AsciiValues {
     while (!tokens_.next(token)) {
       std::string_view line;
       if (!lines_.next(line))
-        throw InputError(file_ + ": the file ends inside " + at.describe() + " (the header's counts do not match the data)");
+        throw InputError(file_ + ": the file ends inside " + at.describe() +
+                         " (the header's counts do not match the data)");
       tokens_ = TokenScanner(line);
     }
     double value = 0;
@@ -77,24 +78,34 @@ class BinaryValues {
 
   double read(PlyScalar type, const Instance& at) {
     switch (type) {
-      case PlyScalar::Int8: return take<std::int8_t>(at);
-      case PlyScalar::UInt8: return take<std::uint8_t>(at);
-      case PlyScalar::Int16: return take<std::int16_t>(at);
-      case PlyScalar::UInt16: return take<std::uint16_t>(at);
-      case PlyScalar::Int32: return take<std::int32_t>(at);
-      case PlyScalar::UInt32: return take<std::uint32_t>(at);
-      case PlyScalar::Float32: return take<float>(at);
-      case PlyScalar::Float64: return take<double>(at);
+      case PlyScalar::Int8:
+        return take<std::int8_t>(at);
+      case PlyScalar::UInt8:
+        return take<std::uint8_t>(at);
+      case PlyScalar::Int16:
+        return take<std::int16_t>(at);
+      case PlyScalar::UInt16:
+        return take<std::uint16_t>(at);
+      case PlyScalar::Int32:
+        return take<std::int32_t>(at);
+      case PlyScalar::UInt32:
+        return take<std::uint32_t>(at);
+      case PlyScalar::Float32:
+        return take<float>(at);
+      case PlyScalar::Float64:
+        return take<double>(at);
     }
     return 0;
   }
   void skip(PlyScalar type, long long n, const Instance& at) {
     const std::size_t size = ply_scalar_size(type);
-    if (static_cast<unsigned long long>(n) > bytes_.remaining() / size || !bytes_.skip(n * size)) throw truncated(at);
+    if (static_cast<unsigned long long>(n) > bytes_.remaining() / size || !bytes_.skip(n * size))
+      throw truncated(at);
   }
   bool has_trailing_data() const { return bytes_.remaining() > 0; }
   InputError error(const Instance& at, const std::string& problem) const {
-    return InputError(file_ + ": " + at.describe() + " (byte " + std::to_string(body_offset_ + bytes_.position()) + "): " + problem);
+    return InputError(file_ + ": " + at.describe() + " (byte " +
+                      std::to_string(body_offset_ + bytes_.position()) + "): " + problem);
   }
 
  private:
@@ -105,7 +116,8 @@ class BinaryValues {
     return static_cast<double>(value);
   }
   InputError truncated(const Instance& at) const {
-    return InputError(file_ + ": truncated binary data in " + at.describe() + " (the file ends at byte " + std::to_string(body_offset_ + bytes_.position() + bytes_.remaining()) + ")");
+    return InputError(file_ + ": truncated binary data in " + at.describe() + " (the file ends at byte " +
+                      std::to_string(body_offset_ + bytes_.position() + bytes_.remaining()) + ")");
   }
 
   ByteReader bytes_;
@@ -132,14 +144,16 @@ Layout find_layout(const PlyHeader& header, const std::string& file) {
         if (layout.xyz[k] < 0 || element.properties[layout.xyz[k]].is_list)
           throw InputError(file + ": the PLY vertex element has no scalar property '" + axes[k] + "'");
       }
-      if (element.count > kMaxVertexIndex) throw InputError(file + ": too many vertices (" + std::to_string(element.count) + ")");
+      if (element.count > kMaxVertexIndex)
+        throw InputError(file + ": too many vertices (" + std::to_string(element.count) + ")");
     } else if (element.name == "face") {
       layout.face_element = static_cast<int>(e);
       layout.face_list = element.property_index("vertex_indices");
       if (layout.face_list < 0) layout.face_list = element.property_index("vertex_index");
       if (layout.face_list < 0 || !element.properties[layout.face_list].is_list ||
           !ply_scalar_is_integer(element.properties[layout.face_list].value_type))
-        throw InputError(file + ": the PLY face element has no integer list property 'vertex_indices' (or 'vertex_index')");
+        throw InputError(
+            file + ": the PLY face element has no integer list property 'vertex_indices' (or 'vertex_index')");
     }
   }
   if (layout.vertex_element < 0) throw InputError(file + ": the PLY header declares no 'vertex' element");
@@ -163,7 +177,8 @@ std::vector<int> read_face_indices(Values& values, PlyScalar type, long long cou
       throw values.error(at, "vertex index " + std::to_string(static_cast<long long>(index)) + " is too large");
     face.push_back(static_cast<int>(index));
   }
-  if (face.size() < 3) throw values.error(at, "face has " + std::to_string(face.size()) + " vertices (a face needs at least 3)");
+  if (face.size() < 3)
+    throw values.error(at, "face has " + std::to_string(face.size()) + " vertices (a face needs at least 3)");
   return face;
 }
 
@@ -183,8 +198,10 @@ void read_instance(Values& values, const Instance& at, const Layout& layout, boo
     }
     const auto count = static_cast<long long>(values.read(property.count_type, at));
     if (count < 0) throw values.error(at, "negative list length " + std::to_string(count));
-    if (is_face && layout.face_list == static_cast<int>(k)) geometry.face = read_face_indices(values, property.value_type, count, at);
-    else values.skip(property.value_type, count, at);
+    if (is_face && layout.face_list == static_cast<int>(k))
+      geometry.face = read_face_indices(values, property.value_type, count, at);
+    else
+      values.skip(property.value_type, count, at);
   }
 }
 
@@ -196,10 +213,11 @@ PolygonSoup read_body(const PlyHeader& header, const Layout& layout, std::size_t
   VertexBuffer positions;
   for (std::size_t e = 0; e < header.elements.size(); ++e) {
     const PlyElement& element = header.elements[e];
-    if (element.properties.empty()) continue;   // takes no bytes
+    if (element.properties.empty()) continue;  // takes no bytes
     // Each instance takes at least one byte, which bounds honest counts by the body size.
     if (static_cast<unsigned long long>(element.count) > body_size)
-      throw values.error({&element, 0}, "the header announces more instances than the data can hold (fix the counts)");
+      throw values.error({&element, 0},
+                         "the header announces more instances than the data can hold (fix the counts)");
     const bool is_vertex = static_cast<int>(e) == layout.vertex_element;
     const bool is_face = static_cast<int>(e) == layout.face_element;
     if (is_vertex) positions.reserve(static_cast<std::size_t>(element.count));
@@ -212,7 +230,8 @@ PolygonSoup read_body(const PlyHeader& header, const Layout& layout, std::size_t
     }
   }
   if (values.has_trailing_data())
-    throw InputError(file + ": unexpected data after the last element (the header's counts do not match the data)");
+    throw InputError(file +
+                     ": unexpected data after the last element (the header's counts do not match the data)");
   soup.V = positions.matrix();
   return soup;
 }

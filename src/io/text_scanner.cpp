@@ -9,7 +9,7 @@ namespace rq {
 
 LineScanner::LineScanner(std::string_view text, bool strip_comments)
     : text_(text), strip_comments_(strip_comments) {
-  constexpr std::string_view kUtf8ByteOrderMark = "\xEF\xBB\xBF";   // some editors start text files with it
+  constexpr std::string_view kUtf8ByteOrderMark = "\xEF\xBB\xBF";  // some editors start text files with it
   if (text_.substr(0, 3) == kUtf8ByteOrderMark) offset_ = 3;
 }
 
@@ -18,7 +18,8 @@ bool LineScanner::next(std::string_view& line) {
   const char* begin = text_.data() + offset_;
   const std::size_t left = text_.size() - offset_;
   const void* newline = std::memchr(begin, '\n', left);
-  const std::size_t length = newline ? static_cast<std::size_t>(static_cast<const char*>(newline) - begin) : left;
+  const std::size_t length =
+      newline ? static_cast<std::size_t>(static_cast<const char*>(newline) - begin) : left;
   offset_ += newline ? length + 1 : length;
   ++line_number_;
   line = std::string_view(begin, length);

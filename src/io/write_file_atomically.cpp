@@ -1,8 +1,9 @@
 // Atomic file writes: a temporary file in the target's folder, renamed onto the target on success.
+#include <unistd.h>
+
 #include <atomic>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "ricciquad/core/error.h"
 #include "ricciquad/io/write_mesh.h"
@@ -26,13 +27,18 @@ void write_file_atomically(const std::string& path, const std::function<void(std
   const fs::path target = fs::absolute(fs::path(path));
   const fs::path folder = target.parent_path();
   std::error_code error;
-  if (target.filename().empty()) throw InputError("cannot write " + path + ": the path names a folder, not a file");
+  if (target.filename().empty())
+    throw InputError("cannot write " + path + ": the path names a folder, not a file");
   if (!fs::is_directory(folder, error))
-    throw InputError("cannot write " + path + ": folder " + folder.string() + " does not exist (create it first)");
-  if (fs::is_directory(target, error)) throw InputError("cannot write " + path + ": a folder of that name exists");
+    throw InputError("cannot write " + path + ": folder " + folder.string() +
+                     " does not exist (create it first)");
+  if (fs::is_directory(target, error))
+    throw InputError("cannot write " + path + ": a folder of that name exists");
   const fs::path temporary = temporary_name(target);
   std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-  if (!out) throw InputError("cannot write " + path + ": folder " + folder.string() + " is not writable (check its permissions)");
+  if (!out)
+    throw InputError("cannot write " + path + ": folder " + folder.string() +
+                     " is not writable (check its permissions)");
   try {
     write(out);
     out.flush();

@@ -38,24 +38,29 @@ void append_row(std::string& out, std::string_view keyword, const Eigen::MatrixX
 }
 
 /// Throws unless M is #rows×cols with finite entries; `what` names a row ("vertex", "uv row").
-void require_finite(const std::string& path, const Eigen::MatrixXd& M, Eigen::Index cols, const std::string& what) {
+void require_finite(const std::string& path, const Eigen::MatrixXd& M, Eigen::Index cols,
+                    const std::string& what) {
   if (M.cols() != cols)
-    throw InputError("cannot write " + path + ": " + what + " values must have " + std::to_string(cols) + " columns, got " + std::to_string(M.cols()));
+    throw InputError("cannot write " + path + ": " + what + " values must have " + std::to_string(cols) +
+                     " columns, got " + std::to_string(M.cols()));
   for (Eigen::Index r = 0; r < M.rows(); ++r)
     for (Eigen::Index c = 0; c < cols; ++c)
       if (!std::isfinite(M(r, c)))
-        throw InputError("cannot write " + path + ": " + what + " " + std::to_string(r) + " has a non-finite value; nothing was written");
+        throw InputError("cannot write " + path + ": " + what + " " + std::to_string(r) +
+                         " has a non-finite value; nothing was written");
 }
 
 /// Throws unless F is #F×3 or #F×4 with indices into n_vertices vertices.
 void require_faces(const std::string& path, const Eigen::MatrixXi& F, Eigen::Index n_vertices) {
   if (F.cols() != 3 && F.cols() != 4)
-    throw InputError("cannot write " + path + ": faces must be triangles or quads (#F×3 or #F×4), got #F×" + std::to_string(F.cols()));
+    throw InputError("cannot write " + path + ": faces must be triangles or quads (#F×3 or #F×4), got #F×" +
+                     std::to_string(F.cols()));
   for (Eigen::Index f = 0; f < F.rows(); ++f)
     for (Eigen::Index k = 0; k < F.cols(); ++k)
       if (F(f, k) < 0 || F(f, k) >= n_vertices)
-        throw InputError("cannot write " + path + ": face " + std::to_string(f) + " refers to vertex " + std::to_string(F(f, k)) +
-                         ", but there are " + std::to_string(n_vertices) + " vertices");
+        throw InputError("cannot write " + path + ": face " + std::to_string(f) + " refers to vertex " +
+                         std::to_string(F(f, k)) + ", but there are " + std::to_string(n_vertices) +
+                         " vertices");
 }
 
 std::string obj_text(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, bool with_uv) {
@@ -102,7 +107,8 @@ std::string ply_text(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F) {
 }
 
 void write_text(const std::string& path, const std::string& text) {
-  write_file_atomically(path, [&](std::ostream& out) { out.write(text.data(), static_cast<std::streamsize>(text.size())); });
+  write_file_atomically(
+      path, [&](std::ostream& out) { out.write(text.data(), static_cast<std::streamsize>(text.size())); });
 }
 
 }  // namespace
@@ -110,13 +116,16 @@ void write_text(const std::string& path, const std::string& text) {
 void write_mesh(const std::string& path, const Eigen::MatrixXd& V, const Eigen::MatrixXi& F) {
   const std::string extension = lowercase_extension(path);
   if (extension != ".obj" && extension != ".off" && extension != ".ply")
-    throw InputError("cannot write " + path + ": unknown extension " + (extension.empty() ? std::string("(none)") : extension) +
-                     " (use .obj .off .ply)");
+    throw InputError("cannot write " + path + ": unknown extension " +
+                     (extension.empty() ? std::string("(none)") : extension) + " (use .obj .off .ply)");
   require_finite(path, V, 3, "vertex");
   require_faces(path, F, V.rows());
-  if (extension == ".obj") write_text(path, obj_text(V, F, false));
-  else if (extension == ".off") write_text(path, off_text(V, F));
-  else write_text(path, ply_text(V, F));
+  if (extension == ".obj")
+    write_text(path, obj_text(V, F, false));
+  else if (extension == ".off")
+    write_text(path, off_text(V, F));
+  else
+    write_text(path, ply_text(V, F));
 }
 
 void write_obj_with_uv(const std::string& path, const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
@@ -125,8 +134,8 @@ void write_obj_with_uv(const std::string& path, const Eigen::MatrixXd& V, const 
   require_faces(path, F, V.rows());
   require_finite(path, uv, 2, "uv row");
   if (uv.rows() != F.rows() * F.cols())
-    throw InputError("cannot write " + path + ": expected one uv row per face corner (" + std::to_string(F.rows() * F.cols()) +
-                     "), got " + std::to_string(uv.rows()));
+    throw InputError("cannot write " + path + ": expected one uv row per face corner (" +
+                     std::to_string(F.rows() * F.cols()) + "), got " + std::to_string(uv.rows()));
   std::string text;
   for (Eigen::Index r = 0; r < uv.rows(); ++r) append_row(text, "vt", uv, r);
   text += obj_text(V, F, true);
@@ -137,8 +146,8 @@ void write_polylines_obj(const std::string& path, const std::vector<Eigen::Matri
   for (std::size_t i = 0; i < polylines.size(); ++i) {
     require_finite(path, polylines[i], 3, "polyline " + std::to_string(i) + " point");
     if (polylines[i].rows() < 2)
-      throw InputError("cannot write " + path + ": polyline " + std::to_string(i) + " has " + std::to_string(polylines[i].rows()) +
-                       " points (a polyline needs at least 2)");
+      throw InputError("cannot write " + path + ": polyline " + std::to_string(i) + " has " +
+                       std::to_string(polylines[i].rows()) + " points (a polyline needs at least 2)");
   }
   std::string points, lines;
   long long next_vertex = 1;

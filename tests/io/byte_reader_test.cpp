@@ -20,7 +20,7 @@ TEST(ByteReader, ReadsBothByteOrders) {
 }
 
 TEST(ByteReader, ReadsBigEndianDouble) {
-  const std::string bytes("\x3f\xf8\0\0\0\0\0\0", 8);   // 1.5 in IEEE 754 binary64, big-endian
+  const std::string bytes("\x3f\xf8\0\0\0\0\0\0", 8);  // 1.5 in IEEE 754 binary64, big-endian
   double value = 0;
   ByteReader reader(bytes, ByteOrder::Big);
   ASSERT_TRUE(reader.read(value));

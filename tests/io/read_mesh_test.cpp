@@ -2,13 +2,13 @@
 #include "ricciquad/io/read_mesh.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <random>
 #include <sstream>
-#include <sys/stat.h>
 
 #include "ricciquad/core/error.h"
 #include "test_support.h"
@@ -90,7 +90,7 @@ TEST(ReadMesh, DamagedSharedMeshesGiveASoupOrAnInputError) {
       damaged[position(rng)] = static_cast<char>(byte(rng));
       reads_or_input_error(dir, name, damaged);
     }
-    EXPECT_GT(refused, 0);   // a cut through the vertex or face block breaks the counts or a line
+    EXPECT_GT(refused, 0);  // a cut through the vertex or face block breaks the counts or a line
   }
 }
 
@@ -105,9 +105,12 @@ TEST(ReadMesh, DoubleTorusKeepsItsPolygons) {
   const auto quads = manifest_column("quad"), polygons = manifest_column("poly");
   int n_quads = 0, n_polygons = 0, n_triangles = 0;
   for (const auto& face : soup.faces) {
-    if (face.size() == 3) ++n_triangles;
-    else if (face.size() == 4) ++n_quads;
-    else ++n_polygons;
+    if (face.size() == 3)
+      ++n_triangles;
+    else if (face.size() == 4)
+      ++n_quads;
+    else
+      ++n_polygons;
   }
   EXPECT_EQ(n_triangles, 0);
   EXPECT_EQ(n_quads, std::stoi(quads.at("double-torus-example.off")));
@@ -118,11 +121,13 @@ TEST(ReadMesh, DispatchesOnCaseInsensitiveExtension) {
   const std::string dir = test::temp_dir();
   test::write_text(dir + "/t.OFF", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
   test::write_text(dir + "/t.Obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-  test::write_text(dir + "/t.ply",
-                   "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-                   "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
-  test::write_text(dir + "/t.stl", "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
-                                   "endloop\nendfacet\nendsolid t\n");
+  test::write_text(
+      dir + "/t.ply",
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  test::write_text(dir + "/t.stl",
+                   "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
+                   "endloop\nendfacet\nendsolid t\n");
   for (const char* name : {"t.OFF", "t.Obj", "t.ply", "t.stl"}) {
     const PolygonSoup soup = read_mesh(dir + "/" + name);
     EXPECT_EQ(soup.V.rows(), 3) << name;
@@ -135,11 +140,12 @@ TEST(ReadMesh, FileProblemsAreInputErrors) {
   const std::string dir = test::temp_dir();
   EXPECT_EQ(read_error(dir + "/missing.obj"), dir + "/missing.obj: file not found (check the path)");
   test::write_text(dir + "/cloud.xyz", "1 2 3\n");
-  EXPECT_EQ(read_error(dir + "/cloud.xyz"), dir + "/cloud.xyz: unknown extension .xyz (use .obj .off .ply .stl)");
+  EXPECT_EQ(read_error(dir + "/cloud.xyz"),
+            dir + "/cloud.xyz: unknown extension .xyz (use .obj .off .ply .stl)");
   EXPECT_EQ(read_error(dir + "/noext"), dir + "/noext: unknown extension (none) (use .obj .off .ply .stl)");
   std::filesystem::create_directories(dir + "/folder.obj");
   EXPECT_EQ(read_error(dir + "/folder.obj"), dir + "/folder.obj: is a folder, not a mesh file");
-  ASSERT_EQ(::mkfifo((dir + "/pipe.obj").c_str(), 0600), 0);   // reading it would block forever
+  ASSERT_EQ(::mkfifo((dir + "/pipe.obj").c_str(), 0600), 0);  // reading it would block forever
   EXPECT_EQ(read_error(dir + "/pipe.obj"), dir + "/pipe.obj: is not a regular file (give a mesh file)");
 }
 

@@ -50,7 +50,8 @@ TEST(ReadObj, ResolvesNegativeIndicesAgainstVerticesSoFar) {
 }
 
 TEST(ReadObj, HandlesCrlfCommentsAndBlankLines) {
-  const PolygonSoup soup = read_obj("v 0 0 0\r\n\r\nv 1 0 0 # x axis\r\nv 0 1 0\r\n   \r\nf 1 2 3\r\n", "m.obj");
+  const PolygonSoup soup =
+      read_obj("v 0 0 0\r\n\r\nv 1 0 0 # x axis\r\nv 0 1 0\r\n   \r\nf 1 2 3\r\n", "m.obj");
   EXPECT_EQ(soup.V.rows(), 3);
   EXPECT_EQ(soup.V(1, 0), 1.0);
   ASSERT_EQ(soup.faces.size(), 1u);
@@ -85,13 +86,17 @@ TEST(ReadObj, EmptyFileGivesEmptySoup) {
 TEST(ReadObj, MalformedInputNamesFileAndLine) {
   EXPECT_EQ(obj_error("v 0 0 0\nv 1 2\n"), "bad.obj line 2: expected 3 coordinates, found 2");
   EXPECT_EQ(obj_error("v 0 zero 0\n"), "bad.obj line 1: non-numeric coordinate 'zero'");
-  EXPECT_EQ(obj_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n"), "bad.obj line 4: face corner 'x' does not start with a vertex index");
-  EXPECT_EQ(obj_error("v 0 0 0\nf 0 1 1\n"), "bad.obj line 2: vertex index 0 is invalid (OBJ indices start at 1)");
+  EXPECT_EQ(obj_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n"),
+            "bad.obj line 4: face corner 'x' does not start with a vertex index");
+  EXPECT_EQ(obj_error("v 0 0 0\nf 0 1 1\n"),
+            "bad.obj line 2: vertex index 0 is invalid (OBJ indices start at 1)");
   EXPECT_EQ(obj_error("v 0 0 0\nf 1 -2 1\n"),
             "bad.obj line 2: relative vertex index -2 points before the first vertex (only 1 defined so far)");
-  EXPECT_EQ(obj_error("v 0 0 0\nv 0 0 0\nf 1 2\n"), "bad.obj line 3: face has 2 vertices (a face needs at least 3)");
+  EXPECT_EQ(obj_error("v 0 0 0\nv 0 0 0\nf 1 2\n"),
+            "bad.obj line 3: face has 2 vertices (a face needs at least 3)");
   EXPECT_EQ(obj_error("v 0 0 0\nf 1 2 99999999999\n"), "bad.obj line 2: vertex index 99999999999 is too large");
-  EXPECT_EQ(obj_error("v 0 0 0\nf /1 1 1\n"), "bad.obj line 2: face corner '/1' does not start with a vertex index");
+  EXPECT_EQ(obj_error("v 0 0 0\nf /1 1 1\n"),
+            "bad.obj line 2: face corner '/1' does not start with a vertex index");
 }
 
 }  // namespace

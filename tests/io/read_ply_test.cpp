@@ -40,11 +40,13 @@ struct BinaryWriter {
 const char* kMixedHeader =
     "element vertex 4\nproperty double x\nproperty uchar red\nproperty float y\nproperty int16 z\n"
     "element edge 1\nproperty int vertex1\nproperty int vertex2\n"
-    "element face 2\nproperty list uchar float texcoord\nproperty list uint16 uint32 vertex_indices\nproperty uchar flags\n"
+    "element face 2\nproperty list uchar float texcoord\nproperty list uint16 uint32 vertex_indices\nproperty "
+    "uchar flags\n"
     "end_header\n";
 
 std::string mixed_binary_ply(bool big_endian) {
-  BinaryWriter w{big_endian, std::string("ply\nformat ") + (big_endian ? "binary_big_endian" : "binary_little_endian") +
+  BinaryWriter w{big_endian, std::string("ply\nformat ") +
+                                 (big_endian ? "binary_big_endian" : "binary_little_endian") +
                                  " 1.0\ncomment test\n" + kMixedHeader};
   const double xs[4] = {0.1, 1.0, 1.0, 0.0};
   const float ys[4] = {0.0f, 0.0f, 1.5f, 1.0f};
@@ -72,7 +74,7 @@ std::string mixed_binary_ply(bool big_endian) {
 
 void expect_mixed_geometry(const PolygonSoup& soup) {
   ASSERT_EQ(soup.V.rows(), 4);
-  EXPECT_EQ(soup.V(0, 0), 0.1);   // double read bit-exactly
+  EXPECT_EQ(soup.V(0, 0), 0.1);  // double read bit-exactly
   EXPECT_EQ(soup.V(2, 1), 1.5);
   EXPECT_EQ(soup.V(3, 2), -3.0);
   ASSERT_EQ(soup.faces.size(), 2u);
@@ -81,13 +83,18 @@ void expect_mixed_geometry(const PolygonSoup& soup) {
   EXPECT_FALSE(soup.from_stl);
 }
 
-TEST(ReadPly, BinaryLittleEndianWithMixedTypes) { expect_mixed_geometry(read_ply(mixed_binary_ply(false), "le.ply")); }
+TEST(ReadPly, BinaryLittleEndianWithMixedTypes) {
+  expect_mixed_geometry(read_ply(mixed_binary_ply(false), "le.ply"));
+}
 
-TEST(ReadPly, BinaryBigEndianWithMixedTypes) { expect_mixed_geometry(read_ply(mixed_binary_ply(true), "be.ply")); }
+TEST(ReadPly, BinaryBigEndianWithMixedTypes) {
+  expect_mixed_geometry(read_ply(mixed_binary_ply(true), "be.ply"));
+}
 
 TEST(ReadPly, AsciiWithMixedTypesAndVertexIndexName) {
-  const std::string text = std::string("ply\r\nformat ascii 1.0\r\n") + kMixedHeader +
-                           "0.1 200 0 0\n1 200 0 -1\n1 200 1.5 -2\n0 200 1 -3\n0 1\n2 0.5 0.25 4 0 1 2 3 9\n0 3 3 2 0 9\n";
+  const std::string text =
+      std::string("ply\r\nformat ascii 1.0\r\n") + kMixedHeader +
+      "0.1 200 0 0\n1 200 0 -1\n1 200 1.5 -2\n0 200 1 -3\n0 1\n2 0.5 0.25 4 0 1 2 3 9\n0 3 3 2 0 9\n";
   expect_mixed_geometry(read_ply(text, "a.ply"));
   const PolygonSoup soup = read_ply(
       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
@@ -97,8 +104,10 @@ TEST(ReadPly, AsciiWithMixedTypesAndVertexIndexName) {
 }
 
 TEST(ReadPly, PointCloudHasNoFaces) {
-  const PolygonSoup soup =
-      read_ply("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\nend_header\n1 2 3\n", "p.ply");
+  const PolygonSoup soup = read_ply(
+      "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float "
+      "z\nend_header\n1 2 3\n",
+      "p.ply");
   EXPECT_EQ(soup.V.rows(), 1);
   EXPECT_TRUE(soup.faces.empty());
 }
@@ -121,20 +130,27 @@ TEST(ReadPly, MalformedAsciiNamesFileLineAndElement) {
 }
 
 TEST(ReadPly, MissingGeometryPropertiesAreNamed) {
-  EXPECT_EQ(ply_error("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nend_header\n0 0\n"),
-            "bad.ply: the PLY vertex element has no scalar property 'z'");
-  EXPECT_EQ(ply_error("ply\nformat ascii 1.0\nelement face 0\nproperty list uchar int vertex_indices\nend_header\n"),
-            "bad.ply: the PLY header declares no 'vertex' element");
-  EXPECT_EQ(ply_error("ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\nproperty float y\nproperty float z\n"
-                      "element face 0\nproperty list uchar float vertex_indices\nend_header\n"),
-            "bad.ply: the PLY face element has no integer list property 'vertex_indices' (or 'vertex_index')");
+  EXPECT_EQ(
+      ply_error(
+          "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nend_header\n0 0\n"),
+      "bad.ply: the PLY vertex element has no scalar property 'z'");
+  EXPECT_EQ(
+      ply_error("ply\nformat ascii 1.0\nelement face 0\nproperty list uchar int vertex_indices\nend_header\n"),
+      "bad.ply: the PLY header declares no 'vertex' element");
+  EXPECT_EQ(
+      ply_error(
+          "ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\nproperty float y\nproperty float z\n"
+          "element face 0\nproperty list uchar float vertex_indices\nend_header\n"),
+      "bad.ply: the PLY face element has no integer list property 'vertex_indices' (or 'vertex_index')");
 }
 
 TEST(ReadPly, TruncatedBinaryNamesTheElement) {
   const std::string whole = mixed_binary_ply(false);
   const std::string message = ply_error(whole.substr(0, whole.size() - 5));
-  EXPECT_EQ(message.rfind("bad.ply: truncated binary data in face 1 of 2 (the file ends at byte ", 0), 0u) << message;
-  EXPECT_EQ(ply_error(whole + "x"), "bad.ply: unexpected data after the last element (the header's counts do not match the data)");
+  EXPECT_EQ(message.rfind("bad.ply: truncated binary data in face 1 of 2 (the file ends at byte ", 0), 0u)
+      << message;
+  EXPECT_EQ(ply_error(whole + "x"),
+            "bad.ply: unexpected data after the last element (the header's counts do not match the data)");
 }
 
 TEST(ReadPly, EveryTruncationOfABinaryFileIsAnInputError) {
@@ -147,10 +163,12 @@ TEST(ReadPly, EveryTruncationOfABinaryFileIsAnInputError) {
 
 TEST(ReadPly, ImpossibleCountsAreRefusedBeforeAllocating) {
   const std::string header =
-      "ply\nformat binary_little_endian 1.0\nelement vertex 2000000000\nproperty float x\nproperty float y\nproperty float z\n"
+      "ply\nformat binary_little_endian 1.0\nelement vertex 2000000000\nproperty float x\nproperty float "
+      "y\nproperty float z\n"
       "end_header\n";
-  EXPECT_EQ(ply_error(header + "0000"), "bad.ply: vertex 0 of 2000000000 (byte " + std::to_string(header.size()) +
-                                            "): the header announces more instances than the data can hold (fix the counts)");
+  EXPECT_EQ(ply_error(header + "0000"),
+            "bad.ply: vertex 0 of 2000000000 (byte " + std::to_string(header.size()) +
+                "): the header announces more instances than the data can hold (fix the counts)");
 }
 
 }  // namespace

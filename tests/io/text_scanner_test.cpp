@@ -65,7 +65,7 @@ TEST(ParseDouble, AcceptsDecimalExponentSignAndNonFinite) {
   EXPECT_TRUE(std::isnan(x));
   ASSERT_TRUE(parse_double("-inf", x));
   EXPECT_TRUE(std::isinf(x) && x < 0);
-  ASSERT_TRUE(parse_double("1e999", x));   // beyond double range: infinity, like strtod
+  ASSERT_TRUE(parse_double("1e999", x));  // beyond double range: infinity, like strtod
   EXPECT_TRUE(std::isinf(x) && x > 0);
   ASSERT_TRUE(parse_double("1e-400", x));  // underflows to zero
   EXPECT_EQ(x, 0.0);
@@ -83,7 +83,8 @@ TEST(ParseInteger, AcceptsSignedDecimalsAndRejectsTheRest) {
   EXPECT_EQ(i, -12);
   ASSERT_TRUE(parse_integer("+7", i));
   EXPECT_EQ(i, 7);
-  for (const char* bad : {"", "1.0", "1e3", "x", "+-1", "99999999999999999999"}) EXPECT_FALSE(parse_integer(bad, i)) << bad;
+  for (const char* bad : {"", "1.0", "1e3", "x", "+-1", "99999999999999999999"})
+    EXPECT_FALSE(parse_integer(bad, i)) << bad;
 }
 
 TEST(ErrorAtLine, NamesFileAndLine) {

@@ -62,7 +62,8 @@ TEST(WriteFileAtomically, MissingFolderIsAnInputErrorNamingIt) {
     write_file_atomically(path, [](std::ostream& out) { out << "x"; });
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "cannot write " + path + ": folder " + dir + "/no/such does not exist (create it first)");
+    EXPECT_EQ(std::string(e.what()),
+              "cannot write " + path + ": folder " + dir + "/no/such does not exist (create it first)");
   }
   EXPECT_EQ(entries_in(dir), 0);
 }
@@ -81,7 +82,8 @@ TEST(WriteFileAtomically, UnwritableFolderIsAnInputError) {
     write_file_atomically("/proc/rq-out.txt", [](std::ostream& out) { out << "x"; });
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "cannot write /proc/rq-out.txt: folder /proc is not writable (check its permissions)");
+    EXPECT_EQ(std::string(e.what()),
+              "cannot write /proc/rq-out.txt: folder /proc is not writable (check its permissions)");
   }
   EXPECT_FALSE(fs::exists("/proc/rq-out.txt"));
 }

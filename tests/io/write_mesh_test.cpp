@@ -28,7 +28,8 @@ Eigen::MatrixXd awkward_positions(int n) {
   for (int i = 0; i < n; ++i)
     for (int k = 0; k < 3; ++k) V(i, k) = std::ldexp(mantissa(rng), exponent(rng) / 10);
   V.row(0) << -0.0, 0.1, 1.0 / 3.0;
-  V.row(1) << std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::max(), -std::numeric_limits<double>::min();
+  V.row(1) << std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::max(),
+      -std::numeric_limits<double>::min();
   return V;
 }
 
@@ -43,7 +44,8 @@ void expect_bit_exact(const Eigen::MatrixXd& expected, const Eigen::MatrixXd& go
   ASSERT_EQ(got.rows(), expected.rows());
   ASSERT_EQ(got.cols(), expected.cols());
   for (Eigen::Index i = 0; i < expected.size(); ++i)
-    ASSERT_EQ(std::memcmp(&expected.data()[i], &got.data()[i], sizeof(double)), 0) << "entry " << i << ": " << expected.data()[i];
+    ASSERT_EQ(std::memcmp(&expected.data()[i], &got.data()[i], sizeof(double)), 0)
+        << "entry " << i << ": " << expected.data()[i];
 }
 
 void expect_same_faces(const Eigen::MatrixXi& F, const PolygonSoup& soup) {
@@ -85,7 +87,7 @@ TEST(WriteMesh, EverySharedTriangleMeshRoundTrips) {
     const PolygonSoup original = read_mesh(test::shared_mesh(name));
     bool triangles = true;
     for (const auto& face : original.faces) triangles = triangles && face.size() == 3;
-    if (!triangles) continue;   // double-torus-example.off has quads and n-gons
+    if (!triangles) continue;  // double-torus-example.off has quads and n-gons
     Eigen::MatrixXi F(original.faces.size(), 3);
     for (std::size_t f = 0; f < original.faces.size(); ++f)
       for (int j = 0; j < 3; ++j) F(f, j) = original.faces[f][j];
@@ -106,7 +108,8 @@ TEST(WriteMesh, RefusesNonFiniteValuesBeforeWritingAnything) {
   const std::string dir = test::temp_dir(), path = dir + "/m.obj";
   Eigen::MatrixXd V = awkward_positions(10);
   V(4, 1) = std::nan("");
-  EXPECT_EQ(write_error(path, V, faces_of(10, 3)), "cannot write " + path + ": vertex 4 has a non-finite value; nothing was written");
+  EXPECT_EQ(write_error(path, V, faces_of(10, 3)),
+            "cannot write " + path + ": vertex 4 has a non-finite value; nothing was written");
   V(4, 1) = std::numeric_limits<double>::infinity();
   test::write_text(path, "previous");
   EXPECT_THROW(write_mesh(path, V, faces_of(10, 3)), InputError);
@@ -117,12 +120,14 @@ TEST(WriteMesh, RefusesNonFiniteValuesBeforeWritingAnything) {
 TEST(WriteMesh, RefusesBadShapesAndExtensions) {
   const std::string dir = test::temp_dir();
   const Eigen::MatrixXd V = awkward_positions(5);
-  EXPECT_EQ(write_error(dir + "/m.stl", V, faces_of(5, 3)), "cannot write " + dir + "/m.stl: unknown extension .stl (use .obj .off .ply)");
+  EXPECT_EQ(write_error(dir + "/m.stl", V, faces_of(5, 3)),
+            "cannot write " + dir + "/m.stl: unknown extension .stl (use .obj .off .ply)");
   EXPECT_EQ(write_error(dir + "/m.obj", V, faces_of(5, 5)),
             "cannot write " + dir + "/m.obj: faces must be triangles or quads (#F×3 or #F×4), got #F×5");
   Eigen::MatrixXi F = faces_of(5, 3);
   F(1, 2) = 5;
-  EXPECT_EQ(write_error(dir + "/m.off", V, F), "cannot write " + dir + "/m.off: face 1 refers to vertex 5, but there are 5 vertices");
+  EXPECT_EQ(write_error(dir + "/m.off", V, F),
+            "cannot write " + dir + "/m.off: face 1 refers to vertex 5, but there are 5 vertices");
   EXPECT_EQ(write_error(dir + "/m.off", Eigen::MatrixXd::Zero(5, 2), faces_of(5, 3)),
             "cannot write " + dir + "/m.off: vertex values must have 3 columns, got 2");
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 0);

@@ -19,7 +19,7 @@ bool ply_scalar_is_integer(PlyScalar type);
 struct PlyProperty {
   std::string name;
   bool is_list = false;
-  PlyScalar count_type = PlyScalar::UInt8;   // lists only
+  PlyScalar count_type = PlyScalar::UInt8;  // lists only
   PlyScalar value_type = PlyScalar::Float32;
 };
 
@@ -38,8 +38,8 @@ enum class PlyFormat { Ascii, BinaryLittleEndian, BinaryBigEndian };
 struct PlyHeader {
   PlyFormat format = PlyFormat::Ascii;
   std::vector<PlyElement> elements;
-  std::size_t body_offset = 0;   // byte offset of the first data byte
-  int header_lines = 0;          // lines up to and including "end_header"
+  std::size_t body_offset = 0;  // byte offset of the first data byte
+  int header_lines = 0;         // lines up to and including "end_header"
 };
 
 /// Parses the header at the start of `bytes`; throws InputError naming `file` and the line.

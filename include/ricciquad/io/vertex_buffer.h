@@ -16,8 +16,11 @@ constexpr long long kMaxVertexIndex = std::numeric_limits<int>::max();
 /// Positions appended one at a time, handed over as a #V×3 matrix.
 class VertexBuffer {
  public:
+  /// Appends one position.
   void add(const std::array<double, 3>& p) { xyz_.insert(xyz_.end(), p.begin(), p.end()); }
+  /// Makes room for n_vertices positions (a count announced by the file's header).
   void reserve(std::size_t n_vertices) { xyz_.reserve(3 * n_vertices); }
+  /// Number of positions added so far.
   int size() const { return static_cast<int>(xyz_.size() / 3); }
   /// The #V×3 matrix of the positions added so far.
   Eigen::MatrixXd matrix() const;
