@@ -16,6 +16,21 @@ struct Dart {
   double back_angle;   // direction from `head` back into the arc, in its frame
 };
 
+/// The darts of a rectangular patch grouped into its 4 sides: a side ends at a dart whose end
+/// node is a corner (interior angle π/2).
+std::vector<std::vector<int>> rectangle_sides(const SkeletonPatch& patch) {
+  const int n = static_cast<int>(patch.arcs.size());
+  int first = 0;   // a dart that starts at a corner
+  while (patch.corner_quarters[static_cast<std::size_t>((first + n - 1) % n)] != 1) ++first;
+  std::vector<std::vector<int>> sides(1);
+  for (int k = 0; k < n; ++k) {
+    const int i = (first + k) % n;
+    sides.back().push_back(i);
+    if (patch.corner_quarters[static_cast<std::size_t>(i)] == 1 && k + 1 < n) sides.emplace_back();
+  }
+  return sides;
+}
+
 }  // namespace
 
 void skeleton_patches(Skeleton& skeleton) {
@@ -76,6 +91,7 @@ void skeleton_patches(Skeleton& skeleton) {
     } while (d != start && !visited[static_cast<std::size_t>(d)]);
     if (d != start) angles_ok = false;   // the traversal did not close up: inconsistent frames
     patch.rectangle = angles_ok && patch.corners == 4;
+    if (patch.rectangle) patch.sides = rectangle_sides(patch);
     skeleton.patches.push_back(patch);
   }
 }

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace rq {
@@ -58,7 +59,30 @@ TEST(SkeletonPatches, RectangleSplitByOneSeparatrixGivesTwoRectangles) {
   for (const SkeletonPatch& p : s.patches) {
     EXPECT_TRUE(p.rectangle);
     EXPECT_EQ(p.arcs.size(), 4u);
+    ASSERT_EQ(p.sides.size(), 4u);
+    for (const auto& side : p.sides) EXPECT_EQ(side.size(), 1u);
   }
+}
+
+TEST(SkeletonPatches, SideWithATJunctionHoldsTwoArcs) {
+  // A rectangle whose top side is split by a T-junction node 4 (straight angle inside).
+  Skeleton s = with_corners(4, Q);
+  SkeletonNode t;
+  t.kind = NodeKind::BoundaryHit;
+  t.total_angle = M_PI;
+  s.nodes.push_back(t);
+  s.arcs = {arc(ArcKind::Boundary, 0, 1, 0, Q), arc(ArcKind::Boundary, 1, 2, 0, Q), arc(ArcKind::Boundary, 2, 4, 0, M_PI),
+            arc(ArcKind::Boundary, 4, 3, 0, Q), arc(ArcKind::Boundary, 3, 0, 0, Q)};
+  skeleton_patches(s);
+  ASSERT_EQ(s.patches.size(), 1u);
+  const SkeletonPatch& p = s.patches[0];
+  EXPECT_TRUE(p.rectangle);
+  ASSERT_EQ(p.sides.size(), 4u);
+  std::vector<std::size_t> sizes;
+  for (const auto& side : p.sides) sizes.push_back(side.size());
+  std::sort(sizes.begin(), sizes.end());
+  EXPECT_EQ(sizes, (std::vector<std::size_t>{1, 1, 1, 2}));
+  EXPECT_TRUE(s.patches[0].corner_quarters[2] == 2);   // the dart into the T-junction: straight
 }
 
 TEST(SkeletonPatches, TriangleAndPentagonShapesAreNotRectangles) {
@@ -67,6 +91,7 @@ TEST(SkeletonPatches, TriangleAndPentagonShapesAreNotRectangles) {
   skeleton_patches(tri);
   ASSERT_EQ(tri.patches.size(), 1u);
   EXPECT_FALSE(tri.patches[0].rectangle);
+  EXPECT_TRUE(tri.patches[0].sides.empty());
   EXPECT_EQ(tri.patches[0].corners, 3);
 
   Skeleton concave = with_corners(6, Q);   // an L: five convex corners and one of 3π/2

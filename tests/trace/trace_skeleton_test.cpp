@@ -27,8 +27,10 @@ int count_kind(const Skeleton& s, NodeKind kind) {
 }
 
 /// Properties every skeleton must have: arcs between valid nodes, polylines that start and end
-/// at their nodes, every patch a rectangle, Euler characteristic of the graph = the surface's.
-void expect_valid(const Skeleton& s, const SeamlessCase& c) {
+/// at their nodes, every patch a rectangle whose opposite sides have equal uv length (up to
+/// `side_tolerance`, relative; the maps are exactly seamless unless a test perturbs them),
+/// Euler characteristic of the graph = the surface's.
+void expect_valid(const Skeleton& s, const SeamlessCase& c, double side_tolerance = 1e-9) {
   for (const std::string& w : s.warnings.messages) ADD_FAILURE() << w;
   EXPECT_TRUE(s.all_rectangles);
   for (const SkeletonPatch& p : s.patches) {
@@ -50,6 +52,15 @@ void expect_valid(const Skeleton& s, const SeamlessCase& c) {
     EXPECT_LT((lines[a].row(0).transpose() - from).norm(), 1e-12);
     EXPECT_LT((lines[a].row(lines[a].rows() - 1).transpose() - to).norm(), 1e-12);
     EXPECT_TRUE(lines[a].allFinite());
+  }
+  for (const SkeletonPatch& p : s.patches) {   // a flat rectangle: opposite sides equally long in uv
+    ASSERT_EQ(p.sides.size(), 4u);
+    double side[4] = {0, 0, 0, 0};
+    for (int k = 0; k < 4; ++k)
+      for (int i : p.sides[static_cast<std::size_t>(k)])
+        side[k] += s.arcs[static_cast<std::size_t>(p.arcs[static_cast<std::size_t>(i)])].uv_length;
+    EXPECT_NEAR(side[0], side[2], side_tolerance * (1 + side[0]));
+    EXPECT_NEAR(side[1], side[3], side_tolerance * (1 + side[1]));
   }
   const int euler = c.mesh.nVertices() - c.mesh.nEdges() + c.mesh.nFaces();
   EXPECT_EQ(static_cast<int>(s.nodes.size()) - static_cast<int>(s.arcs.size()) + static_cast<int>(s.patches.size()),
@@ -100,7 +111,7 @@ TEST(TraceSkeleton, MapTiltedByRoundingErrorsIsTracedConsistently) {
     const Skeleton s = trace(c);
     EXPECT_EQ(s.prongs, 2);
     EXPECT_EQ(s.patches.size(), 3u);
-    expect_valid(s, c);
+    expect_valid(s, c, 1e-9 + 2 * std::fabs(tilt));   // the tilted boundary skews sides by ~tilt
     for (const SkeletonArc& arc : s.arcs)
       if (arc.kind == ArcKind::Separatrix) EXPECT_NEAR(arc.uv_length, 1.0, 1e-8);
   }

@@ -61,6 +61,9 @@ struct SkeletonPatch {
   std::vector<int> corner_quarters;   // interior angle at each dart's end node, in units of π/2
   int corners = 0;                    // nodes where the interior angle is π/2
   bool rectangle = false;             // every angle π/2 or π, and exactly 4 corners
+  /// For a rectangle: its 4 sides in order, each the positions (into `arcs`) of its darts;
+  /// sides 0/2 and 1/3 are opposite (the equations quantization must satisfy). Empty otherwise.
+  std::vector<std::vector<int>> sides;
 };
 
 /// The traced skeleton (report key `skeleton{patches,arcs,t_junctions}`).
