@@ -17,6 +17,10 @@ void require_sizes(const Mesh& mesh, const Layout& uv, const CutGraph& cut, cons
   if (static_cast<int>(uv.uv.size()) != mesh.nCorners())
     throw InputError("trace: the seamless map has " + std::to_string(uv.uv.size()) + " corner uvs but the mesh has " +
                      std::to_string(mesh.nCorners()) + " corners; pass the layout of this mesh");
+  for (int c = 0; c < mesh.nCorners(); ++c)
+    if (!uv.uv[c].allFinite())
+      throw InputError("trace: the seamless map has a non-finite uv at corner " + std::to_string(c) + " (face " +
+                       std::to_string(c / 3) + "); pass a complete layout");
   require_cut_matches(mesh, cut);
   if (static_cast<int>(valence.size()) != mesh.nVertices())
     throw InputError("trace: the valence array has " + std::to_string(valence.size()) + " entries but the mesh has " +

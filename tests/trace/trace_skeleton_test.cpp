@@ -313,6 +313,11 @@ TEST(TraceSkeleton, RejectsMismatchedInputsAndNonSeamlessMaps) {
   EXPECT_THROW(trace_skeleton(c.mesh, c.uv, c.cut, short_valence), InputError);
   c.valence[0] = 2;   // a corner of angle π/2 declared straight
   EXPECT_THROW(trace_skeleton(c.mesh, c.uv, c.cut, c.valence), NumericalError);
+  c.valence[0] = 1;
+  c.uv.uv[4].x() = std::nan("");
+  EXPECT_THROW(trace_skeleton(c.mesh, c.uv, c.cut, c.valence), InputError);
+  c.uv.uv[4] = c.uv.uv[3];   // a degenerate (zero-area) uv triangle
+  EXPECT_THROW(trace_skeleton(c.mesh, c.uv, c.cut, c.valence), NumericalError);
 }
 
 }  // namespace
