@@ -2,6 +2,7 @@
 #pragma once
 #include <vector>
 
+#include "ricciquad/conformal/sparse_cholesky.h"
 #include "ricciquad/core/diagnostics.h"
 #include "ricciquad/mesh/mesh.h"
 
@@ -11,7 +12,11 @@ struct RicciFlowOptions {
   double tolerance = 1e-10;   // max |target − angle sum| at convergence
   int max_iterations = 200;
   ProgressSink progress;
+  LinearSolver solver = LinearSolver::Auto;   // Newton system backend (sparse_cholesky.h)
 };
+
+/// Tolerance on Gauss–Bonnet: |Σ curvature of the targets − 2π·χ| per connected component.
+constexpr double gauss_bonnet_tolerance = 1e-9;
 
 /// A discrete conformal metric: per-vertex log scale u and the resulting edge lengths
 /// l_ij = exp((u_i+u_j)/2)·l⁰_ij on the mesh's own triangulation.
@@ -29,6 +34,12 @@ struct ConeMetric {
 /// Pinkall 2008; Gu–Luo–Sun–Wu 2018): Hessian = cotan Laplacian, CHOLMOD with re-used
 /// symbolic factorization, backtracking line search, gauge fixed. Throws NumericalError when
 /// it does not converge or the converged metric has degenerate triangles (naming where).
+/// Energy convention: E(u) with ∇E = Θ̂ − Θ(u) and ∇²E = cotan Laplacian (convex). Gauge: u = 0
+/// at the first vertex of every connected component (its row and column are replaced by the
+/// identity; the step of the others is the exact Newton step, since E is invariant under
+/// u ↦ u + const). Boundary vertices are ordinary unknowns whose targets are angle sums.
+/// Throws InputError when sizes mismatch, lengths are not positive, or the targets violate
+/// Gauss–Bonnet (Σ Θ̂ over a component ≠ π·#faces) by more than gauss_bonnet_tolerance.
 ConeMetric ricci_flow(const Mesh& mesh, const EdgeData<double>& initial_lengths,
                       const VertexData<double>& target_angles, const RicciFlowOptions& options = {});
 

@@ -1,0 +1,45 @@
+// Sparse symmetric positive-definite solver with the symbolic analysis done once (DESIGN.md §3.1).
+#pragma once
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "ricciquad/conformal/cotan_laplacian.h"
+
+namespace rq {
+
+/// Which factorization backs SparseCholesky.
+enum class LinearSolver {
+  Auto,            // SimplicialLDLT below auto_solver_threshold vertices, CHOLMOD above
+  Cholmod,         // CHOLMOD supernodal LLᵀ (uses the system BLAS)
+  SimplicialLDLT   // Eigen's simplicial LDLᵀ with AMD ordering
+};
+
+/// Size (rows) from which LinearSolver::Auto picks CHOLMOD (measured in bench/RESULTS.md).
+constexpr int auto_solver_threshold = 20000;
+
+/// Factorizes matrices that all share one LaplacianPattern: the fill-reducing ordering and
+/// symbolic factorization are computed in the constructor, each factorize() is numeric only.
+class SparseCholesky {
+ public:
+  SparseCholesky(const LaplacianPattern& pattern, LinearSolver solver);
+  ~SparseCholesky();
+  SparseCholesky(const SparseCholesky&) = delete;
+  SparseCholesky& operator=(const SparseCholesky&) = delete;
+
+  /// Numeric factorization of the matrix with the pattern's lower-triangle `values`. Throws
+  /// NumericalError naming the row (vertex) where the matrix is not positive definite.
+  void factorize(const std::vector<double>& values);
+  /// Solves A·x = b with the last factorization.
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
+  /// The backend actually used (Auto resolved).
+  LinearSolver backend() const { return backend_; }
+
+  class Backend;
+
+ private:
+  LinearSolver backend_;
+  std::unique_ptr<Backend> impl_;
+};
+
+}  // namespace rq

@@ -1,0 +1,132 @@
+// CHOLMOD supernodal and Eigen SimplicialLDLT behind one interface (DESIGN.md §3.1).
+#include "ricciquad/conformal/sparse_cholesky.h"
+
+#include <suitesparse/cholmod.h>
+
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "ricciquad/core/error.h"
+
+namespace rq {
+
+class SparseCholesky::Backend {
+ public:
+  virtual ~Backend() = default;
+  virtual void factorize(const std::vector<double>& values) = 0;
+  virtual Eigen::VectorXd solve(const Eigen::VectorXd& b) const = 0;
+};
+
+namespace {
+
+[[noreturn]] void throw_not_positive_definite(int row) {
+  throw NumericalError("conformal: the Hessian (cotan Laplacian) is not positive definite at vertex " +
+                       std::to_string(row) +
+                       ": the triangles around it have degenerated; refine the mesh near that vertex "
+                       "(refine_around_cones) or move the cone away from it");
+}
+
+class CholmodBackend final : public SparseCholesky::Backend {
+ public:
+  explicit CholmodBackend(const LaplacianPattern& p) {
+    cholmod_start(&common_);
+    common_.supernodal = CHOLMOD_SUPERNODAL;
+    common_.print = 0;
+    common_.error_handler = nullptr;
+    const auto n = static_cast<std::size_t>(p.size);
+    matrix_ = cholmod_allocate_sparse(n, n, static_cast<std::size_t>(p.nonzeros()), 1, 1, -1, CHOLMOD_REAL, &common_);
+    if (!matrix_) throw NumericalError("conformal: CHOLMOD could not allocate the Hessian (out of memory?)");
+    std::copy(p.column_start.begin(), p.column_start.end(), static_cast<int*>(matrix_->p));
+    std::copy(p.row_index.begin(), p.row_index.end(), static_cast<int*>(matrix_->i));
+    std::fill_n(static_cast<double*>(matrix_->x), p.nonzeros(), 0.0);
+    factor_ = cholmod_analyze(matrix_, &common_);
+    if (!factor_) throw NumericalError("conformal: CHOLMOD symbolic analysis failed (status " +
+                                       std::to_string(common_.status) + ")");
+  }
+  ~CholmodBackend() override {
+    cholmod_free_factor(&factor_, &common_);
+    cholmod_free_sparse(&matrix_, &common_);
+    cholmod_finish(&common_);
+  }
+  void factorize(const std::vector<double>& values) override {
+    std::copy(values.begin(), values.end(), static_cast<double*>(matrix_->x));
+    const int ok = cholmod_factorize(matrix_, factor_, &common_);
+    if (common_.status == CHOLMOD_NOT_POSDEF) {
+      const int k = static_cast<int>(factor_->minor);
+      throw_not_positive_definite(factor_->Perm ? static_cast<const int*>(factor_->Perm)[k] : k);
+    }
+    if (!ok || common_.status < CHOLMOD_OK)
+      throw NumericalError("conformal: CHOLMOD factorization failed (status " + std::to_string(common_.status) + ")");
+  }
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const override {
+    cholmod_dense rhs{};
+    rhs.nrow = rhs.d = static_cast<std::size_t>(b.size());
+    rhs.ncol = 1;
+    rhs.nzmax = rhs.nrow;
+    rhs.x = const_cast<double*>(b.data());
+    rhs.xtype = CHOLMOD_REAL;
+    rhs.dtype = CHOLMOD_DOUBLE;
+    cholmod_dense* x = cholmod_solve(CHOLMOD_A, factor_, &rhs, &common_);
+    if (!x) throw NumericalError("conformal: CHOLMOD solve failed (status " + std::to_string(common_.status) + ")");
+    Eigen::VectorXd out = Eigen::Map<const Eigen::VectorXd>(static_cast<const double*>(x->x), b.size());
+    cholmod_free_dense(&x, &common_);
+    return out;
+  }
+
+ private:
+  mutable cholmod_common common_{};
+  cholmod_sparse* matrix_ = nullptr;
+  cholmod_factor* factor_ = nullptr;
+};
+
+class EigenLdltBackend final : public SparseCholesky::Backend {
+ public:
+  explicit EigenLdltBackend(const LaplacianPattern& p) : matrix_(p.size, p.size) {
+    matrix_.reserve(p.nonzeros());
+    std::vector<Eigen::Triplet<double>> entries;
+    entries.reserve(static_cast<std::size_t>(p.nonzeros()));
+    for (int j = 0; j < p.size; ++j)
+      for (int s = p.column_start[j]; s < p.column_start[j + 1]; ++s) entries.emplace_back(p.row_index[s], j, 1.0);
+    matrix_.setFromTriplets(entries.begin(), entries.end());   // same order as the pattern's slots
+    ldlt_.analyzePattern(matrix_);
+  }
+  void factorize(const std::vector<double>& values) override {
+    std::copy(values.begin(), values.end(), matrix_.valuePtr());
+    ldlt_.factorize(matrix_);
+    const int bad = first_nonpositive_pivot();
+    if (bad >= 0) throw_not_positive_definite(bad);
+    if (ldlt_.info() != Eigen::Success) throw NumericalError("conformal: SimplicialLDLT factorization failed");
+  }
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const override { return ldlt_.solve(b); }
+
+ private:
+  /// Vertex of the first pivot D_kk ≤ 0 (LDLᵀ accepts indefinite matrices silently), or −1.
+  int first_nonpositive_pivot() const {
+    const Eigen::VectorXd d = ldlt_.vectorD();
+    for (int k = 0; k < d.size(); ++k)
+      if (!(d[k] > 0)) return ldlt_.permutationPinv().indices()[k];
+    return -1;
+  }
+  Eigen::SparseMatrix<double> matrix_;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt_;
+};
+
+}  // namespace
+
+SparseCholesky::SparseCholesky(const LaplacianPattern& pattern, LinearSolver solver)
+    : backend_(solver == LinearSolver::Auto
+                   ? (pattern.size < auto_solver_threshold ? LinearSolver::SimplicialLDLT : LinearSolver::Cholmod)
+                   : solver) {
+  if (backend_ == LinearSolver::Cholmod) impl_ = std::make_unique<CholmodBackend>(pattern);
+  else impl_ = std::make_unique<EigenLdltBackend>(pattern);
+}
+
+SparseCholesky::~SparseCholesky() = default;
+
+void SparseCholesky::factorize(const std::vector<double>& values) { impl_->factorize(values); }
+
+Eigen::VectorXd SparseCholesky::solve(const Eigen::VectorXd& b) const { return impl_->solve(b); }
+
+}  // namespace rq

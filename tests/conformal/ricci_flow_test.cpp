@@ -1,0 +1,154 @@
+// Ricci flow: the analytic cases of issue 3 (flat grids, flat cube, flat torus) and its failures.
+#include "ricciquad/conformal/ricci_flow.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "ricciquad/core/error.h"
+#include "ricciquad/mesh/generators.h"
+#include "ricciquad/mesh/intrinsic_geometry.h"
+
+namespace rq {
+namespace {
+
+/// The regular target of every vertex: 2π inside, π on the boundary.
+VertexData<double> regular_targets(const Mesh& m) {
+  VertexData<double> t(static_cast<std::size_t>(m.nVertices()));
+  for (int v = 0; v < m.nVertices(); ++v) t[v] = m.isBoundary(Vertex{v}) ? M_PI : 2 * M_PI;
+  return t;
+}
+
+/// Angle sums of the metric `lengths`.
+VertexData<double> sums_of(const Mesh& m, const EdgeData<double>& lengths) {
+  return angle_sums(m, corner_angles(m, lengths));
+}
+
+/// Indices of the vertices of V nearest to each of the 8 cube corners (±1,±1,±1)/√3.
+std::vector<int> cube_corners(const Eigen::MatrixXd& V) {
+  std::vector<int> out;
+  for (int s = 0; s < 8; ++s) {
+    const Eigen::RowVector3d c((s & 1) ? 1 : -1, (s & 2) ? 1 : -1, (s & 4) ? 1 : -1);
+    Eigen::Index best;
+    (V.rowwise() - c.normalized()).rowwise().squaredNorm().minCoeff(&best);
+    out.push_back(static_cast<int>(best));
+  }
+  return out;
+}
+
+void expect_decreasing(const std::vector<double>& history) {
+  ASSERT_FALSE(history.empty());
+  for (std::size_t i = 1; i < history.size(); ++i) EXPECT_LT(history[i], history[i - 1]) << "iteration " << i;
+}
+
+TEST(RicciFlow, PlanarGridWithItsOwnAnglesStaysAtZero) {
+  const TriangleArrays g = grid_rectangle(6, 4, 3.0, 2.0);
+  const Mesh m(static_cast<int>(g.V.rows()), g.F);
+  const EdgeData<double> l0 = edge_lengths(m, g.V);
+  const ConeMetric metric = ricci_flow(m, l0, sums_of(m, l0));
+  EXPECT_LE(metric.iterations, 1);
+  for (int v = 0; v < m.nVertices(); ++v) EXPECT_NEAR(metric.u[v], 0.0, 1e-12);
+  EXPECT_LE(metric.max_angle_error, 1e-10);
+  EXPECT_EQ(metric.residual_history.size(), static_cast<std::size_t>(metric.iterations) + 1);
+}
+
+TEST(RicciFlow, FlatSquareWithFourCornersKeepsItsMetric) {
+  const TriangleArrays g = grid_rectangle(5, 5, 1.0, 1.0);
+  const Mesh m(static_cast<int>(g.V.rows()), g.F);
+  VertexData<double> targets = regular_targets(m);
+  for (int corner : {0, 5, 30, 35}) targets[corner] = M_PI / 2;
+  const ConeMetric metric = ricci_flow(m, edge_lengths(m, g.V), targets);
+  EXPECT_LE(metric.iterations, 1);
+  for (int v = 0; v < m.nVertices(); ++v) EXPECT_NEAR(metric.u[v], metric.u[0], 1e-12);
+}
+
+TEST(RicciFlow, BumpedSquareWithFourCornersBecomesFlat) {
+  TriangleArrays g = grid_rectangle(12, 12, 1.0, 1.0);
+  for (int v = 0; v < g.V.rows(); ++v) g.V(v, 2) = 0.4 * std::sin(M_PI * g.V(v, 0)) * std::sin(M_PI * g.V(v, 1));
+  const Mesh m(static_cast<int>(g.V.rows()), g.F);
+  VertexData<double> targets = regular_targets(m);
+  for (int corner : {0, 12, 156, 168}) targets[corner] = M_PI / 2;
+  const ConeMetric metric = ricci_flow(m, edge_lengths(m, g.V), targets);
+  const VertexData<double> sums = sums_of(m, metric.lengths);
+  for (int v = 0; v < m.nVertices(); ++v) EXPECT_NEAR(sums[v], targets[v], 1e-10) << "vertex " << v;
+  EXPECT_GT(metric.iterations, 1);
+  EXPECT_LT(metric.iterations, 30);
+  expect_decreasing(metric.residual_history);
+}
+
+TEST(RicciFlow, SphericalCubeWithEightConesBecomesFlatCube) {
+  const TriangleArrays g = cube_surface(10, true);
+  const Mesh m(static_cast<int>(g.V.rows()), g.F);
+  VertexData<double> targets = regular_targets(m);
+  const std::vector<int> corners = cube_corners(g.V);
+  for (int c : corners) targets[c] = 3 * M_PI / 2;
+  std::vector<std::string> progress;
+  RicciFlowOptions options;
+  options.progress = [&](const std::string& line) { progress.push_back(line); };
+  const ConeMetric metric = ricci_flow(m, edge_lengths(m, g.V), targets, options);
+  const VertexData<double> sums = sums_of(m, metric.lengths);
+  for (int v = 0; v < m.nVertices(); ++v) EXPECT_NEAR(sums[v], targets[v], 1e-9) << "vertex " << v;
+  for (int c : corners) EXPECT_NEAR(sums[c], 3 * M_PI / 2, 1e-9);
+  EXPECT_LT(metric.iterations, 30);
+  EXPECT_EQ(progress.size(), static_cast<std::size_t>(metric.iterations));
+  EXPECT_LE(metric.max_angle_error, 1e-10);
+  expect_decreasing(metric.residual_history);
+}
+
+TEST(RicciFlow, TorusWithoutConesBecomesFlat) {
+  const TriangleArrays g = torus(30, 12, 2.0, 0.7);
+  const Mesh m(static_cast<int>(g.V.rows()), g.F);
+  for (LinearSolver solver : {LinearSolver::Cholmod, LinearSolver::SimplicialLDLT}) {
+    RicciFlowOptions options;
+    options.solver = solver;
+    const ConeMetric metric = ricci_flow(m, edge_lengths(m, g.V), regular_targets(m), options);
+    const VertexData<double> sums = sums_of(m, metric.lengths);
+    for (int v = 0; v < m.nVertices(); ++v) EXPECT_NEAR(sums[v], 2 * M_PI, 1e-10) << "vertex " << v;
+    EXPECT_GT(metric.iterations, 1);
+    EXPECT_LT(metric.iterations, 30);
+    expect_decreasing(metric.residual_history);
+  }
+}
+
+TEST(RicciFlow, GaugeVertexKeepsScaleZero) {
+  const TriangleArrays g = torus(16, 8, 2.0, 0.7);
+  const Mesh m(static_cast<int>(g.V.rows()), g.F);
+  const ConeMetric metric = ricci_flow(m, edge_lengths(m, g.V), regular_targets(m));
+  EXPECT_EQ(metric.u[0], 0.0);
+}
+
+TEST(RicciFlow, GaussBonnetViolationIsInputError) {
+  const TriangleArrays g = cube_surface(4, true);
+  const Mesh m(static_cast<int>(g.V.rows()), g.F);
+  VertexData<double> targets = regular_targets(m);   // Σ curvature 0, but χ = 2 needs 4π
+  EXPECT_THROW(ricci_flow(m, edge_lengths(m, g.V), targets), InputError);
+  const std::vector<int> corners = cube_corners(g.V);
+  for (int c : corners) targets[c] = 3 * M_PI / 2;
+  EXPECT_NO_THROW(ricci_flow(m, edge_lengths(m, g.V), targets));
+  targets[corners[0]] += 1e-8;   // off by 10× the tolerance
+  EXPECT_THROW(ricci_flow(m, edge_lengths(m, g.V), targets), InputError);
+}
+
+TEST(RicciFlow, MismatchedSizesAndBadLengthsAreInputErrors) {
+  const TriangleArrays g = torus(8, 6, 2.0, 0.7);
+  const Mesh m(static_cast<int>(g.V.rows()), g.F);
+  EdgeData<double> l0 = edge_lengths(m, g.V);
+  EXPECT_THROW(ricci_flow(m, l0, VertexData<double>(3, 2 * M_PI)), InputError);
+  EXPECT_THROW(ricci_flow(m, EdgeData<double>(5, 1.0), regular_targets(m)), InputError);
+  l0[7] = -1;
+  EXPECT_THROW(ricci_flow(m, l0, regular_targets(m)), InputError);
+}
+
+TEST(RicciFlow, TooFewIterationsIsNumericalError) {
+  const TriangleArrays g = cube_surface(6, true);
+  const Mesh m(static_cast<int>(g.V.rows()), g.F);
+  VertexData<double> targets = regular_targets(m);
+  for (int c : cube_corners(g.V)) targets[c] = 3 * M_PI / 2;
+  RicciFlowOptions options;
+  options.max_iterations = 1;
+  EXPECT_THROW(ricci_flow(m, edge_lengths(m, g.V), targets, options), NumericalError);
+}
+
+}  // namespace
+}  // namespace rq
