@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "ricciquad/conformal/conformal_energy.h"
 #include "ricciquad/conformal/conformal_lengths.h"
 #include "ricciquad/conformal/cotan_laplacian.h"
 #include "ricciquad/conformal/degenerate_triangles.h"
@@ -57,6 +58,80 @@ std::string describe(const char* what, int iteration, const FlowState& s) {
 /// Sufficient-decrease factor of the line search and its smallest step.
 constexpr double armijo_c = 1e-4;
 constexpr double min_step = 1e-12;
+/// A step with the previous factorization is tried after a full Newton step that shrank the
+/// residual at least this much, and kept when it shrinks ‖Θ̂ − Θ‖₂ at least chord_contraction.
+constexpr double reuse_after_contraction = 0.1;
+constexpr double chord_contraction = 0.25;
+
+/// The Newton iteration with its solver state.
+class NewtonFlow {
+ public:
+  NewtonFlow(const Mesh& mesh, const EdgeData<double>& lengths0, const VertexData<double>& targets,
+             const std::vector<int>& gauge, LinearSolver solver)
+      : mesh_(mesh), lengths0_(lengths0), targets_(targets), gauge_(gauge),
+        pattern_(laplacian_pattern(mesh, gauge)), solver_(pattern_, solver) {}
+
+  FlowState state(Eigen::VectorXd u) const { return flow_state(mesh_, lengths0_, targets_, std::move(u)); }
+
+  /// One iteration from s: a chord step with the previous factorization when the last step
+  /// converged fast and this one keeps doing so, otherwise a Newton step (Hessian = cotan
+  /// Laplacian at s) with backtracking. Returns the accepted state.
+  FlowState step(const FlowState& s, int iteration) {
+    if (reuse_next_) {
+      FlowState trial = state(s.u + direction(s));
+      if (trial.gradient.norm() <= chord_contraction * s.gradient.norm()) {
+        reuse_next_ = trial.residual <= reuse_after_contraction * s.residual;
+        return trial;
+      }
+    }
+    assemble_cotan_laplacian(mesh_, pattern_, corner_cotans(mesh_, s.lengths), hessian_);
+    solver_.factorize(hessian_);
+    ++factorizations_;
+    const Eigen::VectorXd d = direction(s);
+    const double slope = s.gradient.dot(d);   // directional derivative of E: −gᵀH⁻¹g < 0
+    const double norm0 = s.gradient.norm();
+    double energy0 = 0;
+    bool have_energy0 = false;
+    // Backtracking: accept t once ‖Θ̂ − Θ‖₂ decreased sufficiently (this is what works where
+    // energy differences drop below round-off), or else once the energy satisfies Armijo.
+    for (double t = 1; t >= min_step; t *= 0.5) {
+      FlowState trial = state(s.u + t * d);
+      bool accept = trial.gradient.norm() <= (1 - armijo_c * t) * norm0;
+      if (!accept) {
+        if (!have_energy0) energy0 = energy(s);
+        have_energy0 = true;
+        accept = energy(trial) <= energy0 + armijo_c * t * slope;
+      }
+      if (accept) {
+        reuse_next_ = t == 1 && trial.residual <= reuse_after_contraction * s.residual;
+        return trial;
+      }
+    }
+    throw NumericalError(describe("line search failed at iteration", iteration, s) +
+                         "; the metric is close to degenerate there: refine the mesh near that vertex");
+  }
+
+  int factorizations() const { return factorizations_; }
+
+ private:
+  /// Newton direction H⁻¹(Θ − Θ̂) with the current factorization; gauge vertices stay fixed.
+  Eigen::VectorXd direction(const FlowState& s) const {
+    Eigen::VectorXd rhs = -s.gradient;
+    for (int v : gauge_) rhs[v] = 0;
+    return solver_.solve(rhs);
+  }
+  double energy(const FlowState& s) const { return conformal_energy(mesh_, s.lengths, s.angles, targets_, s.u); }
+
+  const Mesh& mesh_;
+  const EdgeData<double>& lengths0_;
+  const VertexData<double>& targets_;
+  const std::vector<int>& gauge_;
+  LaplacianPattern pattern_;
+  SparseCholesky solver_;
+  std::vector<double> hessian_;
+  bool reuse_next_ = false;
+  int factorizations_ = 0;
+};
 
 }  // namespace
 
@@ -64,41 +139,21 @@ ConeMetric ricci_flow(const Mesh& mesh, const EdgeData<double>& initial_lengths,
                       const VertexData<double>& target_angles, const RicciFlowOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const std::vector<int> gauge = checked_gauge_vertices(mesh, initial_lengths, target_angles);
-  const LaplacianPattern pattern = laplacian_pattern(mesh, gauge);
-  SparseCholesky solver(pattern, options.solver);
-  std::vector<double> hessian;
+  NewtonFlow newton(mesh, initial_lengths, target_angles, gauge, options.solver);
 
   ConeMetric out;
-  FlowState s = flow_state(mesh, initial_lengths, target_angles, Eigen::VectorXd::Zero(mesh.nVertices()));
+  FlowState s = newton.state(Eigen::VectorXd::Zero(mesh.nVertices()));
   out.residual_history.push_back(s.residual);
   while (s.residual > options.tolerance) {
     if (out.iterations == options.max_iterations)
       throw NumericalError(describe("not converged after iteration", out.iterations, s) +
                            "; raise max_iterations, or check that the cones are reachable (refine_around_cones)");
-    assemble_cotan_laplacian(mesh, pattern, corner_cotans(mesh, s.lengths), hessian);
-    solver.factorize(hessian);
-    Eigen::VectorXd rhs = -s.gradient;
-    for (int v : gauge) rhs[v] = 0;
-    const Eigen::VectorXd step = solver.solve(rhs);
-
-    // Backtracking: accept once ‖Θ̂ − Θ‖₂ has decreased sufficiently (E is convex, and the Newton
-    // direction is a descent direction for both E and, near the solution, the gradient norm).
-    const double norm0 = s.gradient.norm();
-    double t = 1;
-    for (;; t *= 0.5) {
-      if (t < min_step)
-        throw NumericalError(describe("line search failed at iteration", out.iterations + 1, s) +
-                             "; the metric is close to degenerate there: refine the mesh near that vertex");
-      FlowState trial = flow_state(mesh, initial_lengths, target_angles, s.u + t * step);
-      if (trial.gradient.norm() <= (1 - armijo_c * t) * norm0) {
-        s = std::move(trial);
-        break;
-      }
-    }
+    s = newton.step(s, out.iterations + 1);
     ++out.iterations;
     out.residual_history.push_back(s.residual);
     if (options.progress) options.progress(describe("iteration", out.iterations, s));
   }
+  out.factorizations = newton.factorizations();
 
   require_nondegenerate_triangles(mesh, s.angles, target_angles);
   out.u = VertexData<double>(static_cast<std::size_t>(mesh.nVertices()));

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "ricciquad/conformal/cone_refinement.h"
 #include "ricciquad/core/error.h"
 #include "ricciquad/mesh/generators.h"
 #include "ricciquad/mesh/intrinsic_geometry.h"
@@ -148,6 +149,37 @@ TEST(RicciFlow, TooFewIterationsIsNumericalError) {
   RicciFlowOptions options;
   options.max_iterations = 1;
   EXPECT_THROW(ricci_flow(m, edge_lengths(m, g.V), targets, options), NumericalError);
+}
+
+/// A torus(24, 12) with one cone of valence 12 (6π, at a vertex of degree 6) and 8 of valence 3
+/// spread around it, so that the curvatures sum to 0.
+struct ValenceTwelveTorus {
+  TriangleArrays g = torus(24, 12, 2.0, 0.7);
+  std::vector<std::pair<int, double>> cones;
+  ValenceTwelveTorus() {
+    cones.push_back({0, 6 * M_PI});
+    for (int i = 0; i < 8; ++i) cones.push_back({(3 * i + 1) * 12 + (i % 2 ? 6 : 3), 3 * M_PI / 2});
+  }
+  VertexData<double> targets(const Mesh& m) const {
+    VertexData<double> t = regular_targets(m);
+    for (const auto& [v, angle] : cones) t[v] = angle;
+    return t;
+  }
+};
+
+TEST(RicciFlow, UnreachableConeNeedsRefinement) {
+  const ValenceTwelveTorus c;
+  const Mesh m(static_cast<int>(c.g.V.rows()), c.g.F);
+  ASSERT_EQ(m.degree(Vertex{0}), 6);
+  EXPECT_THROW(ricci_flow(m, edge_lengths(m, c.g.V), c.targets(m)), NumericalError);
+
+  const TriangleArrays r = refine_around_cones(c.g.V, c.g.F, c.cones);
+  const Mesh refined(static_cast<int>(r.V.rows()), r.F);
+  const VertexData<double> targets = c.targets(refined);
+  const ConeMetric metric = ricci_flow(refined, edge_lengths(refined, r.V), targets);
+  const VertexData<double> sums = sums_of(refined, metric.lengths);
+  for (int v = 0; v < refined.nVertices(); ++v) EXPECT_NEAR(sums[v], targets[v], 1e-10) << "vertex " << v;
+  EXPECT_LT(metric.iterations, 30);
 }
 
 }  // namespace

@@ -25,6 +25,7 @@ struct ConeMetric {
   EdgeData<double> lengths;
   int iterations = 0;
   int flips = 0;
+  int factorizations = 0;                 // numeric Hessian factorizations (≤ iterations)
   std::vector<double> residual_history;   // max |angle error| after each iteration, first = initial
   double max_angle_error = 0;
   double seconds = 0;
@@ -38,6 +39,9 @@ struct ConeMetric {
 /// at the first vertex of every connected component (its row and column are replaced by the
 /// identity; the step of the others is the exact Newton step, since E is invariant under
 /// u ↦ u + const). Boundary vertices are ordinary unknowns whose targets are angle sums.
+/// Steps: a Newton step with backtracking (accepted when ‖Θ̂ − Θ‖₂ decreases sufficiently, or
+/// else by Armijo on E); after a full step that cut the residual tenfold, the next step first
+/// re-uses the last factorization (a chord step) and keeps it if ‖Θ̂ − Θ‖₂ shrinks fourfold.
 /// Throws InputError when sizes mismatch, lengths are not positive, or the targets violate
 /// Gauss–Bonnet (Σ Θ̂ over a component ≠ π·#faces) by more than gauss_bonnet_tolerance.
 ConeMetric ricci_flow(const Mesh& mesh, const EdgeData<double>& initial_lengths,
