@@ -2,6 +2,7 @@
 #include "ricciquad/conformal/cone_refinement.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -25,20 +26,43 @@ class SplittableMesh {
 
   int face_count(int v) const { return static_cast<int>(incident_[v].size()); }
 
-  /// The incident face of v with the widest corner at v.
-  int widest_face(int v) const {
-    int best = -1;
-    double widest = -1;
-    for (int f : incident_[v]) {
-      const std::array<int, 3> t = rotated(f, v);
-      const Eigen::Vector3d a = points_[t[1]] - points_[v], b = points_[t[2]] - points_[v];
-      const double angle = std::atan2(a.cross(b).norm(), a.dot(b));
-      if (angle > widest) {
-        widest = angle;
-        best = f;
-      }
+  /// Splits every edge opposite v (halving every corner at v) until v has at least `faces`
+  /// incident faces: the fan stays as regular as it was.
+  void refine_to(int v, int faces) {
+    while (face_count(v) < faces) {
+      const std::vector<int> fan = incident_[v];
+      for (int f : fan) split_opposite(f, v);
     }
-    return best;
+  }
+
+  /// The vertices sharing a face with v.
+  std::vector<int> neighbours(int v) const {
+    std::vector<int> out;
+    for (int f : incident_[v])
+      for (int w : faces_[f])
+        if (w != v && std::find(out.begin(), out.end(), w) == out.end()) out.push_back(w);
+    return out;
+  }
+
+  /// Splits, at w, the edge opposite w's widest corner outside the fan of `cone` until w has at
+  /// least `faces` incident faces.
+  void refine_outside_fan(int w, int cone, int faces) {
+    while (face_count(w) < faces) {
+      int best = -1;
+      double widest = -1;
+      for (int f : incident_[w]) {
+        const std::array<int, 3> t = rotated(f, w);
+        if (t[1] == cone || t[2] == cone) continue;
+        const Eigen::Vector3d a = points_[t[1]] - points_[w], b = points_[t[2]] - points_[w];
+        const double angle = std::atan2(a.cross(b).norm(), a.dot(b));
+        if (angle > widest) {
+          widest = angle;
+          best = f;
+        }
+      }
+      if (best < 0) return;   // w has no face outside the fan
+      split_opposite(best, w);
+    }
   }
 
   /// Splits the edge of face f opposite v at its midpoint, with the face across it if any.
@@ -132,9 +156,15 @@ TriangleArrays refine_around_cones(const Eigen::MatrixXd& V, const Eigen::Matrix
                        std::to_string(target) + "; targets must be positive (valence·π/2)");
   }
   SplittableMesh mesh(V, F);
-  for (const auto& [vertex, target] : cone_targets)
-    while (mesh.face_count(vertex) < faces_needed_at_cone(target))
-      mesh.split_opposite(mesh.widest_face(vertex), vertex);
+  for (const auto& [vertex, target] : cone_targets) {
+    mesh.refine_to(vertex, faces_needed_at_cone(target));
+    if (target <= 2 * M_PI) continue;
+    // In the flat metric the link of a cone with n faces and angle Θ > 2π is a polygon with
+    // interior angles about π − Θ/n, so each link vertex has π + Θ/n left for its faces outside
+    // the fan: it needs as many of them as a cone of that angle.
+    const int outside = faces_needed_at_cone(M_PI + target / mesh.face_count(vertex));
+    for (int w : mesh.neighbours(vertex)) mesh.refine_outside_fan(w, vertex, 2 + outside);
+  }
   return mesh.arrays();
 }
 

@@ -1,6 +1,7 @@
 // Discrete Ricci flow: Newton's method on the convex discrete-conformal energy (DESIGN.md §3.1).
 #include "ricciquad/conformal/ricci_flow.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -58,10 +59,16 @@ std::string describe(const char* what, int iteration, const FlowState& s) {
 /// Sufficient-decrease factor of the line search and its smallest step.
 constexpr double armijo_c = 1e-4;
 constexpr double min_step = 1e-12;
+/// Largest change of any log scale u in one step (a trust region against wild first steps).
+constexpr double max_scale_change = 1.0;
+/// Relative round-off of an energy evaluation: ε·(|E| + #corners).
+constexpr double energy_roundoff = 1e-13;
 /// A step with the previous factorization is tried after a full Newton step that shrank the
 /// residual at least this much, and kept when it shrinks ‖Θ̂ − Θ‖₂ at least chord_contraction.
 constexpr double reuse_after_contraction = 0.1;
 constexpr double chord_contraction = 0.25;
+/// Largest diagonal shift (relative to the mean diagonal) tried on a singular Hessian.
+constexpr double max_shift = 1e-2;
 
 /// The Newton iteration with its solver state.
 class NewtonFlow {
@@ -84,24 +91,20 @@ class NewtonFlow {
         return trial;
       }
     }
-    assemble_cotan_laplacian(mesh_, pattern_, corner_cotans(mesh_, s.lengths), hessian_);
-    solver_.factorize(hessian_);
-    ++factorizations_;
+    factorize_hessian(s, iteration);
     const Eigen::VectorXd d = direction(s);
     const double slope = s.gradient.dot(d);   // directional derivative of E: −gᵀH⁻¹g < 0
     const double norm0 = s.gradient.norm();
-    double energy0 = 0;
-    bool have_energy0 = false;
-    // Backtracking: accept t once ‖Θ̂ − Θ‖₂ decreased sufficiently (this is what works where
-    // energy differences drop below round-off), or else once the energy satisfies Armijo.
-    for (double t = 1; t >= min_step; t *= 0.5) {
+    const double energy0 = energy(s);
+    const double roundoff = energy_roundoff * (std::abs(energy0) + mesh_.nCorners());
+    // Backtracking with Armijo on the convex energy E; where the predicted decrease is below the
+    // round-off of E (near the solution), on ‖Θ̂ − Θ‖₂ instead.
+    const double t0 = std::min(1.0, max_scale_change / d.lpNorm<Eigen::Infinity>());
+    for (double t = t0; t >= min_step; t *= 0.5) {
       FlowState trial = state(s.u + t * d);
-      bool accept = trial.gradient.norm() <= (1 - armijo_c * t) * norm0;
-      if (!accept) {
-        if (!have_energy0) energy0 = energy(s);
-        have_energy0 = true;
-        accept = energy(trial) <= energy0 + armijo_c * t * slope;
-      }
+      const bool accept = -armijo_c * t * slope > roundoff
+                              ? energy(trial) <= energy0 + armijo_c * t * slope
+                              : trial.gradient.norm() <= (1 - armijo_c * t) * norm0;
       if (accept) {
         reuse_next_ = t == 1 && trial.residual <= reuse_after_contraction * s.residual;
         return trial;
@@ -114,6 +117,26 @@ class NewtonFlow {
   int factorizations() const { return factorizations_; }
 
  private:
+  /// Factorizes the cotan Laplacian at s. Where triangles have degenerated (extended angles,
+  /// cotan 0) it may be only semi-definite: then a growing multiple of the identity is added
+  /// (Levenberg–Marquardt), which keeps the step a descent direction of E.
+  void factorize_hessian(const FlowState& s, int iteration) {
+    assemble_cotan_laplacian(mesh_, pattern_, corner_cotans(mesh_, s.lengths), hessian_);
+    double mean_diagonal = 0;
+    for (int slot : pattern_.diagonal_slot) mean_diagonal += hessian_[slot] / pattern_.size;
+    for (double shift = max_shift * 1e-12; !solver_.factorize(hessian_); shift *= 100) {
+      ++factorizations_;
+      if (shift > max_shift)
+        throw NumericalError("conformal: at iteration " + std::to_string(iteration) +
+                             " the Hessian is singular at vertex " + std::to_string(solver_.failed_row()) +
+                             " (every triangle around it has degenerated); refine the mesh near that vertex "
+                             "(refine_around_cones) or move the cone away from it");
+      for (int v = 0; v < pattern_.size; ++v)
+        if (!pattern_.pinned[v]) hessian_[pattern_.diagonal_slot[v]] += shift * mean_diagonal;
+    }
+    ++factorizations_;
+  }
+
   /// Newton direction H⁻¹(Θ − Θ̂) with the current factorization; gauge vertices stay fixed.
   Eigen::VectorXd direction(const FlowState& s) const {
     Eigen::VectorXd rhs = -s.gradient;

@@ -15,18 +15,12 @@ namespace rq {
 class SparseCholesky::Backend {
  public:
   virtual ~Backend() = default;
-  virtual void factorize(const std::vector<double>& values) = 0;
+  /// Numeric factorization; returns the row of a non-positive pivot, or −1 on success.
+  virtual int factorize(const std::vector<double>& values) = 0;
   virtual Eigen::VectorXd solve(const Eigen::VectorXd& b) const = 0;
 };
 
 namespace {
-
-[[noreturn]] void throw_not_positive_definite(int row) {
-  throw NumericalError("conformal: the Hessian (cotan Laplacian) is not positive definite at vertex " +
-                       std::to_string(row) +
-                       ": the triangles around it have degenerated; refine the mesh near that vertex "
-                       "(refine_around_cones) or move the cone away from it");
-}
 
 class CholmodBackend final : public SparseCholesky::Backend {
  public:
@@ -50,15 +44,16 @@ class CholmodBackend final : public SparseCholesky::Backend {
     cholmod_free_sparse(&matrix_, &common_);
     cholmod_finish(&common_);
   }
-  void factorize(const std::vector<double>& values) override {
+  int factorize(const std::vector<double>& values) override {
     std::copy(values.begin(), values.end(), static_cast<double*>(matrix_->x));
     const int ok = cholmod_factorize(matrix_, factor_, &common_);
     if (common_.status == CHOLMOD_NOT_POSDEF) {
       const int k = static_cast<int>(factor_->minor);
-      throw_not_positive_definite(factor_->Perm ? static_cast<const int*>(factor_->Perm)[k] : k);
+      return factor_->Perm ? static_cast<const int*>(factor_->Perm)[k] : k;
     }
     if (!ok || common_.status < CHOLMOD_OK)
       throw NumericalError("conformal: CHOLMOD factorization failed (status " + std::to_string(common_.status) + ")");
+    return -1;
   }
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const override {
     cholmod_dense rhs{};
@@ -92,12 +87,12 @@ class EigenLdltBackend final : public SparseCholesky::Backend {
     matrix_.setFromTriplets(entries.begin(), entries.end());   // same order as the pattern's slots
     ldlt_.analyzePattern(matrix_);
   }
-  void factorize(const std::vector<double>& values) override {
+  int factorize(const std::vector<double>& values) override {
     std::copy(values.begin(), values.end(), matrix_.valuePtr());
     ldlt_.factorize(matrix_);
     const int bad = first_nonpositive_pivot();
-    if (bad >= 0) throw_not_positive_definite(bad);
-    if (ldlt_.info() != Eigen::Success) throw NumericalError("conformal: SimplicialLDLT factorization failed");
+    if (bad < 0 && ldlt_.info() != Eigen::Success) return 0;
+    return bad;
   }
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const override { return ldlt_.solve(b); }
 
@@ -125,7 +120,10 @@ SparseCholesky::SparseCholesky(const LaplacianPattern& pattern, LinearSolver sol
 
 SparseCholesky::~SparseCholesky() = default;
 
-void SparseCholesky::factorize(const std::vector<double>& values) { impl_->factorize(values); }
+bool SparseCholesky::factorize(const std::vector<double>& values) {
+  failed_row_ = impl_->factorize(values);
+  return failed_row_ < 0;
+}
 
 Eigen::VectorXd SparseCholesky::solve(const Eigen::VectorXd& b) const { return impl_->solve(b); }
 

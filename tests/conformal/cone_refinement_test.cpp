@@ -38,7 +38,11 @@ TEST(ConeRefinement, FacesNeeded) {
 TEST(ConeRefinement, InteriorConeOfValenceTwelveOnATorus) {
   const TriangleArrays g = torus(12, 8, 2.0, 0.7);
   const TriangleArrays r = refine_and_check(g, {{0, 6 * M_PI}, {50, 3 * M_PI / 2}});
-  EXPECT_EQ(r.V.rows() - g.V.rows(), 13 - 6);   // one new vertex per added face at the cone
+  const Mesh after(static_cast<int>(r.V.rows()), r.F);
+  EXPECT_EQ(faces_at(after, 0), 24);   // 6 faces doubled twice: the first count ≥ 13
+  // The link of a cone above 2π: each of its vertices gets ≥ 2 + faces_needed(π + 6π/24) faces.
+  for (Halfedge h : after.outgoingHalfedges(Vertex{0}))
+    EXPECT_GE(faces_at(after, after.head(h).idx), 2 + faces_needed_at_cone(M_PI + 6 * M_PI / 24));
 }
 
 TEST(ConeRefinement, BoundaryCornersAndNeighbouringCones) {

@@ -151,14 +151,16 @@ TEST(RicciFlow, TooFewIterationsIsNumericalError) {
   EXPECT_THROW(ricci_flow(m, edge_lengths(m, g.V), targets, options), NumericalError);
 }
 
-/// A torus(24, 12) with one cone of valence 12 (6π, at a vertex of degree 6) and 8 of valence 3
-/// spread around it, so that the curvatures sum to 0.
-struct ValenceTwelveTorus {
-  TriangleArrays g = torus(24, 12, 2.0, 0.7);
+/// cube_surface(12, true) with a cone of valence 8 (4π) at the degree-6 vertex on top, the cube
+/// corners with valence 2 (x > 0) or 3 (x < 0): curvatures −2π + 4π + 2π = 4π = 2πχ.
+struct LargeConeOnSphere {
+  TriangleArrays g = cube_surface(12, true);
   std::vector<std::pair<int, double>> cones;
-  ValenceTwelveTorus() {
-    cones.push_back({0, 6 * M_PI});
-    for (int i = 0; i < 8; ++i) cones.push_back({(3 * i + 1) * 12 + (i % 2 ? 6 : 3), 3 * M_PI / 2});
+  LargeConeOnSphere() {
+    Eigen::Index top;
+    (g.V.rowwise() - Eigen::RowVector3d(0, 0, 1)).rowwise().squaredNorm().minCoeff(&top);
+    cones.push_back({static_cast<int>(top), 4 * M_PI});
+    for (int c : cube_corners(g.V)) cones.push_back({c, g.V(c, 0) > 0 ? M_PI : 3 * M_PI / 2});
   }
   VertexData<double> targets(const Mesh& m) const {
     VertexData<double> t = regular_targets(m);
@@ -167,10 +169,10 @@ struct ValenceTwelveTorus {
   }
 };
 
-TEST(RicciFlow, UnreachableConeNeedsRefinement) {
-  const ValenceTwelveTorus c;
+TEST(RicciFlow, LargeConeNeedsRefinement) {
+  const LargeConeOnSphere c;
   const Mesh m(static_cast<int>(c.g.V.rows()), c.g.F);
-  ASSERT_EQ(m.degree(Vertex{0}), 6);
+  ASSERT_EQ(m.degree(Vertex{c.cones[0].first}), 6);
   EXPECT_THROW(ricci_flow(m, edge_lengths(m, c.g.V), c.targets(m)), NumericalError);
 
   const TriangleArrays r = refine_around_cones(c.g.V, c.g.F, c.cones);

@@ -39,8 +39,8 @@ struct ConeMetric {
 /// at the first vertex of every connected component (its row and column are replaced by the
 /// identity; the step of the others is the exact Newton step, since E is invariant under
 /// u ↦ u + const). Boundary vertices are ordinary unknowns whose targets are angle sums.
-/// Steps: a Newton step with backtracking (accepted when ‖Θ̂ − Θ‖₂ decreases sufficiently, or
-/// else by Armijo on E); after a full step that cut the residual tenfold, the next step first
+/// Steps: a Newton step with backtracking (Armijo on E, or, where the predicted decrease is
+/// below E's round-off, sufficient decrease of ‖Θ̂ − Θ‖₂); after a full step that cut the residual tenfold, the next step first
 /// re-uses the last factorization (a chord step) and keeps it if ‖Θ̂ − Θ‖₂ shrinks fourfold.
 /// Throws InputError when sizes mismatch, lengths are not positive, or the targets violate
 /// Gauss–Bonnet (Σ Θ̂ over a component ≠ π·#faces) by more than gauss_bonnet_tolerance.

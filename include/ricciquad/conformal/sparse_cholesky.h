@@ -27,9 +27,12 @@ class SparseCholesky {
   SparseCholesky(const SparseCholesky&) = delete;
   SparseCholesky& operator=(const SparseCholesky&) = delete;
 
-  /// Numeric factorization of the matrix with the pattern's lower-triangle `values`. Throws
-  /// NumericalError naming the row (vertex) where the matrix is not positive definite.
-  void factorize(const std::vector<double>& values);
+  /// Numeric factorization of the matrix with the pattern's lower-triangle `values`; false when
+  /// the matrix is not (numerically) positive definite, see failed_row(). Throws NumericalError
+  /// when the solver itself fails (out of memory).
+  bool factorize(const std::vector<double>& values);
+  /// The row (vertex) where the last failed factorization found a non-positive pivot.
+  int failed_row() const { return failed_row_; }
   /// Solves A·x = b with the last factorization.
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
   /// The backend actually used (Auto resolved).
@@ -39,6 +42,7 @@ class SparseCholesky {
 
  private:
   LinearSolver backend_;
+  int failed_row_ = -1;
   std::unique_ptr<Backend> impl_;
 };
 
