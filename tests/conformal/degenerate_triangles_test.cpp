@@ -1,0 +1,47 @@
+// Degenerate-triangle detection names the face and the cone to refine around.
+#include "ricciquad/conformal/degenerate_triangles.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "ricciquad/core/error.h"
+#include "ricciquad/mesh/generators.h"
+#include "ricciquad/mesh/intrinsic_geometry.h"
+
+namespace rq {
+namespace {
+
+TEST(DegenerateTriangles, HealthyMetricPasses) {
+  const TriangleArrays g = torus(6, 4, 2.0, 0.7);
+  const Mesh m(static_cast<int>(g.V.rows()), g.F);
+  const VertexData<double> t(static_cast<std::size_t>(m.nVertices()), 2 * M_PI);
+  EXPECT_NO_THROW(require_nondegenerate_triangles(m, corner_angles(m, edge_lengths(m, g.V)), t));
+}
+
+TEST(DegenerateTriangles, BrokenTriangleInequalityNamesFaceAndCone) {
+  const TriangleArrays g = torus(6, 4, 2.0, 0.7);
+  const Mesh m(static_cast<int>(g.V.rows()), g.F);
+  EdgeData<double> l = edge_lengths(m, g.V);
+  const int f = 7;
+  const Halfedge h = m.halfedge(Face{f});
+  l[m.edge(h)] = l[m.edge(m.next(h))] + l[m.edge(m.prev(h))] + 0.1;   // angles 0, 0, π
+  VertexData<double> t(static_cast<std::size_t>(m.nVertices()), 2 * M_PI);
+  const int cone = m.tail(h).idx;   // in both faces of the broken edge
+  t[cone] = 3 * M_PI;
+  try {
+    require_nondegenerate_triangles(m, corner_angles(m, l), t);
+    FAIL() << "no error";
+  } catch (const NumericalError& e) {
+    const std::string msg = e.what();
+    const int other = m.face(m.twin(h)).idx;   // the broken edge degenerates both its faces
+    EXPECT_TRUE(msg.find("face " + std::to_string(f) + " ") != std::string::npos ||
+                msg.find("face " + std::to_string(other) + " ") != std::string::npos)
+        << msg;
+    EXPECT_NE(msg.find("near vertex " + std::to_string(cone)), std::string::npos) << msg;
+  }
+}
+
+}  // namespace
+}  // namespace rq
