@@ -16,8 +16,13 @@ int faces_needed_at_cone(double target_angle);
 /// the cone has at least faces_needed_at_cone(Θ) incident faces: each round splits every edge
 /// opposite the cone, with the two triangles beside it (one on the boundary), which doubles the
 /// cone's faces and halves each of its corners, so the fan stays as regular as it was. (Splitting
-/// an edge *incident* to the cone would not add a face there.) Input vertices keep their indices; new vertices are appended. Throws
-/// InputError for a cone index out of range, a non-positive target, or a non-manifold F.
+/// an edge *incident* to the cone would not add a face there.) Around a cone with Θ > 2π each
+/// link vertex then gets 2 + faces_needed_at_cone(π + Θ/n) faces (n = the cone's faces), by
+/// splitting the edge opposite its widest corner outside the fan: in the flat metric the link is
+/// a polygon with interior angles about π − Θ/n. This is not enough for Θ = 6π on a coarse mesh
+/// (the rings beyond degenerate too; see bench/RESULTS.md): that needs Ptolemy flips. Input
+/// vertices keep their indices; new vertices are appended. Throws InputError for a cone index
+/// out of range, a non-positive target, or a non-manifold F.
 TriangleArrays refine_around_cones(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                                    const std::vector<std::pair<int, double>>& cone_targets);
 

@@ -16,7 +16,7 @@ enum class LinearSolver {
 };
 
 /// Size (rows) from which LinearSolver::Auto picks CHOLMOD (measured in bench/RESULTS.md).
-constexpr int auto_solver_threshold = 20000;
+constexpr int auto_solver_threshold = 10000;
 
 /// Factorizes matrices that all share one LaplacianPattern: the fill-reducing ordering and
 /// symbolic factorization are computed in the constructor, each factorize() is numeric only.
