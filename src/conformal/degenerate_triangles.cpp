@@ -19,14 +19,20 @@ void require_nondegenerate_triangles(const Mesh& mesh, const CornerData<double>&
     }
   if (worst_face < 0) return;
 
-  int cone = -1;
-  double deviation = -1;
+  // Name the face's cone (largest |Θ̂ − regular|), or else its widest corner, where it collapsed.
+  int cone = -1, widest = -1;
+  double deviation = 0, widest_angle = -1;
   for (int k = 0; k < 3; ++k) {
-    const Vertex v = mesh.vertex(Face{worst_face}, k);
+    const Corner c = mesh.corner(Face{worst_face}, k);
+    const Vertex v = mesh.vertex(c);
     const double regular = mesh.isBoundary(v) ? M_PI : 2 * M_PI;
     if (std::abs(target_angles[v] - regular) > deviation) {
       deviation = std::abs(target_angles[v] - regular);
       cone = v.idx;
+    }
+    if (angles[c] > widest_angle) {
+      widest_angle = angles[c];
+      widest = v.idx;
     }
   }
   int degenerate = 0;
@@ -34,10 +40,13 @@ void require_nondegenerate_triangles(const Mesh& mesh, const CornerData<double>&
   std::ostringstream msg;
   msg << "conformal: the flat metric degenerates face " << worst_face << " (vertices "
       << mesh.vertex(Face{worst_face}, 0).idx << ", " << mesh.vertex(Face{worst_face}, 1).idx << ", "
-      << mesh.vertex(Face{worst_face}, 2).idx << "; smallest angle " << worst_angle << " rad; " << degenerate
-      << " degenerate corners in all): the fixed triangulation cannot carry the prescribed angle "
-      << target_angles[cone] << " at vertex " << cone
-      << "; refine the mesh near vertex " << cone << " (refine_around_cones, or a finer input mesh) or move the cone";
+      << mesh.vertex(Face{worst_face}, 2).idx << "; angle " << widest_angle << " at vertex " << widest << "; "
+      << degenerate << " degenerate corners in all): the fixed triangulation cannot carry ";
+  if (cone >= 0) msg << "the prescribed angle " << target_angles[cone] << " at vertex " << cone;
+  else msg << "the prescribed cone angles there";
+  const int where = cone >= 0 ? cone : widest;
+  msg << "; refine the mesh near vertex " << where
+      << " (refine_around_cones, or a finer input mesh) or move the cones away from it";
   throw NumericalError(msg.str());
 }
 

@@ -43,5 +43,25 @@ TEST(DegenerateTriangles, BrokenTriangleInequalityNamesFaceAndCone) {
   }
 }
 
+TEST(DegenerateTriangles, WithoutAConeNamesTheFlattenedCorner) {
+  const TriangleArrays g = torus(6, 4, 2.0, 0.7);
+  const Mesh m(static_cast<int>(g.V.rows()), g.F);
+  EdgeData<double> l = edge_lengths(m, g.V);
+  const Halfedge h = m.halfedge(Face{3});
+  l[m.edge(h)] = l[m.edge(m.next(h))] + l[m.edge(m.prev(h))] + 0.1;   // angle π opposite h
+  const VertexData<double> t(static_cast<std::size_t>(m.nVertices()), 2 * M_PI);
+  try {
+    require_nondegenerate_triangles(m, corner_angles(m, l), t);
+    FAIL() << "no error";
+  } catch (const NumericalError& e) {
+    const std::string msg = e.what();
+    // Both faces of the edge collapse, each with its angle π at the vertex opposite the edge.
+    const int a = m.tail(m.prev(h)).idx, b = m.tail(m.prev(m.twin(h))).idx;
+    EXPECT_TRUE(msg.find("near vertex " + std::to_string(a) + " ") != std::string::npos ||
+                msg.find("near vertex " + std::to_string(b) + " ") != std::string::npos)
+        << msg;
+  }
+}
+
 }  // namespace
 }  // namespace rq
