@@ -18,18 +18,21 @@ namespace rq {
 
 namespace {
 
-/// The metric at one u: lengths, corner angles and the energy gradient Θ̂ − Θ.
+/// The metric at one u: lengths, corner angles and the energy gradient Θ̂ − Θ. At a gauge vertex
+/// the gradient is set to 0 and its error kept apart: Σ_v (Θ̂_v − Θ_v) = Σ Θ̂ − π·#F for every u,
+/// so there it converges to the floating-point Gauss–Bonnet defect of the targets, not to 0.
 struct FlowState {
   Eigen::VectorXd u;
   EdgeData<double> lengths;
   CornerData<double> angles;
   Eigen::VectorXd gradient;
-  double residual = 0;   // max |gradient|
+  double residual = 0;   // max |gradient| over the other vertices
   int worst_vertex = 0;
+  double gauge_error = 0;   // max |Θ̂ − Θ| over the gauge vertices
 };
 
 FlowState flow_state(const Mesh& mesh, const EdgeData<double>& lengths0, const VertexData<double>& targets,
-                     Eigen::VectorXd u) {
+                     const std::vector<char>& gauge, Eigen::VectorXd u) {
   FlowState s;
   s.u = std::move(u);
   s.lengths = conformal_lengths(mesh, lengths0, s.u);
@@ -38,6 +41,10 @@ FlowState flow_state(const Mesh& mesh, const EdgeData<double>& lengths0, const V
   s.gradient.resize(mesh.nVertices());
   for (int v = 0; v < mesh.nVertices(); ++v) {
     s.gradient[v] = targets[v] - sums[v];
+    if (gauge[v]) {
+      s.gauge_error = std::max(s.gauge_error, std::abs(s.gradient[v]));
+      s.gradient[v] = 0;
+    }
     if (!(std::abs(s.gradient[v]) <= s.residual)) {   // also catches NaN
       s.residual = std::abs(s.gradient[v]);
       s.worst_vertex = v;
@@ -75,10 +82,12 @@ class NewtonFlow {
  public:
   NewtonFlow(const Mesh& mesh, const EdgeData<double>& lengths0, const VertexData<double>& targets,
              const std::vector<int>& gauge, LinearSolver solver)
-      : mesh_(mesh), lengths0_(lengths0), targets_(targets), gauge_(gauge),
+      : mesh_(mesh), lengths0_(lengths0), targets_(targets),
         pattern_(laplacian_pattern(mesh, gauge)), solver_(pattern_, solver) {}
 
-  FlowState state(Eigen::VectorXd u) const { return flow_state(mesh_, lengths0_, targets_, std::move(u)); }
+  FlowState state(Eigen::VectorXd u) const {
+    return flow_state(mesh_, lengths0_, targets_, pattern_.pinned, std::move(u));
+  }
 
   /// One iteration from s: a chord step with the previous factorization when the last step
   /// converged fast and this one keeps doing so, otherwise a Newton step (Hessian = cotan
@@ -139,16 +148,13 @@ class NewtonFlow {
 
   /// Newton direction H⁻¹(Θ − Θ̂) with the current factorization; gauge vertices stay fixed.
   Eigen::VectorXd direction(const FlowState& s) const {
-    Eigen::VectorXd rhs = -s.gradient;
-    for (int v : gauge_) rhs[v] = 0;
-    return solver_.solve(rhs);
+    return solver_.solve(-s.gradient);
   }
   double energy(const FlowState& s) const { return conformal_energy(mesh_, s.lengths, s.angles, targets_, s.u); }
 
   const Mesh& mesh_;
   const EdgeData<double>& lengths0_;
   const VertexData<double>& targets_;
-  const std::vector<int>& gauge_;
   LaplacianPattern pattern_;
   SparseCholesky solver_;
   std::vector<double> hessian_;
@@ -183,6 +189,7 @@ ConeMetric ricci_flow(const Mesh& mesh, const EdgeData<double>& initial_lengths,
   for (int v = 0; v < mesh.nVertices(); ++v) out.u[v] = s.u[v];
   out.lengths = std::move(s.lengths);
   out.max_angle_error = s.residual;
+  out.gauss_bonnet_defect = s.gauge_error;
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

@@ -124,6 +124,22 @@ TEST(RicciFlow, GaugeVertexKeepsScaleZero) {
   EXPECT_EQ(metric.u[0], 0.0);
 }
 
+TEST(RicciFlow, GaugeVertexCarriesTheTargetsGaussBonnetDefect) {
+  const TriangleArrays g = cube_surface(8, true);
+  const Mesh m(static_cast<int>(g.V.rows()), g.F);
+  VertexData<double> targets = regular_targets(m);
+  for (int c : cube_corners(g.V)) targets[c] = 3 * M_PI / 2;
+  targets[5] += 5e-10;   // within the Gauss–Bonnet tolerance, far above the flow's
+  const ConeMetric metric = ricci_flow(m, edge_lengths(m, g.V), targets);
+  const VertexData<double> sums = sums_of(m, metric.lengths);
+  long double defect = 0;   // Σ Θ̂ − Σ Θ: independent of the metric
+  for (int v = 0; v < m.nVertices(); ++v) defect += static_cast<long double>(targets[v]) - sums[v];
+  EXPECT_NEAR(metric.gauss_bonnet_defect, static_cast<double>(std::abs(defect)), 1e-11);
+  EXPECT_NEAR(metric.gauss_bonnet_defect, 5e-10, 1e-11);
+  EXPECT_LE(metric.max_angle_error, 1e-10);
+  for (int v = 1; v < m.nVertices(); ++v) EXPECT_NEAR(sums[v], targets[v], 1e-10) << "vertex " << v;
+}
+
 TEST(RicciFlow, GaussBonnetViolationIsInputError) {
   const TriangleArrays g = cube_surface(4, true);
   const Mesh m(static_cast<int>(g.V.rows()), g.F);

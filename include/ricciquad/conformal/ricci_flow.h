@@ -9,7 +9,7 @@
 namespace rq {
 
 struct RicciFlowOptions {
-  double tolerance = 1e-10;   // max |target − angle sum| at convergence
+  double tolerance = 1e-10;   // max |target − angle sum| at convergence (gauge vertices aside)
   int max_iterations = 200;
   ProgressSink progress;
   LinearSolver solver = LinearSolver::Auto;   // Newton system backend (sparse_cholesky.h)
@@ -27,7 +27,11 @@ struct ConeMetric {
   int flips = 0;
   int factorizations = 0;                 // numeric Hessian factorizations (≤ iterations)
   std::vector<double> residual_history;   // max |angle error| after each iteration, first = initial
-  double max_angle_error = 0;
+  double max_angle_error = 0;             // max |Θ̂ − Θ| over every vertex but the gauge vertices
+  /// |Θ̂ − Θ| at the gauge vertices: Σ_v (Θ̂_v − Θ_v) = Σ Θ̂ − π·#F for every metric, so there the
+  /// error is the targets' floating-point Gauss–Bonnet defect (≈ #V·1e-16 from rounding π),
+  /// which no metric can remove; at most gauss_bonnet_tolerance plus the other residuals.
+  double gauss_bonnet_defect = 0;
   double seconds = 0;
 };
 
