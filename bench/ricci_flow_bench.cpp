@@ -59,15 +59,12 @@ void BM_RicciFlow(benchmark::State& state) {
   const FlowCase& c = flow_case(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   rq::RicciFlowOptions options;
   options.solver = static_cast<rq::LinearSolver>(state.range(2));
-  int iterations = 0;
-  double residual = 0;
-  for (auto _ : state) {
-    const rq::ConeMetric m = rq::ricci_flow(*c.mesh, c.lengths, c.targets, options);
-    iterations = m.iterations;
-    residual = m.max_angle_error;
-  }
-  state.counters["newton_iterations"] = iterations;
-  state.counters["max_angle_error"] = residual;
+  rq::ConeMetric m;
+  for (auto _ : state) m = rq::ricci_flow(*c.mesh, c.lengths, c.targets, options);
+  state.counters["newton_iterations"] = m.iterations;
+  state.counters["factorizations"] = m.factorizations;
+  state.counters["max_angle_error"] = m.max_angle_error;
+  state.counters["gauss_bonnet_defect"] = m.gauss_bonnet_defect;
   set_common_counters(state, c);
 }
 
