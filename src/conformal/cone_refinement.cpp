@@ -65,6 +65,11 @@ class SplittableMesh {
     }
   }
 
+  bool face_has(int f, int v) const {
+    return f >= 0 && f < static_cast<int>(faces_.size()) &&
+           std::find(faces_[f].begin(), faces_[f].end(), v) != faces_[f].end();
+  }
+
   /// Splits the edge of face f opposite v at its midpoint, with the face across it if any.
   void split_opposite(int f, int v) {
     const std::array<int, 3> t = rotated(f, v);   // (v, p, q): the edge p→q is split
@@ -165,6 +170,14 @@ TriangleArrays refine_around_cones(const Eigen::MatrixXd& V, const Eigen::Matrix
     const int outside = faces_needed_at_cone(M_PI + target / mesh.face_count(vertex));
     for (int w : mesh.neighbours(vertex)) mesh.refine_outside_fan(w, vertex, 2 + outside);
   }
+  return mesh.arrays();
+}
+
+TriangleArrays split_opposite_edges(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+                                    const std::vector<std::pair<int, int>>& face_vertices) {
+  SplittableMesh mesh(V, F);
+  for (const auto& [face, vertex] : face_vertices)
+    if (mesh.face_has(face, vertex)) mesh.split_opposite(face, vertex);
   return mesh.arrays();
 }
 

@@ -50,4 +50,19 @@ void require_nondegenerate_triangles(const Mesh& mesh, const CornerData<double>&
   throw NumericalError(msg.str());
 }
 
+std::vector<Corner> flattened_corners(const Mesh& mesh, const CornerData<double>& angles) {
+  std::vector<Corner> out;
+  for (int f = 0; f < mesh.nFaces(); ++f) {
+    Corner widest = mesh.corner(Face{f}, 0);
+    bool degenerate = false;
+    for (int k = 0; k < 3; ++k) {
+      const Corner c = mesh.corner(Face{f}, k);
+      degenerate |= angles[c] < min_nondegenerate_angle;
+      if (angles[c] > angles[widest]) widest = c;
+    }
+    if (degenerate) out.push_back(widest);
+  }
+  return out;
+}
+
 }  // namespace rq

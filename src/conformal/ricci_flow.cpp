@@ -184,7 +184,7 @@ ConeMetric ricci_flow(const Mesh& mesh, const EdgeData<double>& initial_lengths,
   }
   out.factorizations = newton.factorizations();
 
-  require_nondegenerate_triangles(mesh, s.angles, target_angles);
+  if (options.check_degenerate) require_nondegenerate_triangles(mesh, s.angles, target_angles);
   out.u = VertexData<double>(static_cast<std::size_t>(mesh.nVertices()));
   for (int v = 0; v < mesh.nVertices(); ++v) out.u[v] = s.u[v];
   out.lengths = std::move(s.lengths);

@@ -65,5 +65,19 @@ TEST(ConeRefinement, BadConesAreInputErrors) {
   EXPECT_THROW(refine_around_cones(g.V, g.F, {{0, 0.0}}), InputError);
 }
 
+TEST(SplitOppositeEdges, SplitsOncePerValidPairKeepingTopology) {
+  const TriangleArrays g = torus(8, 6, 2.0, 0.7);
+  const Mesh before(static_cast<int>(g.V.rows()), g.F);
+  // Face 0's vertex 0, face 20's first vertex, and a pair whose face lacks the vertex (skipped).
+  const TriangleArrays r = split_opposite_edges(g.V, g.F, {{0, g.F(0, 0)}, {20, g.F(20, 1)}, {30, -5}});
+  EXPECT_EQ(r.V.rows(), g.V.rows() + 2);
+  EXPECT_EQ(r.F.rows(), g.F.rows() + 4);
+  EXPECT_EQ(r.V.topRows(g.V.rows()), g.V);
+  const Mesh after(static_cast<int>(r.V.rows()), r.F);
+  EXPECT_EQ(topology(after, r.V).euler, topology(before, g.V).euler);
+  const Eigen::RowVector3d midpoint = 0.5 * (g.V.row(g.F(0, 1)) + g.V.row(g.F(0, 2)));
+  EXPECT_EQ(r.V.row(g.V.rows()), midpoint);
+}
+
 }  // namespace
 }  // namespace rq

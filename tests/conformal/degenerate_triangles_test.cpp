@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -61,6 +62,19 @@ TEST(DegenerateTriangles, WithoutAConeNamesTheFlattenedCorner) {
                 msg.find("near vertex " + std::to_string(b) + " ") != std::string::npos)
         << msg;
   }
+}
+
+TEST(DegenerateTriangles, FlattenedCornersAreTheWidestOfEachBrokenFace) {
+  const TriangleArrays g = torus(6, 4, 2.0, 0.7);
+  const Mesh m(static_cast<int>(g.V.rows()), g.F);
+  EdgeData<double> l = edge_lengths(m, g.V);
+  EXPECT_TRUE(flattened_corners(m, corner_angles(m, l)).empty());
+  const Halfedge h = m.halfedge(Face{3}), t = m.twin(h);
+  l[m.edge(h)] = l[m.edge(m.next(h))] + l[m.edge(m.prev(h))] + l[m.edge(m.next(t))] + l[m.edge(m.prev(t))];
+  const std::vector<Corner> flat = flattened_corners(m, corner_angles(m, l));
+  ASSERT_EQ(flat.size(), 2u);   // both faces of the stretched edge, each flat opposite it
+  const int a = m.corner(m.prev(h)).idx, b = m.corner(m.prev(m.twin(h))).idx;   // listed by face
+  EXPECT_EQ(std::minmax(flat[0].idx, flat[1].idx), std::minmax(a, b));
 }
 
 }  // namespace

@@ -4,15 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <limits>
 #include <vector>
 
 #include "ricciquad/conformal/cone_refinement.h"
 #include "ricciquad/core/error.h"
-#include "ricciquad/io/read_mesh.h"
-#include "ricciquad/mesh/topology.h"
-#include "ricciquad/mesh/validate.h"
-#include "test_support.h"
 #include "ricciquad/mesh/generators.h"
 #include "ricciquad/mesh/intrinsic_geometry.h"
 
@@ -203,66 +198,6 @@ TEST(RicciFlow, LargeConeNeedsRefinement) {
   const VertexData<double> sums = sums_of(refined, metric.lengths);
   for (int v = 0; v < refined.nVertices(); ++v) EXPECT_NEAR(sums[v], targets[v], 1e-10) << "vertex " << v;
   EXPECT_LT(metric.iterations, 30);
-}
-
-/// `count` interior vertices of V spread by farthest-point sampling (Euclidean).
-std::vector<int> spread_interior_vertices(const Mesh& m, const Eigen::MatrixXd& V, int count) {
-  std::vector<int> picked;
-  Eigen::VectorXd distance = Eigen::VectorXd::Constant(m.nVertices(), std::numeric_limits<double>::infinity());
-  for (int v = 0; v < m.nVertices(); ++v)
-    if (m.isBoundary(Vertex{v})) distance[v] = -1;
-  int next = 0;
-  while (m.isBoundary(Vertex{next})) ++next;
-  for (int k = 0; k < count; ++k) {
-    picked.push_back(next);
-    distance = distance.cwiseMin((V.rowwise() - V.row(next)).rowwise().norm());
-    for (int v = 0; v < m.nVertices(); ++v)
-      if (m.isBoundary(Vertex{v})) distance[v] = -1;
-    distance.maxCoeff(&next);
-  }
-  return picked;
-}
-
-// Property test over the closed shared meshes that validate: |4χ| spread cones of valence 3
-// (genus 0) or 5 (genus ≥ 2) satisfy Gauss–Bonnet; after refine_around_cones the flow either
-// reaches every target within 1e-9 in < 30 iterations or — the fixed triangulation's known
-// limit — throws NumericalError naming the degenerate face. Most meshes must converge.
-// (Meshes with boundary need the cones stage's automatic corners: tested with the pipeline.)
-TEST(RicciFlowSharedMeshes, ClosedMeshesReachTheirTargetsOrNameTheDegenerateFace) {
-  int converged = 0, closed = 0;
-  for (const std::string& name : test::shared_mesh_names()) {
-    ValidatedMesh mesh;
-    try {
-      mesh = require_valid(read_mesh(test::shared_mesh(name)));
-    } catch (const InputError&) {
-      continue;   // the robustness meshes (non-manifold, polygonal) are io/validate's business
-    }
-    const Mesh input(static_cast<int>(mesh.V.rows()), mesh.F);
-    if (!input.boundaryLoops().empty()) continue;
-    SCOPED_TRACE(name);
-    ++closed;
-    const int euler = topology(input, mesh.V).euler;
-    std::vector<std::pair<int, double>> cones;
-    for (int v : spread_interior_vertices(input, mesh.V, std::abs(4 * euler)))
-      cones.push_back({v, (euler > 0 ? 3 : 5) * M_PI / 2});
-    const TriangleArrays refined = refine_around_cones(mesh.V, mesh.F, cones);
-    const Mesh m(static_cast<int>(refined.V.rows()), refined.F);
-    VertexData<double> targets = regular_targets(m);
-    for (const auto& [v, angle] : cones) targets[v] = angle;
-    try {
-      const ConeMetric metric = ricci_flow(m, edge_lengths(m, refined.V), targets);
-      const VertexData<double> sums = sums_of(m, metric.lengths);
-      double worst = 0;
-      for (int v = 0; v < m.nVertices(); ++v) worst = std::max(worst, std::abs(sums[v] - targets[v]));
-      EXPECT_LE(worst, 1e-9);
-      EXPECT_LT(metric.iterations, 30);
-      ++converged;
-    } catch (const NumericalError& e) {
-      EXPECT_NE(std::string(e.what()).find("degenerates face"), std::string::npos) << e.what();
-    }
-  }
-  EXPECT_GE(closed, 8);
-  EXPECT_GE(2 * converged, closed);
 }
 
 }  // namespace

@@ -26,4 +26,10 @@ int faces_needed_at_cone(double target_angle);
 TriangleArrays refine_around_cones(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                                    const std::vector<std::pair<int, double>>& cone_targets);
 
+/// Splits, for every (face, vertex of that face), the face's edge opposite the vertex at its
+/// midpoint together with the face across it; pairs whose face no longer holds the vertex
+/// (an earlier split of the list changed it) are skipped. New vertices are appended.
+TriangleArrays split_opposite_edges(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+                                    const std::vector<std::pair<int, int>>& face_vertices);
+
 }  // namespace rq

@@ -1,5 +1,7 @@
 // Detection of degenerate triangles in a converged discrete metric (issue 3 §1).
 #pragma once
+#include <vector>
+
 #include "ricciquad/mesh/mesh.h"
 
 namespace rq {
@@ -13,5 +15,9 @@ constexpr double min_nondegenerate_angle = 1e-8;
 /// boundary), and advising to refine the mesh near it or move the cone.
 void require_nondegenerate_triangles(const Mesh& mesh, const CornerData<double>& angles,
                                      const VertexData<double>& target_angles);
+
+/// The widest corner of every face with a corner below min_nondegenerate_angle: the corner where
+/// the triangle has flattened (angle ≈ π), whose opposite edge a refinement should split.
+std::vector<Corner> flattened_corners(const Mesh& mesh, const CornerData<double>& angles);
 
 }  // namespace rq

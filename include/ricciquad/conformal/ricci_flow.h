@@ -13,6 +13,7 @@ struct RicciFlowOptions {
   int max_iterations = 200;
   ProgressSink progress;
   LinearSolver solver = LinearSolver::Auto;   // Newton system backend (sparse_cholesky.h)
+  bool check_degenerate = true;   // false: return a converged metric even with degenerate triangles
 };
 
 /// Tolerance on Gauss–Bonnet: |Σ curvature of the targets − 2π·χ| per connected component.

@@ -1,0 +1,98 @@
+// Adaptive Ricci flow: every closed shared mesh with spread cones reaches its targets.
+#include "ricciquad/conformal/adaptive_ricci_flow.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "ricciquad/core/error.h"
+#include "ricciquad/io/read_mesh.h"
+#include "ricciquad/mesh/intrinsic_geometry.h"
+#include "ricciquad/mesh/topology.h"
+#include "ricciquad/mesh/validate.h"
+#include "test_support.h"
+
+namespace rq {
+namespace {
+
+/// `count` vertices of a closed mesh spread by farthest-point sampling (Euclidean), from vertex 0.
+std::vector<int> spread_vertices(const Eigen::MatrixXd& V, int count) {
+  std::vector<int> picked;
+  Eigen::VectorXd distance = Eigen::VectorXd::Constant(V.rows(), std::numeric_limits<double>::infinity());
+  Eigen::Index next = 0;
+  for (int k = 0; k < count; ++k) {
+    picked.push_back(static_cast<int>(next));
+    distance = distance.cwiseMin((V.rowwise() - V.row(next)).rowwise().norm());
+    distance.maxCoeff(&next);
+  }
+  return picked;
+}
+
+/// |4χ| spread cones of valence 3 (χ > 0) or 5 (χ < 0): Gauss–Bonnet holds.
+std::vector<std::pair<int, double>> spread_cones(const Mesh& m, const Eigen::MatrixXd& V) {
+  const int euler = topology(m, V).euler;
+  std::vector<std::pair<int, double>> cones;
+  for (int v : spread_vertices(V, std::abs(4 * euler))) cones.push_back({v, (euler > 0 ? 3 : 5) * M_PI / 2});
+  return cones;
+}
+
+/// Max |angle sum − target| of `result` (2π away from the cones; the meshes are closed).
+double worst_angle_error(const AdaptiveConeMetric& result, const std::vector<std::pair<int, double>>& cones) {
+  const Mesh m(static_cast<int>(result.mesh.V.rows()), result.mesh.F);
+  VertexData<double> targets(static_cast<std::size_t>(m.nVertices()), 2 * M_PI);
+  for (const auto& [v, angle] : cones) targets[v] = angle;
+  const VertexData<double> sums = angle_sums(m, corner_angles(m, result.metric.lengths));
+  double worst = 0;
+  for (int v = 0; v < m.nVertices(); ++v) worst = std::max(worst, std::abs(sums[v] - targets[v]));
+  return worst;
+}
+
+// Property test over the closed shared meshes that validate.
+TEST(AdaptiveRicciFlow, EveryClosedSharedMeshReachesItsTargets) {
+  int closed = 0;
+  for (const std::string& name : test::shared_mesh_names()) {
+    ValidatedMesh mesh;
+    try {
+      mesh = require_valid(read_mesh(test::shared_mesh(name)));
+    } catch (const InputError&) {
+      continue;   // the robustness meshes (non-manifold, polygonal) are io/validate's business
+    }
+    const Mesh input(static_cast<int>(mesh.V.rows()), mesh.F);
+    if (!input.boundaryLoops().empty()) continue;   // needs the cones stage's corners
+    SCOPED_TRACE(name);
+    ++closed;
+    const std::vector<std::pair<int, double>> cones = spread_cones(input, mesh.V);
+    const AdaptiveConeMetric result = adaptive_ricci_flow(mesh.V, mesh.F, cones);
+    EXPECT_EQ(result.mesh.V.topRows(mesh.V.rows()), mesh.V);   // input vertices keep their indices
+    EXPECT_LE(worst_angle_error(result, cones), 1e-9);
+    EXPECT_LT(result.metric.iterations, 30);
+    EXPECT_LE(result.refinement_rounds, 3);
+  }
+  EXPECT_GE(closed, 8);
+}
+
+TEST(AdaptiveRicciFlow, NoRefinementWhenTheMetricIsFine) {
+  const TriangleArrays g = torus(20, 10, 2.0, 0.7);
+  const AdaptiveConeMetric result = adaptive_ricci_flow(g.V, g.F, {});
+  EXPECT_EQ(result.refinement_rounds, 0);
+  EXPECT_EQ(result.mesh.V, g.V);
+  EXPECT_EQ(result.mesh.F, g.F);
+  EXPECT_LE(worst_angle_error(result, {}), 1e-10);
+}
+
+TEST(AdaptiveRicciFlow, TooFewRoundsNameTheDegenerateFace) {
+  const ValidatedMesh mesh = require_valid(read_mesh(test::shared_mesh("bunny.off")));
+  const Mesh input(static_cast<int>(mesh.V.rows()), mesh.F);
+  const std::vector<std::pair<int, double>> cones = spread_cones(input, mesh.V);
+  try {
+    adaptive_ricci_flow(mesh.V, mesh.F, cones, {}, 0);
+    FAIL() << "bunny with 8 spread cones needs a refinement round";
+  } catch (const NumericalError& e) {
+    EXPECT_NE(std::string(e.what()).find("degenerates face"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace rq
