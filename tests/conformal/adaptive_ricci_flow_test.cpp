@@ -82,6 +82,23 @@ TEST(AdaptiveRicciFlow, NoRefinementWhenTheMetricIsFine) {
   EXPECT_LE(worst_angle_error(result, {}), 1e-10);
 }
 
+// The paper's "eight" experiment: one cone of valence 12 (6π, curvature −4π = 2πχ) at a vertex of
+// degree 6 is unreachable on the input triangulation and reached after refinement.
+TEST(AdaptiveRicciFlow, ValenceTwelveConeOnTheEight) {
+  const ValidatedMesh mesh = require_valid(read_mesh(test::shared_mesh("eight.off")));
+  const Mesh input(static_cast<int>(mesh.V.rows()), mesh.F);
+  const int cone = 200;
+  ASSERT_EQ(input.degree(Vertex{cone}), 6);
+  VertexData<double> targets(static_cast<std::size_t>(input.nVertices()), 2 * M_PI);
+  targets[cone] = 6 * M_PI;
+  EXPECT_THROW(ricci_flow(input, edge_lengths(input, mesh.V), targets), NumericalError);
+
+  const AdaptiveConeMetric result = adaptive_ricci_flow(mesh.V, mesh.F, {{cone, 6 * M_PI}});
+  EXPECT_LE(worst_angle_error(result, {{cone, 6 * M_PI}}), 1e-9);
+  EXPECT_GE(result.refinement_rounds, 1);
+  EXPECT_LT(result.metric.iterations, 30);
+}
+
 TEST(AdaptiveRicciFlow, TooFewRoundsNameTheDegenerateFace) {
   const ValidatedMesh mesh = require_valid(read_mesh(test::shared_mesh("bunny.off")));
   const Mesh input(static_cast<int>(mesh.V.rows()), mesh.F);
