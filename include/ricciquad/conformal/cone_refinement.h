@@ -20,7 +20,8 @@ int faces_needed_at_cone(double target_angle);
 /// link vertex then gets 2 + faces_needed_at_cone(π + Θ/n) faces (n = the cone's faces), by
 /// splitting the edge opposite its widest corner outside the fan: in the flat metric the link is
 /// a polygon with interior angles about π − Θ/n. This is not enough for Θ = 6π on a coarse mesh
-/// (the rings beyond degenerate too; see bench/RESULTS.md): that needs Ptolemy flips. Input
+/// (the rings beyond degenerate too; see bench/RESULTS.md): adaptive_ricci_flow then splits
+/// where the metric degenerates, until Ptolemy flips replace that. Input
 /// vertices keep their indices; new vertices are appended. Throws InputError for a cone index
 /// out of range, a non-positive target, or a non-manifold F.
 TriangleArrays refine_around_cones(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
