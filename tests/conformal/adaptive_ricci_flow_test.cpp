@@ -1,4 +1,4 @@
-// Adaptive Ricci flow: every closed shared mesh with spread cones reaches its targets.
+// Adaptive Ricci flow: every shared mesh with spread cones reaches its targets.
 #include "ricciquad/conformal/adaptive_ricci_flow.h"
 
 #include <gtest/gtest.h>
@@ -17,31 +17,40 @@
 namespace rq {
 namespace {
 
-/// `count` vertices of a closed mesh spread by farthest-point sampling (Euclidean), from vertex 0.
-std::vector<int> spread_vertices(const Eigen::MatrixXd& V, int count) {
+/// `count` interior vertices spread by farthest-point sampling (Euclidean).
+std::vector<int> spread_interior_vertices(const Mesh& m, const Eigen::MatrixXd& V, int count) {
   std::vector<int> picked;
   Eigen::VectorXd distance = Eigen::VectorXd::Constant(V.rows(), std::numeric_limits<double>::infinity());
-  Eigen::Index next = 0;
+  auto exclude_boundary = [&] {
+    for (int v = 0; v < m.nVertices(); ++v)
+      if (m.isBoundary(Vertex{v})) distance[v] = -1;
+  };
+  exclude_boundary();
+  Eigen::Index next;
+  distance.maxCoeff(&next);
   for (int k = 0; k < count; ++k) {
     picked.push_back(static_cast<int>(next));
     distance = distance.cwiseMin((V.rowwise() - V.row(next)).rowwise().norm());
+    exclude_boundary();
     distance.maxCoeff(&next);
   }
   return picked;
 }
 
-/// |4χ| spread cones of valence 3 (χ > 0) or 5 (χ < 0): Gauss–Bonnet holds.
+/// |4χ| spread interior cones of valence 3 (χ > 0) or 5 (χ < 0), straight boundary: Gauss–Bonnet.
 std::vector<std::pair<int, double>> spread_cones(const Mesh& m, const Eigen::MatrixXd& V) {
   const int euler = topology(m, V).euler;
   std::vector<std::pair<int, double>> cones;
-  for (int v : spread_vertices(V, std::abs(4 * euler))) cones.push_back({v, (euler > 0 ? 3 : 5) * M_PI / 2});
+  for (int v : spread_interior_vertices(m, V, std::abs(4 * euler)))
+    cones.push_back({v, (euler > 0 ? 3 : 5) * M_PI / 2});
   return cones;
 }
 
-/// Max |angle sum − target| of `result` (2π away from the cones; the meshes are closed).
+/// Max |angle sum − target| of `result`: the cones, 2π elsewhere inside, π on the boundary.
 double worst_angle_error(const AdaptiveConeMetric& result, const std::vector<std::pair<int, double>>& cones) {
   const Mesh m(static_cast<int>(result.mesh.V.rows()), result.mesh.F);
-  VertexData<double> targets(static_cast<std::size_t>(m.nVertices()), 2 * M_PI);
+  VertexData<double> targets(static_cast<std::size_t>(m.nVertices()));
+  for (int v = 0; v < m.nVertices(); ++v) targets[v] = m.isBoundary(Vertex{v}) ? M_PI : 2 * M_PI;
   for (const auto& [v, angle] : cones) targets[v] = angle;
   const VertexData<double> sums = angle_sums(m, corner_angles(m, result.metric.lengths));
   double worst = 0;
@@ -49,9 +58,9 @@ double worst_angle_error(const AdaptiveConeMetric& result, const std::vector<std
   return worst;
 }
 
-// Property test over the closed shared meshes that validate.
-TEST(AdaptiveRicciFlow, EveryClosedSharedMeshReachesItsTargets) {
-  int closed = 0;
+// Property test over every shared mesh that validates (closed, disks, several boundary loops).
+TEST(AdaptiveRicciFlow, EverySharedMeshReachesItsTargets) {
+  int tested = 0;
   for (const std::string& name : test::shared_mesh_names()) {
     ValidatedMesh mesh;
     try {
@@ -60,9 +69,8 @@ TEST(AdaptiveRicciFlow, EveryClosedSharedMeshReachesItsTargets) {
       continue;   // the robustness meshes (non-manifold, polygonal) are io/validate's business
     }
     const Mesh input(static_cast<int>(mesh.V.rows()), mesh.F);
-    if (!input.boundaryLoops().empty()) continue;   // needs the cones stage's corners
     SCOPED_TRACE(name);
-    ++closed;
+    ++tested;
     const std::vector<std::pair<int, double>> cones = spread_cones(input, mesh.V);
     const AdaptiveConeMetric result = adaptive_ricci_flow(mesh.V, mesh.F, cones);
     EXPECT_EQ(result.mesh.V.topRows(mesh.V.rows()), mesh.V);   // input vertices keep their indices
@@ -70,7 +78,7 @@ TEST(AdaptiveRicciFlow, EveryClosedSharedMeshReachesItsTargets) {
     EXPECT_LT(result.metric.iterations, 30);
     EXPECT_LE(result.refinement_rounds, 3);
   }
-  EXPECT_GE(closed, 8);
+  EXPECT_GE(tested, 12);
 }
 
 TEST(AdaptiveRicciFlow, NoRefinementWhenTheMetricIsFine) {
