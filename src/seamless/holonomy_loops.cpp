@@ -1,0 +1,166 @@
+// Tree–cotree basis of handle loops and boundary-to-boundary dual paths (DESIGN.md §3.2).
+#include "ricciquad/seamless/holonomy_loops.h"
+
+#include <numeric>
+#include <queue>
+#include <string>
+
+#include "ricciquad/core/error.h"
+
+namespace rq {
+namespace {
+
+/// Breadth-first spanning tree of the dual graph (faces joined across interior edges).
+struct DualTree {
+  std::vector<Halfedge> to_parent;   // per face: its halfedge on the edge toward the parent
+  std::vector<int> depth;
+  std::vector<char> edge_in_tree;    // per edge
+};
+
+DualTree dual_tree(const Mesh& mesh, Face root) {
+  DualTree t;
+  t.to_parent.assign(mesh.nFaces(), Halfedge{-1});
+  t.depth.assign(mesh.nFaces(), -1);
+  t.edge_in_tree.assign(mesh.nEdges(), 0);
+  std::queue<int> queue;
+  t.depth[root.idx] = 0;
+  queue.push(root.idx);
+  int reached = 1;
+  while (!queue.empty()) {
+    const int f = queue.front();
+    queue.pop();
+    for (int k = 0; k < 3; ++k) {
+      const Halfedge h{3 * f + k};
+      const Halfedge o = mesh.twin(h);
+      if (mesh.isBoundary(o)) continue;
+      const int g = mesh.face(o).idx;
+      if (t.depth[g] >= 0) continue;
+      t.depth[g] = t.depth[f] + 1;
+      t.to_parent[g] = o;
+      t.edge_in_tree[mesh.edge(h).idx] = 1;
+      queue.push(g);
+      ++reached;
+    }
+  }
+  if (reached != mesh.nFaces())
+    throw InputError("seamless: the mesh is not connected (face " + std::to_string(root.idx) + " reaches " +
+                     std::to_string(reached) + " of " + std::to_string(mesh.nFaces()) +
+                     " faces); split it into components and process each one separately");
+  return t;
+}
+
+int find_root(std::vector<int>& parent, int v) {
+  while (parent[v] != v) v = parent[v] = parent[parent[v]];
+  return v;
+}
+
+/// Edges left over by a primal spanning tree of the edges outside the dual tree, where the tree
+/// takes every boundary edge but the first of each loop: one per handle (2g in all).
+std::vector<Edge> handle_edges(const Mesh& mesh, const DualTree& tree) {
+  std::vector<int> parent(mesh.nVertices());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto join = [&](Halfedge h) {
+    const int a = find_root(parent, mesh.tail(h).idx), b = find_root(parent, mesh.head(h).idx);
+    if (a == b) return false;
+    parent[a] = b;
+    return true;
+  };
+  for (int i = 0; i < static_cast<int>(mesh.boundaryLoops().size()); ++i) {
+    const std::vector<Halfedge> loop = mesh.boundaryLoop(i);
+    for (std::size_t k = 1; k < loop.size(); ++k) join(loop[k]);
+  }
+  std::vector<Edge> leftover;
+  for (int e = 0; e < mesh.nEdges(); ++e) {
+    if (tree.edge_in_tree[e] || mesh.isBoundary(Edge{e})) continue;
+    if (!join(mesh.halfedge(Edge{e}))) leftover.push_back(Edge{e});
+  }
+  return leftover;
+}
+
+Face parent_face(const Mesh& mesh, const DualTree& tree, Face f) { return mesh.face(mesh.twin(tree.to_parent[f.idx])); }
+
+/// Faces from `from` up to (excluding) the ancestor at depth `stop_depth`, with the halfedge
+/// each leaves through.
+std::vector<Halfedge> climb(const Mesh& mesh, const DualTree& tree, Face from, int stop_depth) {
+  std::vector<Halfedge> exits;
+  for (Face f = from; tree.depth[f.idx] > stop_depth; f = parent_face(mesh, tree, f))
+    exits.push_back(tree.to_parent[f.idx]);
+  return exits;
+}
+
+/// The exits of the tree path from face a to face b, in order (a ≠ b or empty).
+std::vector<Halfedge> tree_path(const Mesh& mesh, const DualTree& tree, Face a, Face b) {
+  Face x = a, y = b;
+  while (tree.depth[x.idx] > tree.depth[y.idx]) x = parent_face(mesh, tree, x);
+  while (tree.depth[y.idx] > tree.depth[x.idx]) y = parent_face(mesh, tree, y);
+  while (x.idx != y.idx) {
+    x = parent_face(mesh, tree, x);
+    y = parent_face(mesh, tree, y);
+  }
+  const int lca_depth = tree.depth[x.idx];
+  std::vector<Halfedge> exits = climb(mesh, tree, a, lca_depth);
+  const std::vector<Halfedge> down = climb(mesh, tree, b, lca_depth);
+  for (auto it = down.rbegin(); it != down.rend(); ++it) exits.push_back(mesh.twin(*it));
+  return exits;
+}
+
+/// Strip steps from an entry halfedge and the successive exits (each exit's twin enters the next).
+std::vector<HolonomyLoop::Step> strip_from(const Mesh& mesh, Halfedge enter, const std::vector<Halfedge>& exits) {
+  std::vector<HolonomyLoop::Step> strip;
+  for (const Halfedge leave : exits) {
+    strip.push_back({enter, leave});
+    enter = mesh.twin(leave);
+  }
+  return strip;
+}
+
+/// Signed corner angles of a strip: leaving through next(enter) turns right around the shared
+/// vertex (−angle there), leaving through prev(enter) turns left (+angle).
+std::vector<SignedCorner> strip_terms(const Mesh& mesh, const std::vector<HolonomyLoop::Step>& strip) {
+  std::vector<SignedCorner> terms;
+  for (const HolonomyLoop::Step& s : strip) {
+    if (s.leave == mesh.next(s.enter)) terms.push_back({mesh.corner(s.leave), -1});
+    else terms.push_back({mesh.corner(s.enter), +1});
+  }
+  return terms;
+}
+
+}  // namespace
+
+std::vector<HolonomyLoop> holonomy_loops(const Mesh& mesh) {
+  if (mesh.nFaces() == 0) throw InputError("seamless: the mesh has no faces; give a triangle mesh");
+  const std::vector<Halfedge>& loops = mesh.boundaryLoops();
+  const Face root = loops.empty() ? Face{0} : mesh.face(mesh.twin(loops[0]));
+  const DualTree tree = dual_tree(mesh, root);
+  std::vector<HolonomyLoop> result;
+  for (const Edge e : handle_edges(mesh, tree)) {
+    const Halfedge h = mesh.halfedge(e), o = mesh.twin(h);
+    std::vector<Halfedge> exits = tree_path(mesh, tree, mesh.face(h), mesh.face(o));
+    exits.push_back(o);   // back across e into face(h)
+    HolonomyLoop loop;
+    loop.kind = HolonomyLoop::Kind::Handle;
+    loop.strip = strip_from(mesh, h, exits);
+    loop.terms = strip_terms(mesh, loop.strip);
+    result.push_back(std::move(loop));
+  }
+  for (int j = 1; j < static_cast<int>(loops.size()); ++j) {
+    const Halfedge end = mesh.twin(loops[j]);
+    std::vector<Halfedge> exits = tree_path(mesh, tree, root, mesh.face(end));
+    exits.push_back(end);   // out through loop j
+    HolonomyLoop loop;
+    loop.kind = HolonomyLoop::Kind::BoundaryPath;
+    loop.boundary_loop = j;
+    loop.strip = strip_from(mesh, mesh.twin(loops[0]), exits);
+    loop.terms = strip_terms(mesh, loop.strip);
+    result.push_back(std::move(loop));
+  }
+  return result;
+}
+
+double loop_rotation(const HolonomyLoop& loop, const CornerData<double>& angles) {
+  double sum = 0;
+  for (const SignedCorner& t : loop.terms) sum += t.sign * angles[t.corner];
+  return sum;
+}
+
+}  // namespace rq

@@ -1,0 +1,218 @@
+// Minimal-norm Newton on edge log-lengths for angle-sum and quarter-turn holonomy constraints.
+#include "ricciquad/seamless/seamless.h"
+
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "ricciquad/core/error.h"
+#include "ricciquad/mesh/intrinsic_geometry.h"
+#include "ricciquad/seamless/angle_jacobian.h"
+#include "ricciquad/seamless/holonomy_loops.h"
+
+namespace rq {
+namespace {
+
+using SparseMatrix = Eigen::SparseMatrix<double>;
+
+// A step may not bring a triangle closer to degenerate than this relative triangle-inequality
+// margin (a + b − c) / (a + b + c).
+constexpr double kMinTriangleMargin = 1e-8;
+constexpr int kMaxHalvings = 40;
+
+/// The constraints as a linear map of the corner angles: F(λ) = C·θ(λ) − target.
+struct Constraints {
+  SparseMatrix C;          // #rows × #corners
+  Eigen::VectorXd target;  // per row
+  int vertex_rows = 0;     // rows 0..vertex_rows−1 are vertices 0..V−2; then one row per loop
+  std::vector<HolonomyLoop::Kind> loop_kinds;
+};
+
+Constraints build_constraints(const Mesh& mesh, const VertexData<double>& target_angles,
+                              const std::vector<HolonomyLoop>& loops, const CornerData<double>& angles) {
+  Constraints k;
+  // Σ_v Θ_v = π·#F for any metric, so the last vertex's angle sum follows from the others.
+  k.vertex_rows = mesh.nVertices() - 1;
+  const int rows = k.vertex_rows + static_cast<int>(loops.size());
+  std::vector<Eigen::Triplet<double>> entries;
+  k.target.resize(rows);
+  for (int c = 0; c < mesh.nCorners(); ++c) {
+    const int v = mesh.vertex(Corner{c}).idx;
+    if (v < k.vertex_rows) entries.emplace_back(v, c, 1.0);
+  }
+  for (int v = 0; v < k.vertex_rows; ++v) k.target[v] = target_angles[v];
+  for (std::size_t i = 0; i < loops.size(); ++i) {
+    const int row = k.vertex_rows + static_cast<int>(i);
+    for (const SignedCorner& t : loops[i].terms) entries.emplace_back(row, t.corner.idx, double(t.sign));
+    k.target[row] = nearest_quarter_turn(loop_rotation(loops[i], angles));
+    k.loop_kinds.push_back(loops[i].kind);
+  }
+  k.C.resize(rows, mesh.nCorners());
+  k.C.setFromTriplets(entries.begin(), entries.end());
+  return k;
+}
+
+EdgeData<double> lengths_from_logs(const Eigen::VectorXd& lambda) {
+  EdgeData<double> l(static_cast<std::size_t>(lambda.size()));
+  for (int e = 0; e < lambda.size(); ++e) l[e] = std::exp(lambda[e]);
+  return l;
+}
+
+Eigen::VectorXd residual(const Constraints& k, const CornerData<double>& angles) {
+  const Eigen::Map<const Eigen::VectorXd> theta(angles.raw().data(), static_cast<Eigen::Index>(angles.size()));
+  return k.C * theta - k.target;
+}
+
+/// The face with the smallest relative triangle-inequality margin, and that margin.
+std::pair<int, double> thinnest_triangle(const Mesh& mesh, const EdgeData<double>& lengths) {
+  std::pair<int, double> worst{-1, 1.0};
+  for (int f = 0; f < mesh.nFaces(); ++f) {
+    const double a = lengths[mesh.edge(Halfedge{3 * f})], b = lengths[mesh.edge(Halfedge{3 * f + 1})],
+                 c = lengths[mesh.edge(Halfedge{3 * f + 2})];
+    const double margin = std::min({b + c - a, a + c - b, a + b - c}) / (a + b + c);
+    if (!(margin >= worst.second)) worst = {f, margin};
+  }
+  return worst;
+}
+
+void check_inputs(const Mesh& mesh, const EdgeData<double>& lengths, const VertexData<double>& targets) {
+  if (static_cast<int>(lengths.size()) != mesh.nEdges())
+    throw InputError("seamless: got " + std::to_string(lengths.size()) + " edge lengths for a mesh with " +
+                     std::to_string(mesh.nEdges()) + " edges; pass the Ricci-flow lengths of this mesh");
+  if (static_cast<int>(targets.size()) != mesh.nVertices())
+    throw InputError("seamless: got " + std::to_string(targets.size()) + " target angles for a mesh with " +
+                     std::to_string(mesh.nVertices()) + " vertices; pass one target per vertex");
+  for (int e = 0; e < mesh.nEdges(); ++e)
+    if (!(lengths[e] > 0) || !std::isfinite(lengths[e]))
+      throw InputError("seamless: edge " + std::to_string(e) + " has length " + std::to_string(lengths[e]) +
+                       "; every edge length must be positive and finite");
+  double total = 0;
+  for (int v = 0; v < mesh.nVertices(); ++v) total += targets[v];
+  const double required = M_PI * mesh.nFaces();
+  if (std::abs(total - required) > 1e-9 * required) {
+    std::ostringstream s;
+    s << "seamless: the target angle sums add up to " << total << " but a triangulation with " << mesh.nFaces()
+      << " faces needs π·#F = " << required << " (Gauss–Bonnet); fix the cone valences";
+    throw InputError(s.str());
+  }
+  const auto [face, margin] = thinnest_triangle(mesh, lengths);
+  if (margin < kMinTriangleMargin)
+    throw NumericalError("seamless: face " + std::to_string(face) +
+                         " of the input metric is degenerate (triangle inequality fails or nearly); "
+                         "run the Ricci flow first or refine around that face");
+}
+
+double max_abs(const Eigen::VectorXd& x) { return x.size() ? x.cwiseAbs().maxCoeff() : 0.0; }
+
+/// Max |residual| over the rows of one loop kind.
+double max_loop_error(const Constraints& k, const Eigen::VectorXd& F, HolonomyLoop::Kind kind) {
+  double m = 0;
+  for (std::size_t i = 0; i < k.loop_kinds.size(); ++i)
+    if (k.loop_kinds[i] == kind) m = std::max(m, std::abs(F[k.vertex_rows + static_cast<int>(i)]));
+  return m;
+}
+
+std::string failure_message(int iterations, double error, const std::string& why) {
+  std::ostringstream s;
+  s << "seamless: the holonomy condition (handle loops and boundary alignments rounded to multiples of "
+       "π/2) cannot be met with this cone set on this triangulation: "
+    << why << " after " << iterations << " iterations, max constraint error " << error
+    << " rad; add or move cones, or refine the mesh (refine_around_cones / loop_subdivision)";
+  return s.str();
+}
+
+}  // namespace
+
+double nearest_quarter_turn(double angle) { return M_PI_2 * std::round(angle / M_PI_2); }
+
+SeamlessMetric seamless_metric(const Mesh& mesh, const EdgeData<double>& ricci_lengths,
+                               const VertexData<double>& target_angles, const SeamlessOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  check_inputs(mesh, ricci_lengths, target_angles);
+  const std::vector<HolonomyLoop> loops = holonomy_loops(mesh);
+  CornerData<double> angles = corner_angles(mesh, ricci_lengths);
+  const Constraints k = build_constraints(mesh, target_angles, loops, angles);
+
+  SeamlessMetric result;
+  for (const HolonomyLoop& loop : loops) ++(loop.kind == HolonomyLoop::Kind::Handle ? result.handle_loops : result.boundary_paths);
+  EdgeData<double> lengths = ricci_lengths;
+  Eigen::VectorXd lambda(mesh.nEdges());
+  for (int e = 0; e < mesh.nEdges(); ++e) lambda[e] = std::log(ricci_lengths[e]);
+  Eigen::VectorXd F = residual(k, angles);
+  {
+    const VertexData<double> sums = angle_sums(mesh, angles);
+    for (int v = 0; v < mesh.nVertices(); ++v)
+      result.initial_angle_error = std::max(result.initial_angle_error, std::abs(sums[v] - target_angles[v]));
+  }
+  // Rounding to the nearest quarter turn puts the initial loop residuals in [0, π/4].
+  result.initial_rotation_error = max_loop_error(k, F, HolonomyLoop::Kind::Handle);
+  result.initial_alignment_error = max_loop_error(k, F, HolonomyLoop::Kind::BoundaryPath);
+  result.residual_history.push_back(max_abs(F));
+
+  Eigen::SimplicialLDLT<SparseMatrix> solver;
+  while (max_abs(F) > options.tolerance) {
+    if (result.iterations >= options.max_iterations)
+      throw NumericalError(failure_message(result.iterations, max_abs(F), "Newton did not converge"));
+    const SparseMatrix J = k.C * corner_angle_jacobian(mesh, lengths);
+    const SparseMatrix JJt = J * SparseMatrix(J.transpose());
+    solver.compute(JJt);
+    if (solver.info() != Eigen::Success)
+      throw NumericalError(failure_message(result.iterations, max_abs(F), "the constraint Jacobian lost rank"));
+    const Eigen::VectorXd step = -(J.transpose() * solver.solve(F));
+    if (!step.allFinite())
+      throw NumericalError(failure_message(result.iterations, max_abs(F), "the Newton step is not finite"));
+
+    double t = 1;
+    int halvings = 0, thin_face = -1;
+    for (;; t *= 0.5, ++halvings) {
+      if (halvings > kMaxHalvings) {
+        const std::string why = thin_face >= 0 ? "every step toward the rounded targets degenerates face " +
+                                                     std::to_string(thin_face)
+                                               : "the line search found no decrease";
+        throw NumericalError(failure_message(result.iterations, max_abs(F), why));
+      }
+      const Eigen::VectorXd trial = lambda + t * step;
+      EdgeData<double> trial_lengths = lengths_from_logs(trial);
+      const auto [face, margin] = thinnest_triangle(mesh, trial_lengths);
+      if (margin < kMinTriangleMargin) {
+        thin_face = face;
+        continue;
+      }
+      CornerData<double> trial_angles = corner_angles(mesh, trial_lengths);
+      Eigen::VectorXd trial_F = residual(k, trial_angles);
+      if (trial_F.norm() < F.norm()) {
+        lambda = trial;
+        lengths = std::move(trial_lengths);
+        angles = std::move(trial_angles);
+        F = std::move(trial_F);
+        break;
+      }
+    }
+    ++result.iterations;
+    result.residual_history.push_back(max_abs(F));
+    if (options.progress) {
+      std::ostringstream s;
+      s << "seamless: iteration " << result.iterations << ", max constraint error " << max_abs(F) << ", step " << t;
+      options.progress(s.str());
+    }
+  }
+  result.lengths = std::move(lengths);
+  result.max_constraint_error = max_abs(F);
+  {
+    // The dropped vertex row holds by Gauss–Bonnet; confirm it rather than assume it.
+    const VertexData<double> sums = angle_sums(mesh, angles);
+    const int last = mesh.nVertices() - 1;
+    const double last_error = std::abs(sums[last] - target_angles[last]);
+    if (last_error > 1e3 * std::max(options.tolerance, 1e-15) * mesh.nVertices())
+      throw NumericalError("seamless: vertex " + std::to_string(last) + " misses its target angle by " +
+                           std::to_string(last_error) + " rad although every other constraint holds");
+    result.max_constraint_error = std::max(result.max_constraint_error, last_error);
+  }
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace rq

@@ -1,0 +1,111 @@
+// Dual-loop basis: counts per topology, strip consistency, Z2-independence, flat rotations.
+#include "ricciquad/seamless/holonomy_loops.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+
+#include "ricciquad/core/error.h"
+#include "ricciquad/mesh/generators.h"
+#include "ricciquad/mesh/intrinsic_geometry.h"
+#include "ricciquad/seamless/seamless.h"
+#include "seamless_fixtures.h"
+
+namespace rq {
+namespace {
+
+Mesh mesh_of(const TriangleArrays& a) { return Mesh(static_cast<int>(a.V.rows()), a.F); }
+
+/// Each step stays in one face and the next step enters across the edge this one leaves by.
+void expect_consistent_strip(const Mesh& mesh, const HolonomyLoop& loop) {
+  ASSERT_FALSE(loop.strip.empty());
+  for (std::size_t i = 0; i < loop.strip.size(); ++i) {
+    const HolonomyLoop::Step& s = loop.strip[i];
+    EXPECT_EQ(mesh.face(s.enter).idx, mesh.face(s.leave).idx);
+    EXPECT_NE(s.enter.idx, s.leave.idx);
+    if (i + 1 < loop.strip.size()) EXPECT_EQ(loop.strip[i + 1].enter.idx, mesh.twin(s.leave).idx);
+  }
+  const HolonomyLoop::Step &first = loop.strip.front(), &last = loop.strip.back();
+  if (loop.kind == HolonomyLoop::Kind::Handle) {
+    EXPECT_EQ(first.enter.idx, mesh.twin(last.leave).idx);
+  } else {
+    EXPECT_TRUE(mesh.isBoundary(mesh.twin(first.enter)));
+    EXPECT_TRUE(mesh.isBoundary(mesh.twin(last.leave)));
+  }
+  EXPECT_EQ(loop.terms.size(), loop.strip.size());
+}
+
+/// A set of dual loops is Z2-null-homologous exactly when the edges it crosses an odd number of
+/// times disconnect the vertex graph; check that no non-empty subset does.
+void expect_independent_in_homology(const Mesh& mesh, const std::vector<HolonomyLoop>& loops) {
+  const int n = static_cast<int>(loops.size());
+  for (int subset = 1; subset < (1 << n); ++subset) {
+    std::vector<int> crossings(mesh.nEdges(), 0);
+    for (int i = 0; i < n; ++i)
+      if (subset & (1 << i))
+        for (const HolonomyLoop::Step& s : loops[i].strip) crossings[mesh.edge(s.leave).idx] ^= 1;
+    std::vector<int> parent(mesh.nVertices());
+    std::iota(parent.begin(), parent.end(), 0);
+    auto root = [&](int v) {
+      while (parent[v] != v) v = parent[v];
+      return v;
+    };
+    int components = mesh.nVertices();
+    for (int e = 0; e < mesh.nEdges(); ++e) {
+      if (crossings[e]) continue;
+      const Halfedge h = mesh.halfedge(Edge{e});
+      const int a = root(mesh.tail(h).idx), b = root(mesh.head(h).idx);
+      if (a != b) parent[a] = b, --components;
+    }
+    EXPECT_EQ(components, 1) << "loop subset " << subset << " is null-homologous";
+  }
+}
+
+TEST(HolonomyLoops, TorusHasTwoIndependentHandleLoops) {
+  const Mesh mesh = mesh_of(torus(16, 9, 2.0, 0.7));
+  const std::vector<HolonomyLoop> loops = holonomy_loops(mesh);
+  ASSERT_EQ(loops.size(), 2u);
+  for (const HolonomyLoop& loop : loops) {
+    EXPECT_EQ(loop.kind, HolonomyLoop::Kind::Handle);
+    expect_consistent_strip(mesh, loop);
+  }
+  expect_independent_in_homology(mesh, loops);
+}
+
+TEST(HolonomyLoops, DiskAndSphereHaveNone) {
+  EXPECT_TRUE(holonomy_loops(mesh_of(grid_rectangle(5, 4, 1.0, 1.0))).empty());
+  EXPECT_TRUE(holonomy_loops(mesh_of(cube_surface(4, true))).empty());
+}
+
+TEST(HolonomyLoops, AnnulusHasOneBoundaryPathAlignedWhenFlatAndSquare) {
+  const Mesh mesh = mesh_of(test::square_annulus(20, 0.0));
+  const std::vector<HolonomyLoop> loops = holonomy_loops(mesh);
+  ASSERT_EQ(loops.size(), 1u);
+  EXPECT_EQ(loops[0].kind, HolonomyLoop::Kind::BoundaryPath);
+  EXPECT_EQ(loops[0].boundary_loop, 1);
+  expect_consistent_strip(mesh, loops[0]);
+  const TriangleArrays a = test::square_annulus(20, 0.0);
+  const double rotation = loop_rotation(loops[0], corner_angles(mesh, edge_lengths(mesh, a.V)));
+  EXPECT_NEAR(rotation, nearest_quarter_turn(rotation), 1e-12);
+}
+
+TEST(HolonomyLoops, TwistedAnnulusPathRotationIsOffByTheTwist) {
+  for (const double twist : {0.1, -0.3, 0.6}) {
+    const TriangleArrays a = test::square_annulus(20, twist);
+    const Mesh mesh = mesh_of(a);
+    const std::vector<HolonomyLoop> loops = holonomy_loops(mesh);
+    ASSERT_EQ(loops.size(), 1u);
+    const double rotation = loop_rotation(loops[0], corner_angles(mesh, edge_lengths(mesh, a.V)));
+    EXPECT_NEAR(std::abs(rotation - nearest_quarter_turn(rotation)), std::abs(twist), 1e-12) << twist;
+  }
+}
+
+TEST(HolonomyLoops, DisconnectedMeshIsRefused) {
+  Eigen::MatrixXi F(2, 3);
+  F << 0, 1, 2, 3, 4, 5;
+  EXPECT_THROW(holonomy_loops(Mesh(6, F)), InputError);
+}
+
+}  // namespace
+}  // namespace rq

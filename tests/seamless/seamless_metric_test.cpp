@@ -1,0 +1,115 @@
+// Seamless metric: twisted annulus gets aligned, flat inputs take 0 steps, bad inputs are refused.
+#include "ricciquad/seamless/seamless.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ricciquad/core/error.h"
+#include "ricciquad/mesh/generators.h"
+#include "ricciquad/mesh/intrinsic_geometry.h"
+#include "ricciquad/seamless/holonomy_loops.h"
+#include "seamless_fixtures.h"
+
+namespace rq {
+namespace {
+
+Mesh mesh_of(const TriangleArrays& a) { return Mesh(static_cast<int>(a.V.rows()), a.F); }
+
+/// The angle sums of a flat planar mesh, each rounded to k·π/2 (they are exact already).
+VertexData<double> rounded_angle_sums(const Mesh& mesh, const EdgeData<double>& lengths) {
+  VertexData<double> sums = angle_sums(mesh, corner_angles(mesh, lengths));
+  for (double& s : sums.raw()) s = nearest_quarter_turn(s);
+  return sums;
+}
+
+/// Every vertex angle sum at its target and every loop rotation a multiple of π/2, recomputed.
+void expect_seamless(const Mesh& mesh, const EdgeData<double>& lengths, const VertexData<double>& targets) {
+  const CornerData<double> angles = corner_angles(mesh, lengths);
+  const VertexData<double> sums = angle_sums(mesh, angles);
+  for (int v = 0; v < mesh.nVertices(); ++v) ASSERT_NEAR(sums[v], targets[v], 1e-9) << "vertex " << v;
+  for (const HolonomyLoop& loop : holonomy_loops(mesh)) {
+    const double r = loop_rotation(loop, angles);
+    EXPECT_NEAR(r, nearest_quarter_turn(r), 1e-9);
+  }
+}
+
+TEST(SeamlessMetric, NearestQuarterTurn) {
+  EXPECT_DOUBLE_EQ(nearest_quarter_turn(0.1), 0.0);
+  EXPECT_DOUBLE_EQ(nearest_quarter_turn(1.5), M_PI_2);
+  EXPECT_DOUBLE_EQ(nearest_quarter_turn(-2.5), -M_PI);
+}
+
+TEST(SeamlessMetric, AlignedAnnulusNeedsNoIteration) {
+  const TriangleArrays a = test::square_annulus(20, 0.0);
+  const Mesh mesh = mesh_of(a);
+  const EdgeData<double> l = edge_lengths(mesh, a.V);
+  const SeamlessMetric s = seamless_metric(mesh, l, rounded_angle_sums(mesh, l));
+  EXPECT_EQ(s.iterations, 0);
+  EXPECT_EQ(s.boundary_paths, 1);
+  EXPECT_EQ(s.handle_loops, 0);
+  EXPECT_LE(s.max_constraint_error, 1e-12);
+  for (int e = 0; e < mesh.nEdges(); ++e) EXPECT_EQ(s.lengths[e], l[e]);
+}
+
+TEST(SeamlessMetric, TwistedAnnulusBecomesAligned) {
+  const double twist = 0.3;
+  const TriangleArrays a = test::square_annulus(20, twist);
+  const Mesh mesh = mesh_of(a);
+  const EdgeData<double> l = edge_lengths(mesh, a.V);
+  const VertexData<double> targets = rounded_angle_sums(mesh, l);
+  const SeamlessMetric s = seamless_metric(mesh, l, targets);
+  EXPECT_NEAR(s.initial_alignment_error, twist, 1e-12);
+  EXPECT_LE(s.initial_angle_error, 1e-12);
+  EXPECT_GT(s.iterations, 0);
+  EXPECT_LE(s.iterations, 20);
+  EXPECT_LE(s.max_constraint_error, 1e-12);
+  ASSERT_EQ(s.residual_history.size(), static_cast<std::size_t>(s.iterations + 1));
+  expect_seamless(mesh, s.lengths, targets);
+}
+
+TEST(SeamlessMetric, EuclideanTorusBecomesFlatWithTrivialHolonomy) {
+  const TriangleArrays t = torus(24, 12, 2.0, 0.8);
+  const Mesh mesh = mesh_of(t);
+  const VertexData<double> targets(static_cast<std::size_t>(mesh.nVertices()), 2 * M_PI);
+  const SeamlessMetric s = seamless_metric(mesh, edge_lengths(mesh, t.V), targets);
+  EXPECT_EQ(s.handle_loops, 2);
+  EXPECT_GT(s.initial_angle_error, 0.1);
+  EXPECT_LE(s.max_constraint_error, 1e-12);
+  expect_seamless(mesh, s.lengths, targets);
+}
+
+TEST(SeamlessMetric, UnreachableAnglesAreRefusedNotReturned) {
+  // A right angle at every corner of a triangle fan around one vertex with target 0: Gauss–Bonnet
+  // holds, but the only way there degenerates the triangles.
+  const TriangleArrays g = grid_rectangle(2, 2, 1.0, 1.0);
+  const Mesh mesh = mesh_of(g);
+  const EdgeData<double> l = edge_lengths(mesh, g.V);
+  VertexData<double> targets = rounded_angle_sums(mesh, l);
+  const int centre = 4;   // (0.5, 0.5)
+  targets[centre] -= 2 * M_PI;
+  for (int v : {1, 3, 5, 7}) targets[v] += M_PI_2;
+  EXPECT_THROW(seamless_metric(mesh, l, targets), NumericalError);
+}
+
+TEST(SeamlessMetric, BadInputsNameTheProblem) {
+  const TriangleArrays g = grid_rectangle(3, 3, 1.0, 1.0);
+  const Mesh mesh = mesh_of(g);
+  const EdgeData<double> l = edge_lengths(mesh, g.V);
+  VertexData<double> targets = rounded_angle_sums(mesh, l);
+  EXPECT_THROW(seamless_metric(mesh, EdgeData<double>(3, 1.0), targets), InputError);
+  EXPECT_THROW(seamless_metric(mesh, l, VertexData<double>(2, 1.0)), InputError);
+  EdgeData<double> bad = l;
+  bad[5] = -1;
+  EXPECT_THROW(seamless_metric(mesh, bad, targets), InputError);
+  targets[0] += M_PI_2;   // breaks Gauss–Bonnet
+  try {
+    seamless_metric(mesh, l, targets);
+    FAIL() << "Gauss–Bonnet violation accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("Gauss"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace rq
