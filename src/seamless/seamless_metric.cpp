@@ -1,7 +1,6 @@
 // Minimal-norm Newton on edge log-lengths for angle-sum and quarter-turn holonomy constraints.
 #include "ricciquad/seamless/seamless.h"
 
-#include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -10,8 +9,10 @@
 
 #include "ricciquad/core/error.h"
 #include "ricciquad/mesh/intrinsic_geometry.h"
+#include "ricciquad/seamless/angle_barrier.h"
 #include "ricciquad/seamless/angle_jacobian.h"
 #include "ricciquad/seamless/holonomy_loops.h"
+#include "ricciquad/seamless/min_norm_step.h"
 
 namespace rq {
 namespace {
@@ -22,6 +23,12 @@ using SparseMatrix = Eigen::SparseMatrix<double>;
 // margin (a + b − c) / (a + b + c).
 constexpr double kMinTriangleMargin = 1e-8;
 constexpr int kMaxHalvings = 40;
+// Weight of |d|² against the smoothness of d in the step norm (min_norm_step.h).
+constexpr double kStepNormIdentityWeight = 1e-3;
+// Corner angles below this are pushed open by a barrier (angle_barrier.h), 10°.
+constexpr double kBarrierAngle = M_PI / 18;
+// Below this max |constraint| (radians) the barrier only shapes the step norm.
+constexpr double kBarrierResidual = 1e-6;
 
 /// The constraints as a linear map of the corner angles: F(λ) = C·θ(λ) − target.
 struct Constraints {
@@ -115,12 +122,26 @@ double max_loop_error(const Constraints& k, const Eigen::VectorXd& F, HolonomyLo
   return m;
 }
 
-std::string failure_message(int iterations, double error, const std::string& why) {
+/// Names the constraint row with the largest residual: a vertex angle sum, a handle loop or the
+/// alignment of a boundary loop.
+std::string worst_constraint(const Constraints& k, const Eigen::VectorXd& F) {
+  Eigen::Index row = 0;
+  F.cwiseAbs().maxCoeff(&row);
+  if (row < k.vertex_rows) return "the angle sum at vertex " + std::to_string(row);
+  const std::size_t loop = static_cast<std::size_t>(row - k.vertex_rows);
+  int index = 0;
+  for (std::size_t i = 0; i < loop; ++i) index += k.loop_kinds[i] == k.loop_kinds[loop];
+  return k.loop_kinds[loop] == HolonomyLoop::Kind::Handle
+             ? "the rotation of handle loop " + std::to_string(index)
+             : "the alignment of boundary loop " + std::to_string(index + 1) + " with loop 0";
+}
+
+std::string failure_message(const Constraints& k, const Eigen::VectorXd& F, int iterations, const std::string& why) {
   std::ostringstream s;
-  s << "seamless: the holonomy condition (handle loops and boundary alignments rounded to multiples of "
-       "π/2) cannot be met with this cone set on this triangulation: "
-    << why << " after " << iterations << " iterations, max constraint error " << error
-    << " rad; add or move cones, or refine the mesh (refine_around_cones / loop_subdivision)";
+  s << "seamless: the holonomy condition (angle sums at their targets, handle loops and boundary alignments "
+       "rounded to multiples of π/2) cannot be met with this cone set on this triangulation: "
+    << why << " after " << iterations << " iterations; worst is " << worst_constraint(k, F) << ", off by "
+    << max_abs(F) << " rad; add or move cones, or refine the mesh (refine_around_cones / loop_subdivision)";
   return s.str();
 }
 
@@ -152,18 +173,22 @@ SeamlessMetric seamless_metric(const Mesh& mesh, const EdgeData<double>& ricci_l
   result.initial_alignment_error = max_loop_error(k, F, HolonomyLoop::Kind::BoundaryPath);
   result.residual_history.push_back(max_abs(F));
 
-  Eigen::SimplicialLDLT<SparseMatrix> solver;
+  const SparseMatrix M = step_norm(mesh, kStepNormIdentityWeight);
   while (max_abs(F) > options.tolerance) {
     if (result.iterations >= options.max_iterations)
-      throw NumericalError(failure_message(result.iterations, max_abs(F), "Newton did not converge"));
-    const SparseMatrix J = k.C * corner_angle_jacobian(mesh, lengths);
-    const SparseMatrix JJt = J * SparseMatrix(J.transpose());
-    solver.compute(JJt);
-    if (solver.info() != Eigen::Success)
-      throw NumericalError(failure_message(result.iterations, max_abs(F), "the constraint Jacobian lost rank"));
-    const Eigen::VectorXd step = -(J.transpose() * solver.solve(F));
+      throw NumericalError(failure_message(k, F, result.iterations, "Newton did not converge"));
+    const SparseMatrix D = corner_angle_jacobian(mesh, lengths);
+    const SparseMatrix J = k.C * D;
+    // The barrier's curvature makes closing a small angle expensive; far from convergence its
+    // gradient also opens small angles within the constraints' null space (near convergence it
+    // is dropped so the Newton iteration converges quadratically).
+    const AngleBarrier barrier = small_angle_barrier(angles, kBarrierAngle);
+    const SparseMatrix H = SparseMatrix(D.transpose()) * barrier.curvature.asDiagonal() * D;
+    const Eigen::VectorXd g = max_abs(F) > kBarrierResidual ? Eigen::VectorXd(D.transpose() * barrier.gradient)
+                                                            : Eigen::VectorXd::Zero(mesh.nEdges());
+    const Eigen::VectorXd step = min_norm_step(M + H, g, J, F);
     if (!step.allFinite())
-      throw NumericalError(failure_message(result.iterations, max_abs(F), "the Newton step is not finite"));
+      throw NumericalError(failure_message(k, F, result.iterations, "the Newton step is not finite"));
 
     double t = 1;
     int halvings = 0, thin_face = -1;
@@ -172,7 +197,7 @@ SeamlessMetric seamless_metric(const Mesh& mesh, const EdgeData<double>& ricci_l
         const std::string why = thin_face >= 0 ? "every step toward the rounded targets degenerates face " +
                                                      std::to_string(thin_face)
                                                : "the line search found no decrease";
-        throw NumericalError(failure_message(result.iterations, max_abs(F), why));
+        throw NumericalError(failure_message(k, F, result.iterations, why));
       }
       const Eigen::VectorXd trial = lambda + t * step;
       EdgeData<double> trial_lengths = lengths_from_logs(trial);

@@ -5,11 +5,13 @@
 
 #include <cmath>
 
+#include "ricciquad/conformal/ricci_flow.h"
 #include "ricciquad/core/error.h"
 #include "ricciquad/mesh/generators.h"
 #include "ricciquad/mesh/intrinsic_geometry.h"
 #include "ricciquad/seamless/holonomy_loops.h"
 #include "seamless_fixtures.h"
+#include "test_support.h"
 
 namespace rq {
 namespace {
@@ -108,6 +110,73 @@ TEST(SeamlessMetric, BadInputsNameTheProblem) {
     FAIL() << "Gauss–Bonnet violation accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("Gauss"), std::string::npos);
+  }
+}
+
+/// Targets 2π everywhere except valence·π/2 at `cones`.
+VertexData<double> cone_targets(const Mesh& mesh, const std::vector<int>& cones, int valence) {
+  VertexData<double> t(static_cast<std::size_t>(mesh.nVertices()), 2 * M_PI);
+  for (const int c : cones) t[c] = valence * M_PI_2;
+  return t;
+}
+
+TEST(SeamlessMetric, FlatTorusFromRicciFlowNeedsNoIteration) {
+  const TriangleArrays t = torus(30, 14, 2.0, 0.8);
+  const Mesh mesh = mesh_of(t);
+  const VertexData<double> targets = cone_targets(mesh, {}, 4);
+  RicciFlowOptions flow;
+  flow.tolerance = 1e-13;
+  const ConeMetric metric = ricci_flow(mesh, edge_lengths(mesh, t.V), targets, flow);
+  const SeamlessMetric s = seamless_metric(mesh, metric.lengths, targets);
+  EXPECT_EQ(s.iterations, 0);
+  EXPECT_LE(s.initial_rotation_error, 1e-12);
+}
+
+/// The shared eight (genus 2), midpoint-subdivided once (1266 vertices).
+TriangleArrays eight() { return test::midpoint_subdivision(test::read_triangles(test::shared_mesh("eight.off"))); }
+
+struct EightCase {
+  int cones, valence;
+};
+
+class SeamlessEight : public ::testing::TestWithParam<EightCase> {};
+
+TEST_P(SeamlessEight, RicciMetricBecomesSeamless) {
+  const TriangleArrays a = eight();
+  const Mesh mesh = mesh_of(a);
+  const VertexData<double> targets =
+      cone_targets(mesh, test::saddle_vertices(mesh, a.V, GetParam().cones, 0.15), GetParam().valence);
+  const ConeMetric metric = ricci_flow(mesh, edge_lengths(mesh, a.V), targets);
+  const SeamlessMetric s = seamless_metric(mesh, metric.lengths, targets);
+  EXPECT_EQ(s.handle_loops, 4);
+  EXPECT_EQ(s.boundary_paths, 0);
+  EXPECT_GT(s.initial_rotation_error, 1e-3);   // the Ricci metric alone is not seamless here
+  EXPECT_LE(s.max_constraint_error, 1e-12);
+  EXPECT_LE(s.iterations, 30);
+  expect_seamless(mesh, s.lengths, targets);
+  // The barrier keeps every corner open: no triangle is near degenerate.
+  const CornerData<double> angles = corner_angles(mesh, s.lengths);
+  for (const double angle : angles.raw()) EXPECT_GT(angle, 1e-3);
+}
+
+INSTANTIATE_TEST_SUITE_P(Cones, SeamlessEight, ::testing::Values(EightCase{4, 6}, EightCase{8, 5}));
+
+TEST(SeamlessMetric, EightWithOneValenceTwelveConeIsRefused) {
+  // Angle 6π at one vertex: the conformal stage cannot carry it on this triangulation, and the
+  // seamless Newton started from the input metric does not reach it either; both say so.
+  TriangleArrays a = eight();
+  const int cone = test::saddle_vertices(mesh_of(a), a.V, 1, 0.0)[0];
+  a = test::star_refinement(a, cone);
+  const Mesh mesh = mesh_of(a);
+  const VertexData<double> targets = cone_targets(mesh, {cone}, 12);
+  EXPECT_THROW(ricci_flow(mesh, edge_lengths(mesh, a.V), targets), NumericalError);
+  SeamlessOptions options;
+  options.max_iterations = 20;
+  try {
+    seamless_metric(mesh, edge_lengths(mesh, a.V), targets, options);
+    FAIL() << "a valence-12 cone on the eight was accepted";
+  } catch (const NumericalError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot be met with this cone set"), std::string::npos) << e.what();
   }
 }
 

@@ -1,0 +1,68 @@
+// Smoothness norm on edge log-lengths and the KKT solve for constrained minimal-norm steps.
+#include "ricciquad/seamless/min_norm_step.h"
+
+#include <Eigen/SparseCholesky>
+#include <vector>
+
+#include "ricciquad/core/error.h"
+
+namespace rq {
+namespace {
+
+// δ of the quasi-definite KKT matrix and the refinement steps that remove its effect.
+constexpr double kRegularization = 1e-10;
+constexpr int kRefinements = 3;
+
+}  // namespace
+
+Eigen::SparseMatrix<double> step_norm(const Mesh& mesh, double identity_weight) {
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(9 * static_cast<std::size_t>(mesh.nFaces()) + static_cast<std::size_t>(mesh.nEdges()));
+  for (int f = 0; f < mesh.nFaces(); ++f)
+    for (int a = 0; a < 3; ++a) {
+      const int ea = mesh.edge(Halfedge{3 * f + a}).idx, eb = mesh.edge(Halfedge{3 * f + (a + 1) % 3}).idx;
+      entries.emplace_back(ea, ea, 1.0);
+      entries.emplace_back(eb, eb, 1.0);
+      entries.emplace_back(ea, eb, -1.0);
+      entries.emplace_back(eb, ea, -1.0);
+    }
+  for (int e = 0; e < mesh.nEdges(); ++e) entries.emplace_back(e, e, identity_weight);
+  Eigen::SparseMatrix<double> M(mesh.nEdges(), mesh.nEdges());
+  M.setFromTriplets(entries.begin(), entries.end());
+  return M;
+}
+
+Eigen::VectorXd min_norm_step(const Eigen::SparseMatrix<double>& M, const Eigen::VectorXd& g,
+                              const Eigen::SparseMatrix<double>& J, const Eigen::VectorXd& F) {
+  const Eigen::Index n = M.rows(), m = J.rows();
+  // K = [M Jᵀ; J 0] is solved through the quasi-definite K_δ = [M Jᵀ; J −δI], which has an LDLᵀ
+  // factorization for any ordering (Vanderbei 1995), plus iterative refinement against K.
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(static_cast<std::size_t>(M.nonZeros() + 2 * J.nonZeros() + m));
+  for (int k = 0; k < M.outerSize(); ++k)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(M, k); it; ++it)
+      entries.emplace_back(static_cast<int>(it.row()), static_cast<int>(it.col()), it.value());
+  for (int k = 0; k < J.outerSize(); ++k)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(J, k); it; ++it) {
+      entries.emplace_back(static_cast<int>(n + it.row()), static_cast<int>(it.col()), it.value());
+      entries.emplace_back(static_cast<int>(it.col()), static_cast<int>(n + it.row()), it.value());
+    }
+  Eigen::SparseMatrix<double> kkt(n + m, n + m), regularized(n + m, n + m);
+  kkt.setFromTriplets(entries.begin(), entries.end());
+  for (Eigen::Index i = n; i < n + m; ++i) entries.emplace_back(static_cast<int>(i), static_cast<int>(i), -kRegularization);
+  regularized.setFromTriplets(entries.begin(), entries.end());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(regularized);
+  if (ldlt.info() != Eigen::Success)
+    throw NumericalError("seamless: the Newton step's KKT system could not be factorized (the constraint Jacobian lost rank)");
+  Eigen::VectorXd rhs(n + m);
+  rhs.head(n) = -g;
+  rhs.tail(m) = -F;
+  Eigen::VectorXd x = ldlt.solve(rhs);
+  for (int i = 0; i < kRefinements; ++i) x += ldlt.solve(rhs - kkt * x);
+  const double residual = (rhs - kkt * x).norm();
+  if (!x.allFinite() || !(residual <= 1e-9 * (1 + rhs.norm())))
+    throw NumericalError("seamless: the Newton step's KKT system is singular (the constraint Jacobian lost rank)");
+  return x.head(n);
+}
+
+}  // namespace rq

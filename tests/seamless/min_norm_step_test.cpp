@@ -1,0 +1,68 @@
+// Constrained minimal-norm steps: feasibility, the Euclidean formula, the smoothness norm.
+#include "ricciquad/seamless/min_norm_step.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include "ricciquad/mesh/generators.h"
+
+namespace rq {
+namespace {
+
+Eigen::SparseMatrix<double> random_sparse(int rows, int cols, int per_row) {
+  std::vector<Eigen::Triplet<double>> t;
+  for (int r = 0; r < rows; ++r)
+    for (int k = 0; k < per_row; ++k) t.emplace_back(r, (r * 7 + k * 13) % cols, 1.0 + 0.1 * ((r + 3 * k) % 5));
+  Eigen::SparseMatrix<double> m(rows, cols);
+  m.setFromTriplets(t.begin(), t.end());
+  return m;
+}
+
+TEST(MinNormStep, IdentityNormGivesThePseudoinverseStep) {
+  const Eigen::SparseMatrix<double> J = random_sparse(6, 20, 4);
+  Eigen::SparseMatrix<double> I(20, 20);
+  I.setIdentity();
+  const Eigen::VectorXd F = Eigen::VectorXd::LinSpaced(6, -1.0, 2.0);
+  const Eigen::VectorXd d = min_norm_step(I, Eigen::VectorXd::Zero(20), J, F);
+  const Eigen::MatrixXd Jd = Eigen::MatrixXd(J);
+  const Eigen::VectorXd expected = -Jd.transpose() * (Jd * Jd.transpose()).ldlt().solve(F);
+  EXPECT_LT((d - expected).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(MinNormStep, SolvesTheLinearizedConstraintsWithAGradient) {
+  const TriangleArrays g = grid_rectangle(5, 5, 1.0, 1.0);
+  const Mesh mesh(static_cast<int>(g.V.rows()), g.F);
+  const Eigen::SparseMatrix<double> M = step_norm(mesh, 1e-3);
+  const Eigen::SparseMatrix<double> J = random_sparse(10, mesh.nEdges(), 3);
+  const Eigen::VectorXd F = Eigen::VectorXd::Ones(10), grad = Eigen::VectorXd::LinSpaced(mesh.nEdges(), -1, 1);
+  const Eigen::VectorXd d = min_norm_step(M, grad, J, F);
+  EXPECT_LT((J * d + F).cwiseAbs().maxCoeff(), 1e-10);
+  // Optimality: M·d + g lies in the row space of J, i.e. is orthogonal to J's null space.
+  const Eigen::MatrixXd Jd = Eigen::MatrixXd(J);
+  const Eigen::VectorXd r = M * d + grad;
+  const Eigen::VectorXd projected = r - Jd.transpose() * (Jd * Jd.transpose()).ldlt().solve(Jd * r);
+  EXPECT_LT(projected.cwiseAbs().maxCoeff(), 1e-9);
+}
+
+TEST(MinNormStep, NormIsSymmetricAndPenalizesOnlyVariationBeyondTheIdentityTerm) {
+  const TriangleArrays g = grid_rectangle(3, 2, 1.0, 1.0);
+  const Mesh mesh(static_cast<int>(g.V.rows()), g.F);
+  const Eigen::SparseMatrix<double> M = step_norm(mesh, 0.25);
+  EXPECT_LT((Eigen::MatrixXd(M) - Eigen::MatrixXd(M).transpose()).cwiseAbs().maxCoeff(), 0.0 + 1e-15);
+  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(mesh.nEdges());
+  EXPECT_NEAR(ones.dot(M * ones), 0.25 * mesh.nEdges(), 1e-12);
+}
+
+TEST(MinNormStep, DependentConstraintsAreRefused) {
+  Eigen::SparseMatrix<double> J = random_sparse(3, 8, 2);
+  Eigen::SparseMatrix<double> I(8, 8);
+  I.setIdentity();
+  Eigen::MatrixXd Jd = Eigen::MatrixXd(J);
+  Jd.row(2) = Jd.row(0);
+  J = Jd.sparseView();
+  EXPECT_THROW(min_norm_step(I, Eigen::VectorXd::Zero(8), J, Eigen::Vector3d(1, 0, 2)), std::exception);
+}
+
+}  // namespace
+}  // namespace rq
