@@ -8,8 +8,9 @@
 
 namespace rq {
 
-/// Walks a text buffer line by line (LF or CRLF), numbering lines from 1; optionally drops
-/// everything from a '#' to the end of the line (OBJ and OFF comments).
+/// Walks a text buffer line by line (LF or CRLF), numbering lines from 1, skipping a leading
+/// UTF-8 byte-order mark; optionally drops everything from a '#' to the end of the line
+/// (OBJ and OFF comments).
 class LineScanner {
  public:
   LineScanner(std::string_view text, bool strip_comments);
@@ -31,10 +32,18 @@ class LineScanner {
 class TokenScanner {
  public:
   explicit TokenScanner(std::string_view line) : line_(line) {}
-  /// Next token; false when the line has none left.
-  bool next(std::string_view& token);
+  /// Next token; false when the line has none left (inline: the readers' innermost loop).
+  bool next(std::string_view& token) {
+    while (offset_ < line_.size() && is_separator(line_[offset_])) ++offset_;
+    if (offset_ >= line_.size()) return false;
+    const std::size_t start = offset_;
+    while (offset_ < line_.size() && !is_separator(line_[offset_])) ++offset_;
+    token = line_.substr(start, offset_ - start);
+    return true;
+  }
 
  private:
+  static bool is_separator(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
   std::string_view line_;
   std::size_t offset_ = 0;
 };
