@@ -5,7 +5,12 @@
 
 #include <cmath>
 
+#include "ricciquad/cones/cone_spec.h"
 #include "ricciquad/conformal/ricci_flow.h"
+#include "ricciquad/cut/cut_graph.h"
+#include "ricciquad/domain/domain.h"
+#include "ricciquad/layout/layout.h"
+#include "ricciquad/seamless/distortion.h"
 #include "ricciquad/core/error.h"
 #include "ricciquad/mesh/generators.h"
 #include "ricciquad/mesh/intrinsic_geometry.h"
@@ -34,6 +39,46 @@ void expect_seamless(const Mesh& mesh, const EdgeData<double>& lengths, const Ve
     const double r = loop_rotation(loop, angles);
     EXPECT_NEAR(r, nearest_quarter_turn(r), 1e-9);
   }
+}
+
+/// What the written seamless uv shows: holonomy errors, angle sums recomputed from uv, distortion.
+struct UvCheck {
+  double rotation_error = 0, alignment_error = 0, angle_error = 0;
+  Distortion distortion;
+};
+
+/// Cuts and lays out `lengths` (the flatten pipeline's layout stage) and measures the result.
+UvCheck check_uv(const Mesh& mesh, const Eigen::MatrixXd& V, const EdgeData<double>& lengths,
+                 const VertexData<double>& targets) {
+  const VertexData<char> singular = singular_vertices(mesh, lengths);
+  std::vector<int> cones;
+  for (int v = 0; v < mesh.nVertices(); ++v)
+    if (singular[v]) cones.push_back(v);
+  const CutGraph cut = cut_graph(mesh, lengths, cones);
+  const Layout uv = layout(mesh, lengths, cut, singular);
+  const Holonomy h = holonomy(mesh, cut, uv, singular);
+  UvCheck out;
+  out.rotation_error = h.max_rotation_error;
+  out.alignment_error = h.max_alignment_error;
+  VertexData<double> sums(static_cast<std::size_t>(mesh.nVertices()), 0.0);
+  for (int c = 0; c < mesh.nCorners(); ++c) {
+    const int f = c / 3, k = c % 3;
+    const Eigen::Vector2d p = uv.uv[c], a = uv.uv[mesh.corner(Face{f}, (k + 1) % 3)] - p,
+                          b = uv.uv[mesh.corner(Face{f}, (k + 2) % 3)] - p;
+    sums[mesh.vertex(Corner{c})] += std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
+  }
+  for (int v = 0; v < mesh.nVertices(); ++v) out.angle_error = std::max(out.angle_error, std::abs(sums[v] - targets[v]));
+  out.distortion = conformal_distortion(mesh, V, uv);
+  return out;
+}
+
+void expect_seamless_uv(const UvCheck& c) {
+  EXPECT_LE(c.rotation_error, 1e-9);
+  EXPECT_LE(c.alignment_error, 1e-9);
+  EXPECT_LE(c.angle_error, 1e-9);
+  EXPECT_EQ(c.distortion.inverted, 0);
+  EXPECT_GE(c.distortion.mean, 1.0);
+  EXPECT_LE(c.distortion.mean, c.distortion.max);
 }
 
 TEST(SeamlessMetric, NearestQuarterTurn) {
@@ -68,6 +113,9 @@ TEST(SeamlessMetric, TwistedAnnulusBecomesAligned) {
   EXPECT_LE(s.max_constraint_error, 1e-12);
   ASSERT_EQ(s.residual_history.size(), static_cast<std::size_t>(s.iterations + 1));
   expect_seamless(mesh, s.lengths, targets);
+  const UvCheck before = check_uv(mesh, a.V, l, targets), after = check_uv(mesh, a.V, s.lengths, targets);
+  EXPECT_NEAR(before.alignment_error, twist, 1e-9);
+  expect_seamless_uv(after);
 }
 
 TEST(SeamlessMetric, EuclideanTorusBecomesFlatWithTrivialHolonomy) {
@@ -132,6 +180,31 @@ TEST(SeamlessMetric, FlatTorusFromRicciFlowNeedsNoIteration) {
   EXPECT_LE(s.initial_rotation_error, 1e-12);
 }
 
+/// Rectangle [0,4]×[0,2] with two round holes (the paper's domain) and two valence-6 cones placed
+/// off its symmetry axes, so the holes' alignment fails before the deformation (cf. the paper's
+/// "2saddle_twisted").
+TEST(SeamlessMetric, AsymmetricConesOnTheRectangleWithTwoHolesGetAligned) {
+  const DomainSpec spec = parse_domain_spec(R"({
+    "outer": {"polygon": [[0, 0], [4, 0], [4, 2], [0, 2]]},
+    "holes": [{"circle": {"center": [1, 1], "radius": 0.4}}, {"circle": {"center": [3, 1], "radius": 0.4}}],
+    "target_vertices": 2000,
+    "cones": [{"position": [1.7, 0.45], "valence": 6}, {"position": [2.6, 1.6], "valence": 6}],
+    "corners": "none"})", "test domain");
+  const DomainMesh d = triangulate_domain(spec);
+  const Mesh mesh(static_cast<int>(d.V.rows()), d.F);
+  const ConeSet cones = resolve_cones(d.cones, mesh, d.V);
+  const ConeMetric metric = ricci_flow(mesh, edge_lengths(mesh, d.V), cones.target_angle);
+  const SeamlessMetric s = seamless_metric(mesh, metric.lengths, cones.target_angle);
+  EXPECT_EQ(s.boundary_paths, 2);
+  EXPECT_GT(s.initial_alignment_error, 1e-3);
+  EXPECT_GT(check_uv(mesh, d.V, metric.lengths, cones.target_angle).alignment_error, 1e-3);
+  expect_seamless(mesh, s.lengths, cones.target_angle);
+  const UvCheck uv = check_uv(mesh, d.V, s.lengths, cones.target_angle);
+  expect_seamless_uv(uv);
+  std::printf("rectangle with two holes, asymmetric cones: %d iterations, %.3f s, distortion mean %.4f max %.3f\n",
+              s.iterations, s.seconds, uv.distortion.mean, uv.distortion.max);
+}
+
 /// The shared eight (genus 2), midpoint-subdivided once (1266 vertices).
 TriangleArrays eight() { return test::midpoint_subdivision(test::read_triangles(test::shared_mesh("eight.off"))); }
 
@@ -154,6 +227,11 @@ TEST_P(SeamlessEight, RicciMetricBecomesSeamless) {
   EXPECT_LE(s.max_constraint_error, 1e-12);
   EXPECT_LE(s.iterations, 30);
   expect_seamless(mesh, s.lengths, targets);
+  const UvCheck uv = check_uv(mesh, a.V, s.lengths, targets);
+  EXPECT_GT(check_uv(mesh, a.V, metric.lengths, targets).rotation_error, 1e-3);
+  expect_seamless_uv(uv);
+  std::printf("eight %d×valence %d: %d iterations, %.3f s, distortion mean %.4f max %.3f\n", GetParam().cones,
+              GetParam().valence, s.iterations, s.seconds, uv.distortion.mean, uv.distortion.max);
   // The barrier keeps every corner open: no triangle is near degenerate.
   const CornerData<double> angles = corner_angles(mesh, s.lengths);
   for (const double angle : angles.raw()) EXPECT_GT(angle, 1e-3);
