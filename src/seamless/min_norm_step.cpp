@@ -1,4 +1,4 @@
-// Smoothness norm on edge log-lengths and the KKT solve for constrained minimal-norm steps.
+// Angle-change norm on edge log-lengths and the KKT solve for constrained minimal-norm steps.
 #include "ricciquad/seamless/min_norm_step.h"
 
 #include <Eigen/SparseCholesky>
@@ -15,21 +15,11 @@ constexpr int kRefinements = 3;
 
 }  // namespace
 
-Eigen::SparseMatrix<double> step_norm(const Mesh& mesh, double identity_weight) {
-  std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(9 * static_cast<std::size_t>(mesh.nFaces()) + static_cast<std::size_t>(mesh.nEdges()));
-  for (int f = 0; f < mesh.nFaces(); ++f)
-    for (int a = 0; a < 3; ++a) {
-      const int ea = mesh.edge(Halfedge{3 * f + a}).idx, eb = mesh.edge(Halfedge{3 * f + (a + 1) % 3}).idx;
-      entries.emplace_back(ea, ea, 1.0);
-      entries.emplace_back(eb, eb, 1.0);
-      entries.emplace_back(ea, eb, -1.0);
-      entries.emplace_back(eb, ea, -1.0);
-    }
-  for (int e = 0; e < mesh.nEdges(); ++e) entries.emplace_back(e, e, identity_weight);
-  Eigen::SparseMatrix<double> M(mesh.nEdges(), mesh.nEdges());
-  M.setFromTriplets(entries.begin(), entries.end());
-  return M;
+Eigen::SparseMatrix<double> angle_change_norm(const Eigen::SparseMatrix<double>& D, const Eigen::VectorXd& w,
+                                              double identity_weight) {
+  Eigen::SparseMatrix<double> identity(D.cols(), D.cols());
+  identity.setIdentity();
+  return Eigen::SparseMatrix<double>(D.transpose()) * w.asDiagonal() * D + identity_weight * identity;
 }
 
 Eigen::VectorXd min_norm_step(const Eigen::SparseMatrix<double>& M, const Eigen::VectorXd& g,

@@ -23,8 +23,8 @@ using SparseMatrix = Eigen::SparseMatrix<double>;
 // margin (a + b − c) / (a + b + c).
 constexpr double kMinTriangleMargin = 1e-8;
 constexpr int kMaxHalvings = 40;
-// Weight of |d|² against the smoothness of d in the step norm (min_norm_step.h).
-constexpr double kStepNormIdentityWeight = 1e-3;
+// Weight of |d|² against the angle change |D·d|² in the step norm (min_norm_step.h).
+constexpr double kStepNormIdentityWeight = 1e-2;
 // Corner angles below this are pushed open by a barrier (angle_barrier.h), 10°.
 constexpr double kBarrierAngle = M_PI / 18;
 // Below this max |constraint| (radians) the barrier only shapes the step norm.
@@ -173,20 +173,20 @@ SeamlessMetric seamless_metric(const Mesh& mesh, const EdgeData<double>& ricci_l
   result.initial_alignment_error = max_loop_error(k, F, HolonomyLoop::Kind::BoundaryPath);
   result.residual_history.push_back(max_abs(F));
 
-  const SparseMatrix M = step_norm(mesh, kStepNormIdentityWeight);
   while (max_abs(F) > options.tolerance) {
     if (result.iterations >= options.max_iterations)
       throw NumericalError(failure_message(k, F, result.iterations, "Newton did not converge"));
     const SparseMatrix D = corner_angle_jacobian(mesh, lengths);
     const SparseMatrix J = k.C * D;
-    // The barrier's curvature makes closing a small angle expensive; far from convergence its
+    // Steps change the corner angles as little as possible (as-conformal-as-possible), closing a
+    // small angle costs extra by the barrier's curvature, and far from convergence the barrier's
     // gradient also opens small angles within the constraints' null space (near convergence it
     // is dropped so the Newton iteration converges quadratically).
     const AngleBarrier barrier = small_angle_barrier(angles, kBarrierAngle);
-    const SparseMatrix H = SparseMatrix(D.transpose()) * barrier.curvature.asDiagonal() * D;
+    const SparseMatrix M = angle_change_norm(D, (barrier.curvature.array() + 1.0).matrix(), kStepNormIdentityWeight);
     const Eigen::VectorXd g = max_abs(F) > kBarrierResidual ? Eigen::VectorXd(D.transpose() * barrier.gradient)
                                                             : Eigen::VectorXd::Zero(mesh.nEdges());
-    const Eigen::VectorXd step = min_norm_step(M + H, g, J, F);
+    const Eigen::VectorXd step = min_norm_step(M, g, J, F);
     if (!step.allFinite())
       throw NumericalError(failure_message(k, F, result.iterations, "the Newton step is not finite"));
 

@@ -6,6 +6,8 @@
 #include <Eigen/Dense>
 
 #include "ricciquad/mesh/generators.h"
+#include "ricciquad/mesh/intrinsic_geometry.h"
+#include "ricciquad/seamless/angle_jacobian.h"
 
 namespace rq {
 namespace {
@@ -33,7 +35,8 @@ TEST(MinNormStep, IdentityNormGivesThePseudoinverseStep) {
 TEST(MinNormStep, SolvesTheLinearizedConstraintsWithAGradient) {
   const TriangleArrays g = grid_rectangle(5, 5, 1.0, 1.0);
   const Mesh mesh(static_cast<int>(g.V.rows()), g.F);
-  const Eigen::SparseMatrix<double> M = step_norm(mesh, 1e-3);
+  const Eigen::SparseMatrix<double> D = corner_angle_jacobian(mesh, edge_lengths(mesh, g.V));
+  const Eigen::SparseMatrix<double> M = angle_change_norm(D, Eigen::VectorXd::Ones(mesh.nCorners()), 1e-3);
   const Eigen::SparseMatrix<double> J = random_sparse(10, mesh.nEdges(), 3);
   const Eigen::VectorXd F = Eigen::VectorXd::Ones(10), grad = Eigen::VectorXd::LinSpaced(mesh.nEdges(), -1, 1);
   const Eigen::VectorXd d = min_norm_step(M, grad, J, F);
@@ -45,13 +48,18 @@ TEST(MinNormStep, SolvesTheLinearizedConstraintsWithAGradient) {
   EXPECT_LT(projected.cwiseAbs().maxCoeff(), 1e-9);
 }
 
-TEST(MinNormStep, NormIsSymmetricAndPenalizesOnlyVariationBeyondTheIdentityTerm) {
+TEST(MinNormStep, NormMeasuresWeightedAngleChange) {
   const TriangleArrays g = grid_rectangle(3, 2, 1.0, 1.0);
   const Mesh mesh(static_cast<int>(g.V.rows()), g.F);
-  const Eigen::SparseMatrix<double> M = step_norm(mesh, 0.25);
-  EXPECT_LT((Eigen::MatrixXd(M) - Eigen::MatrixXd(M).transpose()).cwiseAbs().maxCoeff(), 0.0 + 1e-15);
+  const Eigen::SparseMatrix<double> D = corner_angle_jacobian(mesh, edge_lengths(mesh, g.V));
+  const Eigen::VectorXd w = Eigen::VectorXd::LinSpaced(mesh.nCorners(), 1.0, 3.0);
+  const Eigen::SparseMatrix<double> M = angle_change_norm(D, w, 0.25);
+  // A uniform scaling changes no angle: only the identity term sees it.
   const Eigen::VectorXd ones = Eigen::VectorXd::Ones(mesh.nEdges());
   EXPECT_NEAR(ones.dot(M * ones), 0.25 * mesh.nEdges(), 1e-12);
+  const Eigen::VectorXd d = Eigen::VectorXd::LinSpaced(mesh.nEdges(), -0.5, 0.7);
+  const Eigen::VectorXd change = D * d;
+  EXPECT_NEAR(d.dot(M * d), change.dot(w.asDiagonal() * change) + 0.25 * d.squaredNorm(), 1e-12);
 }
 
 TEST(MinNormStep, DependentConstraintsAreRefused) {

@@ -1,17 +1,17 @@
-// Newton steps of the seamless stage: the smallest change (in a smoothness norm) that solves the
+// Newton steps of the seamless stage: the smallest change (in an angle-change norm) that solves the
 // linearized constraints.
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
-#include "ricciquad/mesh/mesh.h"
-
 namespace rq {
 
-/// #E×#E norm M = L + w·I on per-edge log-length changes, L the graph Laplacian joining the
-/// three edges of every triangle: dᵀMd = Σ_faces Σ_pairs (d_e − d_e')² + w·|d|², so minimal-norm
-/// steps spread a holonomy change over the surface instead of shearing one strip of triangles.
-Eigen::SparseMatrix<double> step_norm(const Mesh& mesh, double identity_weight);
+/// #E×#E norm M = Dᵀ·diag(w)·D + ε·I on per-edge log-length changes d, D the corner-angle
+/// Jacobian (angle_jacobian.h): dᵀMd = Σ_c w_c·Δθ_c² + ε·|d|², the weighted change of every corner
+/// angle, so minimal-norm steps stay as conformal as possible (a linearized ABF energy, Sheffer–
+/// de Sturler 2001) and spread a holonomy change instead of shearing a few triangles.
+Eigen::SparseMatrix<double> angle_change_norm(const Eigen::SparseMatrix<double>& D, const Eigen::VectorXd& w,
+                                              double identity_weight);
 
 /// argmin ½dᵀMd + gᵀd subject to J·d = −F, from the KKT system [M Jᵀ; J 0] (sparse LU); with
 /// M = I and g = 0 it is the minimal-norm step −Jᵀ(JJᵀ)⁻¹F of Capouellez–Zorin 2024. Throws
