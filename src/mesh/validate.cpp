@@ -64,15 +64,11 @@ struct Triangles {
   std::vector<int> source;                // soup face index per triangle
 };
 
-bool has_repeated_vertex(std::vector<int> face) {
-  std::sort(face.begin(), face.end());
-  return std::adjacent_find(face.begin(), face.end()) != face.end();
-}
-
-std::string face_vertices(const std::vector<int>& face) {
-  std::string s;
-  for (std::size_t i = 0; i < face.size(); ++i) s += (i ? " " : "") + str(face[i]);
-  return s;
+bool has_repeated_vertex(const std::vector<int>& face) {
+  if (face.size() == 3) return face[0] == face[1] || face[1] == face[2] || face[0] == face[2];
+  std::vector<int> sorted = face;
+  std::sort(sorted.begin(), sorted.end());
+  return std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
 }
 
 // Faces whose indices are all valid (at least 3, in range); errors for the others.
@@ -142,7 +138,7 @@ Triangles triangulate_faces(const PolygonSoup& soup, const std::vector<char>& us
     for (int v : soup.faces[f]) face.push_back(weld[v]);
     if (has_repeated_vertex(face)) {
       log.error("faces with a repeated vertex",
-                "face " + str(fi) + " repeats a vertex (vertices " + face_vertices(face) + ")" +
+                "face " + str(fi) + " repeats a vertex (vertices " + index_list(face) + ")" +
                     (soup.from_stl ? " after welding coincident vertices" : "") +
                     "; remove the face or fix its indices");
       continue;
