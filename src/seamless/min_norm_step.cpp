@@ -22,11 +22,21 @@ Eigen::SparseMatrix<double> angle_change_norm(const Eigen::SparseMatrix<double>&
   return Eigen::SparseMatrix<double>(D.transpose()) * w.asDiagonal() * D + identity_weight * identity;
 }
 
-Eigen::VectorXd min_norm_step(const Eigen::SparseMatrix<double>& M, const Eigen::VectorXd& g,
-                              const Eigen::SparseMatrix<double>& J, const Eigen::VectorXd& F) {
+// K = [M Jᵀ; J 0] is solved through the quasi-definite K_δ = [M Jᵀ; J −δI], which has an LDLᵀ
+// factorization for any ordering (Vanderbei 1995), plus iterative refinement against K.
+struct MinNormSolver::Impl {
+  Eigen::SparseMatrix<double> kkt, regularized;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+  Eigen::Index n = 0, m = 0;
+  bool analyzed = false;
+};
+
+MinNormSolver::MinNormSolver() : impl_(std::make_unique<Impl>()) {}
+MinNormSolver::~MinNormSolver() = default;
+
+void MinNormSolver::factorize(const Eigen::SparseMatrix<double>& M, const Eigen::SparseMatrix<double>& J) {
+  Impl& s = *impl_;
   const Eigen::Index n = M.rows(), m = J.rows();
-  // K = [M Jᵀ; J 0] is solved through the quasi-definite K_δ = [M Jᵀ; J −δI], which has an LDLᵀ
-  // factorization for any ordering (Vanderbei 1995), plus iterative refinement against K.
   std::vector<Eigen::Triplet<double>> entries;
   entries.reserve(static_cast<std::size_t>(M.nonZeros() + 2 * J.nonZeros() + m));
   for (int k = 0; k < M.outerSize(); ++k)
@@ -37,22 +47,33 @@ Eigen::VectorXd min_norm_step(const Eigen::SparseMatrix<double>& M, const Eigen:
       entries.emplace_back(static_cast<int>(n + it.row()), static_cast<int>(it.col()), it.value());
       entries.emplace_back(static_cast<int>(it.col()), static_cast<int>(n + it.row()), it.value());
     }
-  Eigen::SparseMatrix<double> kkt(n + m, n + m), regularized(n + m, n + m);
-  kkt.setFromTriplets(entries.begin(), entries.end());
+  s.kkt.resize(n + m, n + m);
+  s.kkt.setFromTriplets(entries.begin(), entries.end());
   for (Eigen::Index i = n; i < n + m; ++i) entries.emplace_back(static_cast<int>(i), static_cast<int>(i), -kRegularization);
-  regularized.setFromTriplets(entries.begin(), entries.end());
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(regularized);
-  if (ldlt.info() != Eigen::Success)
+  s.regularized.resize(n + m, n + m);
+  s.regularized.setFromTriplets(entries.begin(), entries.end());
+  if (!s.analyzed || s.n != n || s.m != m) {
+    s.ldlt.analyzePattern(s.regularized);
+    s.analyzed = true;
+    s.n = n;
+    s.m = m;
+  }
+  s.ldlt.factorize(s.regularized);
+  if (s.ldlt.info() != Eigen::Success)
     throw NumericalError("seamless: the Newton step's KKT system could not be factorized (the constraint Jacobian lost rank)");
-  Eigen::VectorXd rhs(n + m);
-  rhs.head(n) = -g;
-  rhs.tail(m) = -F;
-  Eigen::VectorXd x = ldlt.solve(rhs);
-  for (int i = 0; i < kRefinements; ++i) x += ldlt.solve(rhs - kkt * x);
-  const double residual = (rhs - kkt * x).norm();
+}
+
+Eigen::VectorXd MinNormSolver::solve(const Eigen::VectorXd& g, const Eigen::VectorXd& F) const {
+  const Impl& s = *impl_;
+  Eigen::VectorXd rhs(s.n + s.m);
+  rhs.head(s.n) = -g;
+  rhs.tail(s.m) = -F;
+  Eigen::VectorXd x = s.ldlt.solve(rhs);
+  for (int i = 0; i < kRefinements; ++i) x += s.ldlt.solve(rhs - s.kkt * x);
+  const double residual = (rhs - s.kkt * x).norm();
   if (!x.allFinite() || !(residual <= 1e-9 * (1 + rhs.norm())))
     throw NumericalError("seamless: the Newton step's KKT system is singular (the constraint Jacobian lost rank)");
-  return x.head(n);
+  return x.head(s.n);
 }
 
 }  // namespace rq

@@ -23,6 +23,10 @@ using SparseMatrix = Eigen::SparseMatrix<double>;
 // margin (a + b − c) / (a + b + c).
 constexpr double kMinTriangleMargin = 1e-8;
 constexpr int kMaxHalvings = 40;
+// A chord step (old factorization) that needs more halvings than this is dropped for a fresh one.
+constexpr int kMaxChordHalvings = 3;
+// Chord steps continue while each step shrinks max |constraint| at least by this factor.
+constexpr double kChordReduction = 0.25;
 // Weight of |d|² against the angle change |D·d|² in the step norm (min_norm_step.h).
 constexpr double kStepNormIdentityWeight = 1e-2;
 // Corner angles below this are pushed open by a barrier (angle_barrier.h), 10°.
@@ -173,32 +177,33 @@ SeamlessMetric seamless_metric(const Mesh& mesh, const EdgeData<double>& ricci_l
   result.initial_alignment_error = max_loop_error(k, F, HolonomyLoop::Kind::BoundaryPath);
   result.residual_history.push_back(max_abs(F));
 
+  // Newton steps re-use the last factorization (chord steps) while they keep converging fast;
+  // a slow or damped step, or a failed chord step, triggers a fresh Jacobian.
+  MinNormSolver solver;
+  bool fresh_jacobian_needed = true;
   while (max_abs(F) > options.tolerance) {
     if (result.iterations >= options.max_iterations)
       throw NumericalError(failure_message(k, F, result.iterations, "Newton did not converge"));
     const SparseMatrix D = corner_angle_jacobian(mesh, lengths);
-    const SparseMatrix J = k.C * D;
     // Steps change the corner angles as little as possible (as-conformal-as-possible), closing a
     // small angle costs extra by the barrier's curvature, and far from convergence the barrier's
     // gradient also opens small angles within the constraints' null space (near convergence it
     // is dropped so the Newton iteration converges quadratically).
     const AngleBarrier barrier = small_angle_barrier(angles, kBarrierAngle);
-    const SparseMatrix M = angle_change_norm(D, (barrier.curvature.array() + 1.0).matrix(), kStepNormIdentityWeight);
+    const bool fresh = fresh_jacobian_needed;
+    if (fresh)
+      solver.factorize(angle_change_norm(D, (barrier.curvature.array() + 1.0).matrix(), kStepNormIdentityWeight),
+                       k.C * D);
     const Eigen::VectorXd g = max_abs(F) > kBarrierResidual ? Eigen::VectorXd(D.transpose() * barrier.gradient)
                                                             : Eigen::VectorXd::Zero(mesh.nEdges());
-    const Eigen::VectorXd step = min_norm_step(M, g, J, F);
+    const Eigen::VectorXd step = solver.solve(g, F);
     if (!step.allFinite())
       throw NumericalError(failure_message(k, F, result.iterations, "the Newton step is not finite"));
 
     double t = 1;
     int halvings = 0, thin_face = -1;
-    for (;; t *= 0.5, ++halvings) {
-      if (halvings > kMaxHalvings) {
-        const std::string why = thin_face >= 0 ? "every step toward the rounded targets degenerates face " +
-                                                     std::to_string(thin_face)
-                                               : "the line search found no decrease";
-        throw NumericalError(failure_message(k, F, result.iterations, why));
-      }
+    bool accepted = false;
+    for (; halvings <= (fresh ? kMaxHalvings : kMaxChordHalvings); t *= 0.5, ++halvings) {
       const Eigen::VectorXd trial = lambda + t * step;
       EdgeData<double> trial_lengths = lengths_from_logs(trial);
       const auto [face, margin] = thinnest_triangle(mesh, trial_lengths);
@@ -209,18 +214,32 @@ SeamlessMetric seamless_metric(const Mesh& mesh, const EdgeData<double>& ricci_l
       CornerData<double> trial_angles = corner_angles(mesh, trial_lengths);
       Eigen::VectorXd trial_F = residual(k, trial_angles);
       if (trial_F.norm() < F.norm()) {
+        const double reduction = max_abs(trial_F) / max_abs(F);
+        fresh_jacobian_needed = t < 1 || reduction > kChordReduction;
         lambda = trial;
         lengths = std::move(trial_lengths);
         angles = std::move(trial_angles);
         F = std::move(trial_F);
+        accepted = true;
         break;
       }
+    }
+    if (!accepted && !fresh) {
+      fresh_jacobian_needed = true;
+      continue;
+    }
+    if (!accepted) {
+      const std::string why = thin_face >= 0 ? "every step toward the rounded targets degenerates face " +
+                                                   std::to_string(thin_face)
+                                             : "the line search found no decrease";
+      throw NumericalError(failure_message(k, F, result.iterations, why));
     }
     ++result.iterations;
     result.residual_history.push_back(max_abs(F));
     if (options.progress) {
       std::ostringstream s;
-      s << "seamless: iteration " << result.iterations << ", max constraint error " << max_abs(F) << ", step " << t;
+      s << "seamless: iteration " << result.iterations << (fresh ? "" : " (chord)") << ", max constraint error "
+        << max_abs(F) << ", step " << t;
       options.progress(s.str());
     }
   }

@@ -21,6 +21,13 @@ Eigen::SparseMatrix<double> random_sparse(int rows, int cols, int per_row) {
   return m;
 }
 
+Eigen::VectorXd min_norm_step(const Eigen::SparseMatrix<double>& M, const Eigen::VectorXd& g,
+                              const Eigen::SparseMatrix<double>& J, const Eigen::VectorXd& F) {
+  MinNormSolver solver;
+  solver.factorize(M, J);
+  return solver.solve(g, F);
+}
+
 TEST(MinNormStep, IdentityNormGivesThePseudoinverseStep) {
   const Eigen::SparseMatrix<double> J = random_sparse(6, 20, 4);
   Eigen::SparseMatrix<double> I(20, 20);
@@ -60,6 +67,19 @@ TEST(MinNormStep, NormMeasuresWeightedAngleChange) {
   const Eigen::VectorXd d = Eigen::VectorXd::LinSpaced(mesh.nEdges(), -0.5, 0.7);
   const Eigen::VectorXd change = D * d;
   EXPECT_NEAR(d.dot(M * d), change.dot(w.asDiagonal() * change) + 0.25 * d.squaredNorm(), 1e-12);
+}
+
+TEST(MinNormStep, RefactorizingWithNewValuesReusesThePattern) {
+  const Eigen::SparseMatrix<double> J = random_sparse(6, 20, 4);
+  Eigen::SparseMatrix<double> I(20, 20);
+  I.setIdentity();
+  const Eigen::VectorXd F = Eigen::VectorXd::LinSpaced(6, 0.5, 1.5);
+  MinNormSolver solver;
+  solver.factorize(I, J);
+  solver.factorize(2.0 * I, 3.0 * J);
+  const Eigen::VectorXd d = solver.solve(Eigen::VectorXd::Zero(20), F);
+  EXPECT_LT((3.0 * J * d + F).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((d - min_norm_step(I, Eigen::VectorXd::Zero(20), J, F) / 3.0).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 TEST(MinNormStep, DependentConstraintsAreRefused) {

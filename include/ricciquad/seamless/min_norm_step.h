@@ -3,6 +3,7 @@
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
+#include <memory>
 
 namespace rq {
 
@@ -13,10 +14,25 @@ namespace rq {
 Eigen::SparseMatrix<double> angle_change_norm(const Eigen::SparseMatrix<double>& D, const Eigen::VectorXd& w,
                                               double identity_weight);
 
-/// argmin ½dᵀMd + gᵀd subject to J·d = −F, from the KKT system [M Jᵀ; J 0] (sparse LU); with
-/// M = I and g = 0 it is the minimal-norm step −Jᵀ(JJᵀ)⁻¹F of Capouellez–Zorin 2024. Throws
-/// NumericalError when the system is singular (J lost rank).
-Eigen::VectorXd min_norm_step(const Eigen::SparseMatrix<double>& M, const Eigen::VectorXd& g,
-                              const Eigen::SparseMatrix<double>& J, const Eigen::VectorXd& F);
+/// Constrained minimal-norm steps argmin ½dᵀMd + gᵀd subject to J·d = −F, from the KKT system
+/// [M Jᵀ; J 0]; with M = I and g = 0 the step is −Jᵀ(JJᵀ)⁻¹F (Capouellez–Zorin 2024). The
+/// ordering and symbolic factorization are computed once, for the first pattern factorized.
+class MinNormSolver {
+ public:
+  MinNormSolver();
+  ~MinNormSolver();
+  MinNormSolver(const MinNormSolver&) = delete;
+  MinNormSolver& operator=(const MinNormSolver&) = delete;
+  /// Factorizes the KKT matrix of M (#E×#E, SPD) and J (#rows×#E); every call must use the
+  /// same sparsity patterns. Throws NumericalError when it is singular (J lost rank).
+  void factorize(const Eigen::SparseMatrix<double>& M, const Eigen::SparseMatrix<double>& J);
+  /// The step for gradient g (#E) and residual F (#rows) with the last factorization; throws
+  /// NumericalError when the solve is inaccurate (a singular system).
+  Eigen::VectorXd solve(const Eigen::VectorXd& g, const Eigen::VectorXd& F) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace rq
