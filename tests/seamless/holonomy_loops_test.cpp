@@ -11,6 +11,7 @@
 #include "ricciquad/mesh/intrinsic_geometry.h"
 #include "ricciquad/seamless/seamless.h"
 #include "seamless_fixtures.h"
+#include "test_support.h"
 
 namespace rq {
 namespace {
@@ -70,6 +71,15 @@ TEST(HolonomyLoops, TorusHasTwoIndependentHandleLoops) {
     EXPECT_EQ(loop.kind, HolonomyLoop::Kind::Handle);
     expect_consistent_strip(mesh, loop);
   }
+  expect_independent_in_homology(mesh, loops);
+}
+
+TEST(HolonomyLoops, EightHasFourIndependentHandleLoops) {
+  const TriangleArrays a = test::read_triangles(test::shared_mesh("eight.off"));
+  const Mesh mesh = mesh_of(a);
+  const std::vector<HolonomyLoop> loops = holonomy_loops(mesh);
+  ASSERT_EQ(loops.size(), 4u);
+  for (const HolonomyLoop& loop : loops) expect_consistent_strip(mesh, loop);
   expect_independent_in_homology(mesh, loops);
 }
 

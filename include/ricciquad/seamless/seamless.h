@@ -18,24 +18,30 @@ struct SeamlessOptions {
 /// boundary-loop alignments are multiples of π/2, on the input triangulation.
 struct SeamlessMetric {
   EdgeData<double> lengths;
-  int iterations = 0;
+  int iterations = 0;                     // Newton steps (fresh or chord)
   int handle_loops = 0;                   // 2g
   int boundary_paths = 0;                 // b − 1
   double initial_angle_error = 0;         // max |angle sum − target| of the input metric
   double initial_rotation_error = 0;      // max distance of a handle rotation to k·π/2, before
   double initial_alignment_error = 0;     // same for the boundary paths (loop j vs loop 0)
-  double max_constraint_error = 0;        // max |constraint| at convergence (≤ tolerance)
+  double max_constraint_error = 0;        // max |constraint| at convergence, including the vertex
+                                          // implied by Gauss–Bonnet (≈ tolerance, may exceed it a bit)
   std::vector<double> residual_history;   // max |constraint| after each iteration, first = initial
   double seconds = 0;
 };
 
-/// Newton's method on per-edge log-lengths λ with minimal-norm steps d = −Jᵀ(JJᵀ)⁻¹F for the
-/// constraints F = (angle sum − target at every vertex but one; rotation of every handle loop and
-/// boundary path − its value rounded to k·π/2), Jacobian from the cotangent formulas, line search
-/// on ‖F‖ rejecting degenerate triangles (Capouellez–Zorin 2024, "Seamless parametrization in
-/// Penner coordinates", on a fixed triangulation). Start from the Ricci-flow lengths so the
-/// rounding is meaningful. Throws InputError on mismatched sizes, non-positive lengths or targets
-/// that violate Gauss–Bonnet, NumericalError when the rounded holonomy cannot be reached.
+/// Newton's method on per-edge log-lengths λ (Capouellez–Zorin 2024, "Seamless parametrization
+/// in Penner coordinates", here on the fixed input triangulation) for the constraints F = (angle
+/// sum − target at every vertex but one — the last follows by Gauss–Bonnet and is verified; the
+/// rotation of every handle loop and boundary path − its initial value rounded to k·π/2), with
+/// the Jacobian from the cotangent formulas. Each step is the constrained minimal-norm step
+/// (min_norm_step.h) in the norm Σ_c w_c·Δθ_c² + ε|Δλ|² (as-conformal-as-possible), w_c raised
+/// by a barrier on corners below 10° whose gradient also opens them while far from convergence;
+/// chord steps re-use the factorization while they converge fast; backtracking on ‖F‖ rejects
+/// degenerate triangles. Start from the Ricci-flow lengths so the rounding is meaningful.
+/// Throws InputError on mismatched sizes, non-positive lengths, a disconnected mesh or targets
+/// that violate Gauss–Bonnet; NumericalError, naming the worst constraint, when the rounded
+/// holonomy cannot be reached on this triangulation (never returns a metric that misses it).
 SeamlessMetric seamless_metric(const Mesh& mesh, const EdgeData<double>& ricci_lengths,
                                const VertexData<double>& target_angles, const SeamlessOptions& options = {});
 
