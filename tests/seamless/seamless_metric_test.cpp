@@ -10,6 +10,8 @@
 #include "ricciquad/cut/cut_graph.h"
 #include "ricciquad/domain/domain.h"
 #include "ricciquad/layout/layout.h"
+#include "ricciquad/mesh/topology.h"
+#include "ricciquad/mesh/validate.h"
 #include "ricciquad/seamless/distortion.h"
 #include "ricciquad/core/error.h"
 #include "ricciquad/mesh/generators.h"
@@ -203,6 +205,32 @@ TEST(SeamlessMetric, AsymmetricConesOnTheRectangleWithTwoHolesGetAligned) {
   expect_seamless_uv(uv);
   std::printf("rectangle with two holes, asymmetric cones: %d iterations, %.3f s, distortion mean %.4f max %.3f\n",
               s.iterations, s.seconds, uv.distortion.mean, uv.distortion.max);
+}
+
+/// Every closed shared mesh that needs no cone (χ = 0: the tori) gets a seamless uv from the
+/// Ricci metric; the others need a cone spec (the eight's are tested below; an annulus such as
+/// mouth.obj needs its boundary corners, which is the cone stage's business).
+TEST(SeamlessMetric, SharedToriBecomeSeamless) {
+  int tested = 0;
+  for (const std::string& name : test::shared_mesh_names()) {
+    ValidatedMesh m;
+    try {
+      m = require_valid(read_mesh(test::shared_mesh(name)));
+    } catch (const InputError&) {
+      continue;   // the deliberately broken inputs
+    }
+    const Mesh mesh(static_cast<int>(m.V.rows()), m.F);
+    const Topology t = topology(mesh, m.V);
+    if (t.euler != 0 || !t.boundary_loop_sizes.empty()) continue;
+    const VertexData<double> targets = cone_targets(mesh, {}, 4);
+    const ConeMetric metric = ricci_flow(mesh, edge_lengths(mesh, m.V), targets);
+    const SeamlessMetric s = seamless_metric(mesh, metric.lengths, targets);
+    EXPECT_LE(s.max_constraint_error, 1e-11) << name;
+    EXPECT_LE(s.iterations, 5) << name;   // a flat torus or cylinder is seamless already
+    expect_seamless_uv(check_uv(mesh, m.V, s.lengths, targets));
+    ++tested;
+  }
+  EXPECT_GE(tested, 2);   // kitten, torus
 }
 
 /// The shared eight (genus 2), midpoint-subdivided once (1266 vertices).
