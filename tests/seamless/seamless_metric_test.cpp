@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "ricciquad/cones/cone_spec.h"
 #include "ricciquad/conformal/ricci_flow.h"
