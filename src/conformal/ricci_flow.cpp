@@ -1,0 +1,197 @@
+// Discrete Ricci flow: Newton's method on the convex discrete-conformal energy (DESIGN.md §3.1).
+#include "ricciquad/conformal/ricci_flow.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "ricciquad/conformal/conformal_energy.h"
+#include "ricciquad/conformal/conformal_lengths.h"
+#include "ricciquad/conformal/cotan_laplacian.h"
+#include "ricciquad/conformal/degenerate_triangles.h"
+#include "ricciquad/conformal/flow_input.h"
+#include "ricciquad/core/error.h"
+#include "ricciquad/mesh/intrinsic_geometry.h"
+
+namespace rq {
+
+namespace {
+
+/// The metric at one u: lengths, corner angles and the energy gradient Θ̂ − Θ. At a gauge vertex
+/// the gradient is set to 0 and its error kept apart: Σ_v (Θ̂_v − Θ_v) = Σ Θ̂ − π·#F for every u,
+/// so there it converges to the floating-point Gauss–Bonnet defect of the targets, not to 0.
+struct FlowState {
+  Eigen::VectorXd u;
+  EdgeData<double> lengths;
+  CornerData<double> angles;
+  Eigen::VectorXd gradient;
+  double residual = 0;   // max |gradient| over the other vertices
+  int worst_vertex = 0;
+  double gauge_error = 0;   // max |Θ̂ − Θ| over the gauge vertices
+};
+
+FlowState flow_state(const Mesh& mesh, const EdgeData<double>& lengths0, const VertexData<double>& targets,
+                     const std::vector<char>& gauge, Eigen::VectorXd u) {
+  FlowState s;
+  s.u = std::move(u);
+  s.lengths = conformal_lengths(mesh, lengths0, s.u);
+  s.angles = corner_angles(mesh, s.lengths);
+  const VertexData<double> sums = angle_sums(mesh, s.angles);
+  s.gradient.resize(mesh.nVertices());
+  for (int v = 0; v < mesh.nVertices(); ++v) {
+    s.gradient[v] = targets[v] - sums[v];
+    if (gauge[v]) {
+      s.gauge_error = std::max(s.gauge_error, std::abs(s.gradient[v]));
+      s.gradient[v] = 0;
+    }
+    if (!(std::abs(s.gradient[v]) <= s.residual)) {   // also catches NaN
+      s.residual = std::abs(s.gradient[v]);
+      s.worst_vertex = v;
+    }
+  }
+  if (!std::isfinite(s.residual))
+    throw NumericalError("conformal: the angle sum at vertex " + std::to_string(s.worst_vertex) +
+                         " is not finite (log scales overflowed); the cone targets are unreachable on this mesh");
+  return s;
+}
+
+std::string describe(const char* what, int iteration, const FlowState& s) {
+  std::ostringstream msg;
+  msg << "ricci flow: " << what << ' ' << iteration << ", max angle error " << s.residual << " at vertex "
+      << s.worst_vertex;
+  return msg.str();
+}
+
+/// Sufficient-decrease factor of the line search and its smallest step.
+constexpr double armijo_c = 1e-4;
+constexpr double min_step = 1e-12;
+/// Largest change of any log scale u in one step (a trust region against wild first steps).
+constexpr double max_scale_change = 1.0;
+/// Relative round-off of an energy evaluation: ε·(|E| + #corners).
+constexpr double energy_roundoff = 1e-13;
+/// A step with the previous factorization is tried after a full Newton step that shrank the
+/// residual at least this much, and kept when it shrinks ‖Θ̂ − Θ‖₂ at least chord_contraction.
+constexpr double reuse_after_contraction = 0.1;
+constexpr double chord_contraction = 0.25;
+/// Largest diagonal shift (relative to the mean diagonal) tried on a singular Hessian.
+constexpr double max_shift = 1e-2;
+
+/// The Newton iteration with its solver state.
+class NewtonFlow {
+ public:
+  NewtonFlow(const Mesh& mesh, const EdgeData<double>& lengths0, const VertexData<double>& targets,
+             const std::vector<int>& gauge, LinearSolver solver)
+      : mesh_(mesh), lengths0_(lengths0), targets_(targets),
+        pattern_(laplacian_pattern(mesh, gauge)), solver_(pattern_, solver) {}
+
+  FlowState state(Eigen::VectorXd u) const {
+    return flow_state(mesh_, lengths0_, targets_, pattern_.pinned, std::move(u));
+  }
+
+  /// One iteration from s: a chord step with the previous factorization when the last step
+  /// converged fast and this one keeps doing so, otherwise a Newton step (Hessian = cotan
+  /// Laplacian at s) with backtracking. Returns the accepted state.
+  FlowState step(const FlowState& s, int iteration) {
+    if (reuse_next_) {
+      FlowState trial = state(s.u + direction(s));
+      if (trial.gradient.norm() <= chord_contraction * s.gradient.norm()) {
+        reuse_next_ = trial.residual <= reuse_after_contraction * s.residual;
+        return trial;
+      }
+    }
+    factorize_hessian(s, iteration);
+    const Eigen::VectorXd d = direction(s);
+    const double slope = s.gradient.dot(d);   // directional derivative of E: −gᵀH⁻¹g < 0
+    const double norm0 = s.gradient.norm();
+    const double energy0 = energy(s);
+    const double roundoff = energy_roundoff * (std::abs(energy0) + mesh_.nCorners());
+    // Backtracking with Armijo on the convex energy E; where the predicted decrease is below the
+    // round-off of E (near the solution), on ‖Θ̂ − Θ‖₂ instead.
+    const double t0 = std::min(1.0, max_scale_change / d.lpNorm<Eigen::Infinity>());
+    for (double t = t0; t >= min_step; t *= 0.5) {
+      FlowState trial = state(s.u + t * d);
+      const bool accept = -armijo_c * t * slope > roundoff
+                              ? energy(trial) <= energy0 + armijo_c * t * slope
+                              : trial.gradient.norm() <= (1 - armijo_c * t) * norm0;
+      if (accept) {
+        reuse_next_ = t == 1 && trial.residual <= reuse_after_contraction * s.residual;
+        return trial;
+      }
+    }
+    throw NumericalError(describe("line search failed at iteration", iteration, s) +
+                         "; the metric is close to degenerate there: refine the mesh near that vertex");
+  }
+
+  int factorizations() const { return factorizations_; }
+
+ private:
+  /// Factorizes the cotan Laplacian at s. Where triangles have degenerated (extended angles,
+  /// cotan 0) it may be only semi-definite: then a growing multiple of the identity is added
+  /// (Levenberg–Marquardt), which keeps the step a descent direction of E.
+  void factorize_hessian(const FlowState& s, int iteration) {
+    assemble_cotan_laplacian(mesh_, pattern_, corner_cotans(mesh_, s.lengths), hessian_);
+    double mean_diagonal = 0;
+    for (int slot : pattern_.diagonal_slot) mean_diagonal += hessian_[slot] / pattern_.size;
+    for (double shift = max_shift * 1e-12; !solver_.factorize(hessian_); shift *= 100) {
+      ++factorizations_;
+      if (shift > max_shift)
+        throw NumericalError("conformal: at iteration " + std::to_string(iteration) +
+                             " the Hessian is singular at vertex " + std::to_string(solver_.failed_row()) +
+                             " (every triangle around it has degenerated); refine the mesh near that vertex "
+                             "(refine_around_cones) or move the cone away from it");
+      for (int v = 0; v < pattern_.size; ++v)
+        if (!pattern_.pinned[v]) hessian_[pattern_.diagonal_slot[v]] += shift * mean_diagonal;
+    }
+    ++factorizations_;
+  }
+
+  /// Newton direction H⁻¹(Θ − Θ̂) with the current factorization; gauge vertices stay fixed.
+  Eigen::VectorXd direction(const FlowState& s) const {
+    return solver_.solve(-s.gradient);
+  }
+  double energy(const FlowState& s) const { return conformal_energy(mesh_, s.lengths, s.angles, targets_, s.u); }
+
+  const Mesh& mesh_;
+  const EdgeData<double>& lengths0_;
+  const VertexData<double>& targets_;
+  LaplacianPattern pattern_;
+  SparseCholesky solver_;
+  std::vector<double> hessian_;
+  bool reuse_next_ = false;
+  int factorizations_ = 0;
+};
+
+}  // namespace
+
+ConeMetric ricci_flow(const Mesh& mesh, const EdgeData<double>& initial_lengths,
+                      const VertexData<double>& target_angles, const RicciFlowOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<int> gauge = checked_gauge_vertices(mesh, initial_lengths, target_angles);
+  NewtonFlow newton(mesh, initial_lengths, target_angles, gauge, options.solver);
+
+  ConeMetric out;
+  FlowState s = newton.state(Eigen::VectorXd::Zero(mesh.nVertices()));
+  out.residual_history.push_back(s.residual);
+  while (s.residual > options.tolerance) {
+    if (out.iterations == options.max_iterations)
+      throw NumericalError(describe("not converged after iteration", out.iterations, s) +
+                           "; raise max_iterations, or check that the cones are reachable (refine_around_cones)");
+    s = newton.step(s, out.iterations + 1);
+    ++out.iterations;
+    out.residual_history.push_back(s.residual);
+    if (options.progress) options.progress(describe("iteration", out.iterations, s));
+  }
+  out.factorizations = newton.factorizations();
+
+  if (options.check_degenerate) require_nondegenerate_triangles(mesh, s.angles, target_angles);
+  out.u = VertexData<double>(static_cast<std::size_t>(mesh.nVertices()));
+  for (int v = 0; v < mesh.nVertices(); ++v) out.u[v] = s.u[v];
+  out.lengths = std::move(s.lengths);
+  out.max_angle_error = s.residual;
+  out.gauss_bonnet_defect = s.gauge_error;
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace rq
