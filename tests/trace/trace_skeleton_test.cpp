@@ -8,7 +8,10 @@
 #include <set>
 
 #include "ricciquad/core/error.h"
+#include "ricciquad/cones/cone_spec.h"
+#include "ricciquad/conformal/ricci_flow.h"
 #include "ricciquad/domain/domain.h"
+#include "ricciquad/seamless/seamless.h"
 #include "ricciquad/layout/layout.h"
 #include "ricciquad/mesh/intrinsic_geometry.h"
 #include "synthetic_maps.h"
@@ -288,6 +291,34 @@ TEST(TraceSkeleton, TracesTheLayoutStageOutputOfAFlatDomain) {
   EXPECT_EQ(s.t_junctions, 2);
   EXPECT_EQ(s.patches.size(), 5u);
   expect_valid(s, c);
+}
+
+TEST(TraceSkeleton, TracesTheSeamlessStageOutputWithTwoCones) {
+  // The pipeline up to here: Gmsh domain with a valence-5 and a valence-3 cone, Ricci flow,
+  // seamless metric (Penner-coordinate Newton), cut graph and layout, all from the other stages.
+  const DomainSpec spec = parse_domain_spec(
+      R"({"outer": {"polygon": [[0,0],[4,0],[4,2],[0,2]]}, "mesh_size": 0.12,
+          "cones": [{"position": [1.3, 0.8], "valence": 5}, {"position": [2.6, 1.3], "valence": 3}],
+          "corners": "auto"})",
+      "test");
+  const DomainMesh dm = triangulate_domain(spec);
+  const Mesh mesh(static_cast<int>(dm.V.rows()), dm.F);
+  const ConeSet cones = resolve_cones(dm.cones, mesh, dm.V);
+  const ConeMetric flat = ricci_flow(mesh, edge_lengths(mesh, dm.V), cones.target_angle);
+  const SeamlessMetric seamless = seamless_metric(mesh, flat.lengths, cones.target_angle);
+  std::vector<int> cone_vertices;
+  for (const Cone& cone : cones.cones) cone_vertices.push_back(cone.vertex);
+  const CutGraph cut = cut_graph(mesh, seamless.lengths, cone_vertices);
+  const Layout uv = layout(mesh, seamless.lengths, cut);
+  const Skeleton s = trace_skeleton(mesh, uv, cut, cones.valence);
+  EXPECT_EQ(s.prongs, 5 + 3);
+  EXPECT_EQ(count_kind(s, NodeKind::Cone), 2);
+  EXPECT_EQ(count_kind(s, NodeKind::Corner), 4);
+  SeamlessCase c;
+  c.V = dm.V;
+  c.F = dm.F;
+  c.mesh = mesh;
+  expect_valid(s, c, 1e-8);   // the seamless constraints hold to ~1e-12 rad, lengths to ~1e-9
 }
 
 TEST(TraceSkeleton, FaceCrossingCapStopsTheTracerWithANumericalError) {
