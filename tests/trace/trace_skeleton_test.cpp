@@ -11,6 +11,7 @@
 #include "ricciquad/cones/cone_spec.h"
 #include "ricciquad/conformal/ricci_flow.h"
 #include "ricciquad/domain/domain.h"
+#include "test_support.h"
 #include "ricciquad/seamless/seamless.h"
 #include "ricciquad/layout/layout.h"
 #include "ricciquad/mesh/intrinsic_geometry.h"
@@ -293,6 +294,41 @@ TEST(TraceSkeleton, TracesTheLayoutStageOutputOfAFlatDomain) {
   expect_valid(s, c);
 }
 
+/// The skeleton of a domain spec after the whole pipeline before this stage (Gmsh, cone
+/// resolution, Ricci flow, seamless metric, cut graph, layout).
+Skeleton pipeline_skeleton(const DomainSpec& spec, SeamlessCase& c) {
+  const DomainMesh dm = triangulate_domain(spec);
+  c.V = dm.V;
+  c.F = dm.F;
+  c.mesh = Mesh(static_cast<int>(dm.V.rows()), dm.F);
+  const ConeSet cones = resolve_cones(dm.cones, c.mesh, dm.V);
+  const ConeMetric flat = ricci_flow(c.mesh, edge_lengths(c.mesh, dm.V), cones.target_angle);
+  const SeamlessMetric seamless = seamless_metric(c.mesh, flat.lengths, cones.target_angle);
+  std::vector<int> cone_vertices;
+  for (const Cone& cone : cones.cones) cone_vertices.push_back(cone.vertex);
+  c.cut = cut_graph(c.mesh, seamless.lengths, cone_vertices);
+  c.uv = layout(c.mesh, seamless.lengths, c.cut);
+  c.valence = cones.valence;
+  return trace(c);
+}
+
+TEST(TraceSkeleton, PaperRectangleWithHolesExamplesGiveRectangularSkeletons) {
+  // examples/rect-holes-*.json (the paper's first experiment), at 3000 instead of 10500 vertices.
+  const std::vector<std::pair<std::string, int>> examples = {
+      {"rect-holes-1.json", 8}, {"rect-holes-2.json", 12}, {"rect-holes-4.json", 20}, {"rect-holes-12.json", 40}};
+  for (const auto& [name, prongs] : examples) {
+    SCOPED_TRACE(name);
+    DomainSpec spec = read_domain_spec(test::example(name));
+    spec.target_vertices = 3000;
+    spec.mesh_size = 0;
+    SeamlessCase c;
+    const Skeleton s = pipeline_skeleton(spec, c);
+    EXPECT_EQ(s.prongs, prongs);
+    EXPECT_GT(s.t_junctions, 0);
+    expect_valid(s, c, 1e-8);   // the seamless constraints hold to ~1e-12 rad
+  }
+}
+
 TEST(TraceSkeleton, TracesTheSeamlessStageOutputWithTwoCones) {
   // The pipeline up to here: Gmsh domain with a valence-5 and a valence-3 cone, Ricci flow,
   // seamless metric (Penner-coordinate Newton), cut graph and layout, all from the other stages.
@@ -301,23 +337,11 @@ TEST(TraceSkeleton, TracesTheSeamlessStageOutputWithTwoCones) {
           "cones": [{"position": [1.3, 0.8], "valence": 5}, {"position": [2.6, 1.3], "valence": 3}],
           "corners": "auto"})",
       "test");
-  const DomainMesh dm = triangulate_domain(spec);
-  const Mesh mesh(static_cast<int>(dm.V.rows()), dm.F);
-  const ConeSet cones = resolve_cones(dm.cones, mesh, dm.V);
-  const ConeMetric flat = ricci_flow(mesh, edge_lengths(mesh, dm.V), cones.target_angle);
-  const SeamlessMetric seamless = seamless_metric(mesh, flat.lengths, cones.target_angle);
-  std::vector<int> cone_vertices;
-  for (const Cone& cone : cones.cones) cone_vertices.push_back(cone.vertex);
-  const CutGraph cut = cut_graph(mesh, seamless.lengths, cone_vertices);
-  const Layout uv = layout(mesh, seamless.lengths, cut);
-  const Skeleton s = trace_skeleton(mesh, uv, cut, cones.valence);
+  SeamlessCase c;
+  const Skeleton s = pipeline_skeleton(spec, c);
   EXPECT_EQ(s.prongs, 5 + 3);
   EXPECT_EQ(count_kind(s, NodeKind::Cone), 2);
   EXPECT_EQ(count_kind(s, NodeKind::Corner), 4);
-  SeamlessCase c;
-  c.V = dm.V;
-  c.F = dm.F;
-  c.mesh = mesh;
   expect_valid(s, c, 1e-8);   // the seamless constraints hold to ~1e-12 rad, lengths to ~1e-9
 }
 
