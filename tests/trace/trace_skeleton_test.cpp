@@ -11,6 +11,7 @@
 #include "ricciquad/cones/cone_spec.h"
 #include "ricciquad/conformal/ricci_flow.h"
 #include "ricciquad/domain/domain.h"
+#include "ricciquad/io/read_mesh.h"
 #include "test_support.h"
 #include "ricciquad/seamless/seamless.h"
 #include "ricciquad/layout/layout.h"
@@ -326,6 +327,34 @@ TEST(TraceSkeleton, PaperRectangleWithHolesExamplesGiveRectangularSkeletons) {
     EXPECT_EQ(s.prongs, prongs);
     EXPECT_GT(s.t_junctions, 0);
     expect_valid(s, c, 1e-8);   // the seamless constraints hold to ~1e-12 rad
+  }
+}
+
+TEST(TraceSkeleton, GenusTwoEightWithPaperConesGivesRectangularSkeletons) {
+  // The coarse shared eight.off (genus 2, 315 vertices) with examples/eight-{4,8}.cones.json:
+  // handle loops in the cut graph, so prongs cross cuts with quarter-turn transitions.
+  const PolygonSoup soup = read_mesh(test::shared_mesh("eight.off"));
+  Eigen::MatrixXi F(static_cast<Eigen::Index>(soup.faces.size()), 3);
+  for (std::size_t f = 0; f < soup.faces.size(); ++f)
+    for (int k = 0; k < 3; ++k) F(static_cast<Eigen::Index>(f), k) = soup.faces[f].at(static_cast<std::size_t>(k));
+  for (const auto& [name, prongs] : std::vector<std::pair<std::string, int>>{{"eight-4.cones.json", 24},
+                                                                             {"eight-8.cones.json", 40}}) {
+    SCOPED_TRACE(name);
+    SeamlessCase c;
+    c.V = soup.V;
+    c.F = F;
+    c.mesh = Mesh(static_cast<int>(soup.V.rows()), F);
+    const ConeSet cones = resolve_cones(read_cone_spec(test::example(name)), c.mesh, c.V);
+    const ConeMetric flat = ricci_flow(c.mesh, edge_lengths(c.mesh, c.V), cones.target_angle);
+    const SeamlessMetric seamless = seamless_metric(c.mesh, flat.lengths, cones.target_angle);
+    std::vector<int> cone_vertices;
+    for (const Cone& cone : cones.cones) cone_vertices.push_back(cone.vertex);
+    c.cut = cut_graph(c.mesh, seamless.lengths, cone_vertices);
+    c.uv = layout(c.mesh, seamless.lengths, c.cut);
+    c.valence = cones.valence;
+    const Skeleton s = trace(c);
+    EXPECT_EQ(s.prongs, prongs);
+    expect_valid(s, c, 1e-8);
   }
 }
 
