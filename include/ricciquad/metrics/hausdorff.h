@@ -1,0 +1,28 @@
+// Hausdorff distance between two surface meshes (issue 5 §4: quad mesh vs. input surface).
+#pragma once
+#include <Eigen/Core>
+
+namespace rq {
+
+/// One-sided and symmetric Hausdorff distances, absolute and in % of B's bounding-box diagonal.
+struct Hausdorff {
+  double a_to_b = 0, b_to_a = 0, symmetric = 0;   // max over samples of A of the distance to B, ...
+  double a_to_b_percent = 0, b_to_a_percent = 0, symmetric_percent = 0;
+  double diagonal_b = 0;                          // bounding-box diagonal of B's referenced vertices
+};
+
+/// Sample points of the #F×3 triangles F of V: every vertex F references, the midpoint of every
+/// triangle edge, every centroid, and three interior points per triangle at barycentric
+/// coordinates (2/3, 1/6, 1/6) and its permutations. #S×3.
+Eigen::MatrixXd surface_samples(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F);
+
+/// Hausdorff distance between meshes A (VA, FA) and B (VB, FB), faces #F×3 triangles or #F×4
+/// quads (split by triangles_of_faces). One-sided A→B is the largest exact distance (closest
+/// point on B by TriangleTree) of the surface_samples of A; since only samples are measured it
+/// approximates the true Hausdorff distance from below (exact when the farthest point of A is a
+/// sample, e.g. a vertex). Symmetric = max of both. Throws InputError for malformed arrays and
+/// when B's diagonal is zero (percentages undefined).
+Hausdorff hausdorff_distance(const Eigen::MatrixXd& VA, const Eigen::MatrixXi& FA, const Eigen::MatrixXd& VB,
+                             const Eigen::MatrixXi& FB);
+
+}  // namespace rq

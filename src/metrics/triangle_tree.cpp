@@ -1,0 +1,113 @@
+// Axis-aligned bounding-box tree over triangles: median split build, iterative nearest-point query.
+#include "ricciquad/metrics/triangle_tree.h"
+
+#include <algorithm>
+#include <array>
+#include <limits>
+
+#include "ricciquad/core/error.h"
+#include "ricciquad/metrics/point_triangle_distance.h"
+
+namespace rq {
+
+namespace {
+
+constexpr int kLeafSize = 4;
+
+// Squared distance from p to the box [lo, hi] (0 inside).
+double squared_distance_to_box(const Eigen::Vector3d& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  return (lo - p).cwiseMax(p - hi).cwiseMax(0.0).squaredNorm();
+}
+
+}  // namespace
+
+TriangleTree::TriangleTree(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F) {
+  const int n = static_cast<int>(F.rows());
+  if (n == 0) throw InputError("triangle tree: the mesh has no triangles; pass at least one face");
+  corners_.resize(3 * static_cast<std::size_t>(n));
+  std::vector<Eigen::Vector3d> centroid(static_cast<std::size_t>(n));
+  for (int t = 0; t < n; ++t) {
+    for (int k = 0; k < 3; ++k) corners_[3 * t + k] = V.row(F(t, k)).transpose();
+    centroid[t] = (corners_[3 * t] + corners_[3 * t + 1] + corners_[3 * t + 2]) / 3.0;
+  }
+  order_.resize(static_cast<std::size_t>(n));
+  for (int t = 0; t < n; ++t) order_[t] = t;
+  nodes_.reserve(2 * static_cast<std::size_t>(n / kLeafSize + 1));
+  nodes_.push_back(Node{});
+  nodes_[0].first = 0;
+  nodes_[0].count = n;
+  std::vector<int> pending{0};   // nodes whose box and children are still to be made
+  while (!pending.empty()) {
+    const int id = pending.back();
+    pending.pop_back();
+    const int first = nodes_[id].first, count = nodes_[id].count;
+    Eigen::Vector3d lo = corners_[3 * order_[first]], hi = lo;
+    Eigen::Vector3d clo = centroid[order_[first]], chi = clo;
+    for (int i = first; i < first + count; ++i) {
+      const int t = order_[i];
+      for (int k = 0; k < 3; ++k) {
+        lo = lo.cwiseMin(corners_[3 * t + k]);
+        hi = hi.cwiseMax(corners_[3 * t + k]);
+      }
+      clo = clo.cwiseMin(centroid[t]);
+      chi = chi.cwiseMax(centroid[t]);
+    }
+    nodes_[id].lo = lo;
+    nodes_[id].hi = hi;
+    if (count <= kLeafSize) continue;
+    int axis = 0;
+    (chi - clo).maxCoeff(&axis);
+    const int half = count / 2;
+    std::nth_element(order_.begin() + first, order_.begin() + first + half, order_.begin() + first + count,
+                     [&](int s, int t) { return centroid[s][axis] < centroid[t][axis]; });
+    const int left = static_cast<int>(nodes_.size());
+    nodes_.push_back(Node{});
+    nodes_.push_back(Node{});
+    nodes_[left].first = first;
+    nodes_[left].count = half;
+    nodes_[left + 1].first = first + half;
+    nodes_[left + 1].count = count - half;
+    nodes_[id].count = 0;
+    nodes_[id].left = left;
+    nodes_[id].right = left + 1;
+    pending.push_back(left);
+    pending.push_back(left + 1);
+  }
+}
+
+void TriangleTree::candidate(const Eigen::Vector3d& p, int triangle, ClosestPoint& best) const {
+  const Eigen::Vector3d q = closest_point_on_triangle(p, corners_[3 * triangle], corners_[3 * triangle + 1],
+                                                      corners_[3 * triangle + 2]);
+  const double d2 = (q - p).squaredNorm();
+  if (d2 < best.squared_distance) {
+    best.squared_distance = d2;
+    best.point = q;
+    best.triangle = triangle;
+  }
+}
+
+ClosestPoint TriangleTree::closest_point(const Eigen::Vector3d& p, int hint) const {
+  ClosestPoint best;
+  best.squared_distance = std::numeric_limits<double>::infinity();
+  if (hint >= 0 && hint < static_cast<int>(order_.size())) candidate(p, hint, best);
+  std::array<int, 128> stack;   // depth ≤ log2(#F) + 1 and one sibling pending per level
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& node = nodes_[stack[--top]];
+    if (squared_distance_to_box(p, node.lo, node.hi) >= best.squared_distance) continue;
+    if (node.count > 0) {
+      for (int i = node.first; i < node.first + node.count; ++i) candidate(p, order_[i], best);
+      continue;
+    }
+    const double dl = squared_distance_to_box(p, nodes_[node.left].lo, nodes_[node.left].hi);
+    const double dr = squared_distance_to_box(p, nodes_[node.right].lo, nodes_[node.right].hi);
+    // Push the farther child first so the nearer one is visited next.
+    const bool leftFirst = dl <= dr;
+    if ((leftFirst ? dr : dl) < best.squared_distance) stack[top++] = leftFirst ? node.right : node.left;
+    if ((leftFirst ? dl : dr) < best.squared_distance) stack[top++] = leftFirst ? node.left : node.right;
+  }
+  return best;
+}
+
+}  // namespace rq
