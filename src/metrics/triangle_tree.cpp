@@ -31,6 +31,7 @@ TriangleTree::TriangleTree(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F) {
     centroid[t] = (corners_[3 * t] + corners_[3 * t + 1] + corners_[3 * t + 2]) / 3.0;
   }
   order_.resize(static_cast<std::size_t>(n));
+  leafOf_.resize(static_cast<std::size_t>(n));
   for (int t = 0; t < n; ++t) order_[t] = t;
   nodes_.reserve(2 * static_cast<std::size_t>(n / kLeafSize + 1));
   nodes_.push_back(Node{});
@@ -54,7 +55,10 @@ TriangleTree::TriangleTree(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F) {
     }
     nodes_[id].lo = lo;
     nodes_[id].hi = hi;
-    if (count <= kLeafSize) continue;
+    if (count <= kLeafSize) {
+      for (int i = first; i < first + count; ++i) leafOf_[order_[i]] = id;
+      continue;
+    }
     int axis = 0;
     (chi - clo).maxCoeff(&axis);
     const int half = count / 2;
@@ -67,7 +71,6 @@ TriangleTree::TriangleTree(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F) {
     nodes_[left].count = half;
     nodes_[left + 1].first = first + half;
     nodes_[left + 1].count = count - half;
-    nodes_[id].count = 0;
     nodes_[id].left = left;
     nodes_[id].right = left + 1;
     pending.push_back(left);
@@ -86,26 +89,55 @@ void TriangleTree::candidate(const Eigen::Vector3d& p, int triangle, ClosestPoin
   }
 }
 
-ClosestPoint TriangleTree::closest_point(const Eigen::Vector3d& p, int hint) const {
+double TriangleTree::squared_distance(const Eigen::Vector3d& p, int triangle) const {
+  ClosestPoint c;
+  c.squared_distance = std::numeric_limits<double>::infinity();
+  candidate(p, triangle, c);
+  return c.squared_distance;
+}
+
+ClosestPoint TriangleTree::closest_point(const Eigen::Vector3d& p, int hint, double good_enough) const {
   ClosestPoint best;
   best.squared_distance = std::numeric_limits<double>::infinity();
-  if (hint >= 0 && hint < static_cast<int>(order_.size())) candidate(p, hint, best);
-  std::array<int, 128> stack;   // depth ≤ log2(#F) + 1 and one sibling pending per level
+  int searched = -1;   // the hint's leaf, searched (hint first) before the traversal
+  if (hint >= 0 && hint < static_cast<int>(order_.size())) {
+    searched = leafOf_[hint];
+    candidate(p, hint, best);
+    if (best.squared_distance <= good_enough) return best;
+    const Node& leaf = nodes_[searched];
+    for (int i = leaf.first; i < leaf.first + leaf.count; ++i) {
+      if (order_[i] == hint) continue;
+      candidate(p, order_[i], best);
+      if (best.squared_distance <= good_enough) return best;
+    }
+  }
+  // Pending nodes with the squared distance of their box, re-checked when popped since the best
+  // distance may have shrunk meanwhile. Depth ≤ log2(#F) + 1 and one sibling waits per level.
+  struct Pending {
+    int node;
+    double box_distance;
+  };
+  std::array<Pending, 128> stack;
   int top = 0;
-  stack[top++] = 0;
+  stack[top++] = {0, squared_distance_to_box(p, nodes_[0].lo, nodes_[0].hi)};
   while (top > 0) {
-    const Node& node = nodes_[stack[--top]];
-    if (squared_distance_to_box(p, node.lo, node.hi) >= best.squared_distance) continue;
-    if (node.count > 0) {
-      for (int i = node.first; i < node.first + node.count; ++i) candidate(p, order_[i], best);
+    const Pending pending = stack[--top];
+    if (pending.box_distance >= best.squared_distance || pending.node == searched) continue;
+    const Node& node = nodes_[pending.node];
+    if (node.left < 0) {
+      for (int i = node.first; i < node.first + node.count; ++i) {
+        candidate(p, order_[i], best);
+        if (best.squared_distance <= good_enough) return best;
+      }
       continue;
     }
-    const double dl = squared_distance_to_box(p, nodes_[node.left].lo, nodes_[node.left].hi);
-    const double dr = squared_distance_to_box(p, nodes_[node.right].lo, nodes_[node.right].hi);
+    const Pending left{node.left, squared_distance_to_box(p, nodes_[node.left].lo, nodes_[node.left].hi)};
+    const Pending right{node.right, squared_distance_to_box(p, nodes_[node.right].lo, nodes_[node.right].hi)};
     // Push the farther child first so the nearer one is visited next.
-    const bool leftFirst = dl <= dr;
-    if ((leftFirst ? dr : dl) < best.squared_distance) stack[top++] = leftFirst ? node.right : node.left;
-    if ((leftFirst ? dl : dr) < best.squared_distance) stack[top++] = leftFirst ? node.left : node.right;
+    const Pending& nearer = left.box_distance <= right.box_distance ? left : right;
+    const Pending& farther = left.box_distance <= right.box_distance ? right : left;
+    if (farther.box_distance < best.squared_distance) stack[top++] = farther;
+    if (nearer.box_distance < best.squared_distance) stack[top++] = nearer;
   }
   return best;
 }

@@ -55,6 +55,23 @@ TEST(TriangleTree, MatchesBruteForceOnASphere) {
   EXPECT_EQ(tree.closest_point(sphere.V.row(17).transpose()).squared_distance, 0.0);
 }
 
+TEST(TriangleTree, GoodEnoughStopsAtAPointWithinTheBound) {
+  const TriangleArrays sphere = cube_surface(8, true);
+  const TriangleTree tree(sphere.V, sphere.F);
+  std::mt19937 rng(4);
+  std::normal_distribution<double> g(0.0, 1.0);
+  for (int s = 0; s < 300; ++s) {
+    const Eigen::Vector3d p = Eigen::Vector3d(g(rng), g(rng), g(rng)) * 1.5;
+    const double nearest = tree.closest_point(p).squared_distance;
+    for (double bound : {0.5 * nearest, nearest, 2.0 * nearest + 0.01}) {
+      const ClosestPoint c = tree.closest_point(p, s % static_cast<int>(sphere.F.rows()), bound);
+      EXPECT_EQ(c.squared_distance, (c.point - p).squaredNorm());
+      if (bound < nearest) EXPECT_EQ(c.squared_distance, nearest);   // nothing within: the search is exact
+      else EXPECT_LE(c.squared_distance, bound);
+    }
+  }
+}
+
 TEST(TriangleTree, EmptyMeshThrows) {
   EXPECT_THROW(TriangleTree(Eigen::MatrixXd(0, 3), Eigen::MatrixXi(0, 3)), InputError);
 }
