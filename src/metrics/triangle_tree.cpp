@@ -71,6 +71,7 @@ TriangleTree::TriangleTree(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F) {
     nodes_[left].count = half;
     nodes_[left + 1].first = first + half;
     nodes_[left + 1].count = count - half;
+    nodes_[left].parent = nodes_[left + 1].parent = id;
     nodes_[id].left = left;
     nodes_[id].right = left + 1;
     pending.push_back(left);
@@ -96,21 +97,7 @@ double TriangleTree::squared_distance(const Eigen::Vector3d& p, int triangle) co
   return c.squared_distance;
 }
 
-ClosestPoint TriangleTree::closest_point(const Eigen::Vector3d& p, int hint, double good_enough) const {
-  ClosestPoint best;
-  best.squared_distance = std::numeric_limits<double>::infinity();
-  int searched = -1;   // the hint's leaf, searched (hint first) before the traversal
-  if (hint >= 0 && hint < static_cast<int>(order_.size())) {
-    searched = leafOf_[hint];
-    candidate(p, hint, best);
-    if (best.squared_distance <= good_enough) return best;
-    const Node& leaf = nodes_[searched];
-    for (int i = leaf.first; i < leaf.first + leaf.count; ++i) {
-      if (order_[i] == hint) continue;
-      candidate(p, order_[i], best);
-      if (best.squared_distance <= good_enough) return best;
-    }
-  }
+bool TriangleTree::search(const Eigen::Vector3d& p, int subtree, double good_enough, ClosestPoint& best) const {
   // Pending nodes with the squared distance of their box, re-checked when popped since the best
   // distance may have shrunk meanwhile. Depth ≤ log2(#F) + 1 and one sibling waits per level.
   struct Pending {
@@ -119,15 +106,15 @@ ClosestPoint TriangleTree::closest_point(const Eigen::Vector3d& p, int hint, dou
   };
   std::array<Pending, 128> stack;
   int top = 0;
-  stack[top++] = {0, squared_distance_to_box(p, nodes_[0].lo, nodes_[0].hi)};
+  stack[top++] = {subtree, squared_distance_to_box(p, nodes_[subtree].lo, nodes_[subtree].hi)};
   while (top > 0) {
     const Pending pending = stack[--top];
-    if (pending.box_distance >= best.squared_distance || pending.node == searched) continue;
+    if (pending.box_distance >= best.squared_distance) continue;
     const Node& node = nodes_[pending.node];
     if (node.left < 0) {
       for (int i = node.first; i < node.first + node.count; ++i) {
         candidate(p, order_[i], best);
-        if (best.squared_distance <= good_enough) return best;
+        if (best.squared_distance <= good_enough) return true;
       }
       continue;
     }
@@ -138,6 +125,31 @@ ClosestPoint TriangleTree::closest_point(const Eigen::Vector3d& p, int hint, dou
     const Pending& farther = left.box_distance <= right.box_distance ? right : left;
     if (farther.box_distance < best.squared_distance) stack[top++] = farther;
     if (nearer.box_distance < best.squared_distance) stack[top++] = nearer;
+  }
+  return false;
+}
+
+ClosestPoint TriangleTree::closest_point(const Eigen::Vector3d& p, int hint, double good_enough) const {
+  ClosestPoint best;
+  best.squared_distance = std::numeric_limits<double>::infinity();
+  if (hint < 0 || hint >= static_cast<int>(order_.size())) {
+    search(p, 0, good_enough, best);
+    return best;
+  }
+  // From the hint's leaf up to the root, searching at each level the sibling subtree not yet
+  // searched: nearby triangles come first, and the leaf plus these siblings cover the tree.
+  candidate(p, hint, best);
+  if (best.squared_distance <= good_enough) return best;
+  int node = leafOf_[hint];
+  for (int i = nodes_[node].first; i < nodes_[node].first + nodes_[node].count; ++i) {
+    if (order_[i] == hint) continue;
+    candidate(p, order_[i], best);
+    if (best.squared_distance <= good_enough) return best;
+  }
+  while (nodes_[node].parent >= 0) {
+    const Node& parent = nodes_[nodes_[node].parent];
+    if (search(p, parent.left == node ? parent.right : parent.left, good_enough, best)) return best;
+    node = nodes_[node].parent;
   }
   return best;
 }

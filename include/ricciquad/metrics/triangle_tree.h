@@ -14,8 +14,9 @@ struct ClosestPoint {
 
 /// Axis-aligned bounding-box tree of the triangles of a mesh: each node splits its triangles at
 /// the median centroid along the longest axis of the centroids' box, down to leaves of at most
-/// 4 triangles; queries first search the leaf of a hinted triangle, then traverse from the root
-/// iteratively, nearer child first, pruning boxes farther than the best distance found.
+/// 4 triangles. A query searches subtrees iteratively, nearer child first, pruning boxes farther
+/// than the best distance found; given a hint triangle it starts at the hint's leaf and climbs to
+/// the root, searching the sibling subtree at each level (nearby triangles first).
 class TriangleTree {
  public:
   /// Builds the tree over the #F×3 triangles F of the #V×3 positions V (indices valid, as
@@ -23,8 +24,8 @@ class TriangleTree {
   TriangleTree(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F);
 
   /// Exact nearest point of the mesh to p (closest_point_on_triangle on the candidates).
-  /// `hint` (a row of F, or −1; typically the previous answer of a nearby query) and the rest of
-  /// its leaf are tried first, so the traversal starts with a tight bound.
+  /// `hint` (a row of F, or −1; typically the previous answer of a nearby query): the search
+  /// starts there and widens (see the class comment).
   /// With `good_enough` > 0 the search stops at the first candidate whose squared distance is
   /// ≤ good_enough, which is then returned instead of the nearest (a max-of-min computation such
   /// as the Hausdorff distance passes its running maximum: such a sample cannot raise it).
@@ -38,8 +39,11 @@ class TriangleTree {
     Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();
     int first = 0, count = 0;   // the node's triangles are order_[first, first+count)
     int left = -1, right = -1;  // children (−1 at a leaf)
+    int parent = -1;            // −1 at the root
   };
   void candidate(const Eigen::Vector3d& p, int triangle, ClosestPoint& best) const;
+  // Searches the subtree rooted at node `subtree`, improving best; true once best ≤ good_enough.
+  bool search(const Eigen::Vector3d& p, int subtree, double good_enough, ClosestPoint& best) const;
   std::vector<Eigen::Vector3d> corners_;   // 3 per triangle, triangle t at 3t..3t+2
   std::vector<int> order_;                 // triangles in leaf order
   std::vector<Node> nodes_;                // nodes_[0] is the root
