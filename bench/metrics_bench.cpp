@@ -19,6 +19,14 @@ void BM_HausdorffTorus100k(benchmark::State& state) {
 }
 BENCHMARK(BM_HausdorffTorus100k)->Unit(benchmark::kMillisecond);
 
+// Two triangle tori of about 100k faces each, sampled differently.
+void BM_HausdorffTriangles100k(benchmark::State& state) {
+  const rq::TriangleArrays input = rq::torus(316, 158, 2.0, 0.5);   // 99,856 triangles
+  const rq::TriangleArrays other = rq::torus(300, 166, 2.0, 0.5);   // 99,600 triangles
+  for (auto _ : state) benchmark::DoNotOptimize(rq::hausdorff_distance(other.V, other.F, input.V, input.F));
+}
+BENCHMARK(BM_HausdorffTriangles100k)->Unit(benchmark::kMillisecond);
+
 void BM_QuadQuality100k(benchmark::State& state) {
   const rq::QuadArrays quads = rq::quad_torus(447, 224, 2.0, 0.5);
   for (auto _ : state) benchmark::DoNotOptimize(rq::quad_quality(quads.V, quads.Q));

@@ -19,8 +19,9 @@ struct ClosestPoint {
 /// the root, searching the sibling subtree at each level (nearby triangles first).
 class TriangleTree {
  public:
-  /// Builds the tree over the #F×3 triangles F of the #V×3 positions V (indices valid, as
-  /// check_face_arrays ensures); throws InputError when F has no row. O(F log F).
+  /// Builds the tree over the #F×3 triangles F of the #V×3 positions V (indices valid and
+  /// positions finite, as check_face_arrays ensures); throws InputError when F has no row.
+  /// O(F log F).
   TriangleTree(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F);
 
   /// Exact nearest point of the mesh to p (closest_point_on_triangle on the candidates).
