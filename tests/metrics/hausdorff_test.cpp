@@ -53,7 +53,7 @@ TEST(Hausdorff, SamplesAreVerticesMidpointsCentroidsAndInteriorPoints) {
 TEST(Hausdorff, MeshToItselfIsZero) {
   Eigen::MatrixXd V;
   Eigen::MatrixXi F;
-  test::read_triangles(test::shared_mesh("bunny.off"), V, F);
+  ASSERT_TRUE(test::read_triangles(test::shared_mesh("bunny.off"), V, F));
   const Hausdorff h = hausdorff_distance(V, F, V, F);
   EXPECT_LE(h.symmetric, kRounding * h.diagonal_b);
   EXPECT_GT(h.diagonal_b, 0.0);
@@ -111,13 +111,34 @@ TEST(Hausdorff, MatchesBruteForceOnRandomMeshes) {
 TEST(Hausdorff, LoopSubdividedBunnyIsSlightlyOff) {
   Eigen::MatrixXd V;
   Eigen::MatrixXi F;
-  test::read_triangles(test::shared_mesh("bunny.off"), V, F);
+  ASSERT_TRUE(test::read_triangles(test::shared_mesh("bunny.off"), V, F));
   const TriangleArrays fine = loop_subdivision(V, F, 1);
   const Hausdorff h = hausdorff_distance(fine.V, fine.F, V, F);
   EXPECT_GT(h.symmetric_percent, 0.0);
   EXPECT_LT(h.symmetric_percent, 1.0);
   EXPECT_GT(h.a_to_b, 0.0);
   EXPECT_GT(h.b_to_a, 0.0);
+}
+
+TEST(Hausdorff, SharedMeshesAreAtMostATranslationFromTheirTranslate) {
+  // Every point p of a mesh has p + t on the translated copy, so each one-sided distance is at
+  // most |t|; it is positive because no closed or bounded surface is invariant under translation.
+  int measured = 0;
+  for (const std::string& name : test::shared_mesh_names()) {
+    Eigen::MatrixXd V;
+    Eigen::MatrixXi F;
+    if (!test::read_triangles(test::shared_mesh(name), V, F)) continue;
+    const double diagonal = (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
+    const Eigen::RowVector3d t = Eigen::RowVector3d(0.3, -0.2, 0.1) * 0.01 * diagonal;
+    const Eigen::MatrixXd moved = V.rowwise() + t;
+    const Hausdorff h = hausdorff_distance(V, F, moved, F);
+    EXPECT_GT(h.a_to_b, 0.0) << name;
+    EXPECT_GT(h.b_to_a, 0.0) << name;
+    EXPECT_LE(h.symmetric, t.norm() * (1 + 1e-12)) << name;
+    EXPECT_LE(hausdorff_distance(V, F, V, F).symmetric, kRounding * diagonal) << name;
+    ++measured;
+  }
+  EXPECT_GE(measured, 10);
 }
 
 TEST(Hausdorff, BadInputThrowsInputError) {

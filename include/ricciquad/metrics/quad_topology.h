@@ -23,8 +23,10 @@ struct QuadTopology {
 
 /// Topology of the quad mesh V (#V×3), Q (#Q×4): edges grouped by sorting, fans and boundary
 /// loops by union–find, duplicated vertices by rq::weld_coincident_vertices and T-junctions by
-/// t_junction_vertices, both with tolerance 1e-12 × bounding-box diagonal. Throws InputError for
-/// malformed arrays (check_face_arrays).
+/// t_junction_vertices, both with tolerance 1e-12 × bounding-box diagonal. A hanging vertex that
+/// was moved onto a curved surface lies off the straight edge and is not a geometric T-junction
+/// here; its crack still shows as extra boundary edges (boundary_loops, non_manifold_vertices
+/// differ from the input's). Throws InputError for malformed arrays (check_face_arrays).
 QuadTopology quad_topology(const Eigen::MatrixXd& V, const Eigen::MatrixXi& Q);
 
 }  // namespace rq
