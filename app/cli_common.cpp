@@ -1,0 +1,67 @@
+// Exit-code mapping, parse-error reporting and progress for the ricciquad subcommands.
+#include "cli_common.h"
+
+#include <iostream>
+
+#include "ricciquad/core/error.h"
+
+namespace rq::cli {
+namespace {
+
+/// Error messages may span lines (several validation errors): keep the promised single line.
+std::string one_line(std::string message) {
+  for (std::size_t i = message.find('\n'); i != std::string::npos; i = message.find('\n', i))
+    message.replace(i, 1, i + 1 < message.size() ? "; " : "");
+  return message;
+}
+
+void print_error(const std::string& command, const std::string& message) {
+  std::cerr << "ricciquad " << command << ": error: " << one_line(message) << std::endl;
+}
+
+}  // namespace
+
+int run_guarded(const std::string& command, const std::function<int()>& action) {
+  try {
+    return action();
+  } catch (const InputError& e) {
+    print_error(command, e.what());
+    return kBadInput;
+  } catch (const NumericalError& e) {
+    print_error(command, e.what());
+    return kNumerical;
+  } catch (const std::exception& e) {
+    print_error(command, std::string("internal error: ") + e.what() + " (please report this input)");
+    return kInternal;
+  } catch (...) {
+    print_error(command, "internal error of unknown type (please report this input)");
+    return kInternal;
+  }
+}
+
+int report_parse_error(const CLI::App& root, const CLI::ParseError& error) {
+  const std::vector<CLI::App*> selected = root.get_subcommands();
+  const CLI::App& failed = selected.empty() ? root : *selected.back();
+  if (error.get_exit_code() == 0) {   // --help or --version
+    std::cout << (dynamic_cast<const CLI::CallForHelp*>(&error) ? failed.help() : std::string(error.what()) + "\n");
+    return kOk;
+  }
+  const std::string name = selected.empty() ? "" : " " + failed.get_name();
+  std::cerr << "ricciquad" << name << ": error: " << one_line(error.what()) << "\n\n" << failed.help();
+  return kUsage;
+}
+
+ProgressSink stderr_progress(const std::string& command, bool quiet) {
+  if (quiet) return {};
+  return [command](const std::string& line) { std::cerr << "ricciquad " << command << ": " << line << std::endl; };
+}
+
+void print_warnings(const std::string& command, const std::vector<std::string>& warnings) {
+  for (const std::string& w : warnings) std::cerr << "ricciquad " << command << ": warning: " << one_line(w) << "\n";
+}
+
+void add_quiet_flag(CLI::App& app, bool& quiet) {
+  app.add_flag("-q,--quiet", quiet, "Do not print progress on stderr (warnings and errors still are)");
+}
+
+}  // namespace rq::cli

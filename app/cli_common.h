@@ -1,0 +1,43 @@
+// Shared pieces of the ricciquad subcommands: exit codes, error mapping, progress on stderr.
+#pragma once
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "ricciquad/core/diagnostics.h"
+
+namespace rq::cli {
+
+/// Exit codes of DESIGN.md §4.
+enum ExitCode { kOk = 0, kInternal = 1, kUsage = 2, kBadInput = 3, kNumerical = 4 };
+
+/// A subcommand: its CLI11 parser and the action to run once it parsed (returns the exit code).
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+/// Runs `action`, mapping InputError → 3, NumericalError → 4, any other exception → 1, each
+/// with a one-line "ricciquad <command>: error: …" on stderr.
+int run_guarded(const std::string& command, const std::function<int()>& action);
+
+/// Prints a CLI11 parse error (with the usage on stderr; exit 2) or the requested help (exit 0).
+int report_parse_error(const CLI::App& root, const CLI::ParseError& error);
+
+/// Progress sink printing "ricciquad <command>: <line>" on stderr; silent when `quiet`.
+ProgressSink stderr_progress(const std::string& command, bool quiet);
+
+/// Prints each warning as "ricciquad <command>: warning: …" on stderr.
+void print_warnings(const std::string& command, const std::vector<std::string>& warnings);
+
+/// Adds the --quiet flag every long-running command has.
+void add_quiet_flag(CLI::App& app, bool& quiet);
+
+Command add_info_command(CLI::App& root);
+Command add_domain_command(CLI::App& root);
+Command add_refine_command(CLI::App& root);
+Command add_flatten_command(CLI::App& root);
+Command add_demo_command(CLI::App& root);
+
+}  // namespace rq::cli

@@ -1,0 +1,46 @@
+// `ricciquad flatten INPUT [--cones C.json] -o OUT.obj [--report R.json]`: the flat cone metric (issue 3 §4).
+#include <iostream>
+#include <memory>
+
+#include "cli_common.h"
+#include "ricciquad/pipeline/flatten.h"
+#include "ricciquad/pipeline/report.h"
+
+namespace rq::cli {
+
+Command add_flatten_command(CLI::App& root) {
+  struct Options {
+    std::string input, cones, out, report, layout = "ricci";
+    bool quiet = false;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* app = root.add_subcommand(
+      "flatten", "Compute the flat cone metric with the prescribed cones by discrete Ricci flow, cut the surface "
+                 "to a disk, lay it out and measure its holonomy. Writes the mesh with per-corner uv.");
+  app->add_option("INPUT", opt->input, "Mesh file (.obj .off .ply .stl) or planar domain spec with its cones (.json)")
+      ->required();
+  app->add_option("--cones", opt->cones,
+                  "Cone spec (.json) for a mesh file; without it: no interior cones, corners \"auto\"");
+  app->add_option("-o,--output", opt->out, "Output OBJ with per-corner uv (full precision), written atomically")
+      ->required();
+  app->add_option("--report", opt->report, "JSON report (docs/formats.md), written atomically");
+  app->add_option("--layout", opt->layout,
+                  "Layout: ricci (the pure Ricci-flow layout; a later stage adds seamless)")
+      ->check(CLI::IsMember({"ricci"}))
+      ->capture_default_str();
+  add_quiet_flag(*app, opt->quiet);
+  return {app, [opt] {
+            FlattenOptions options;
+            options.layout = opt->layout;
+            options.progress = stderr_progress("flatten", opt->quiet);
+            const LoadedInput input = load_input(opt->input, options.progress);
+            const FlattenResult result = flatten(input, cone_spec_for(input, opt->cones), options);
+            print_warnings("flatten", result.warnings.messages);
+            write_flatten_outputs(result, opt->out, opt->report);
+            std::cout << flatten_summary_text(result) << "wrote " << opt->out
+                      << (opt->report.empty() ? "" : " and " + opt->report) << "\n";
+            return kOk;
+          }};
+}
+
+}  // namespace rq::cli

@@ -1,0 +1,51 @@
+// The flatten pipeline (issue 3; the paper's steps 2–4): cones → Ricci flow → cut → layout → holonomy.
+#pragma once
+#include <Eigen/Core>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "ricciquad/cones/cone_spec.h"
+#include "ricciquad/conformal/ricci_flow.h"
+#include "ricciquad/core/diagnostics.h"
+#include "ricciquad/layout/layout.h"
+#include "ricciquad/mesh/topology.h"
+#include "ricciquad/pipeline/load_input.h"
+
+namespace rq {
+
+/// Choices of the flatten pipeline.
+struct FlattenOptions {
+  std::string layout = "ricci";   // the only layout until the seamless stage exists
+  ProgressSink progress;
+};
+
+/// Everything flatten computed: the (possibly refined) mesh with per-corner uv and the facts
+/// the report states.
+struct FlattenResult {
+  Eigen::MatrixXd V;              // #V×3: the input's vertices first, refinement vertices after
+  Eigen::MatrixXi F;              // #F×3
+  Eigen::MatrixXd uv;             // #F·3 × 2, row 3f+j for corner j of face f
+  std::string layout;             // the layout that made uv (FlattenOptions::layout)
+  Topology input;                 // of the input mesh, before refinement
+  int refinement_vertices = 0;    // vertices added around cones
+  ConeSet cones;                  // on the final mesh
+  GaussBonnet gauss_bonnet;
+  ConeMetric metric;
+  Holonomy holonomy;
+  std::vector<std::pair<std::string, double>> seconds;   // per stage, in pipeline order
+  double total_seconds = 0;
+  Warnings warnings;
+};
+
+/// Runs the pipeline on a loaded input: resolve_cones, require_gauss_bonnet,
+/// refine_around_cones, ricci_flow, cut_graph, layout, holonomy. Throws InputError for a bad
+/// cone spec or layout name, NumericalError when a stage fails or a result is not finite.
+FlattenResult flatten(const LoadedInput& input, const ConeSpec& cones, const FlattenOptions& options = {});
+
+/// Writes the uv mesh (OBJ, full precision) and, when `report_path` is not empty, the JSON
+/// report; both are checked for non-finite values first and written atomically.
+void write_flatten_outputs(const FlattenResult& result, const std::string& obj_path,
+                           const std::string& report_path);
+
+}  // namespace rq

@@ -1,0 +1,41 @@
+// Loading what a front end is given (DESIGN.md §2): a mesh file or a planar domain spec.
+#pragma once
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "ricciquad/cones/cone_spec.h"
+#include "ricciquad/core/diagnostics.h"
+#include "ricciquad/domain/domain.h"
+
+namespace rq {
+
+/// A validated triangle mesh ready for the pipeline, and the cones that came with it.
+struct LoadedInput {
+  Eigen::MatrixXd V;               // #V×3
+  Eigen::MatrixXi F;               // #F×3, oriented
+  std::vector<int> input_vertex;   // #V: index of each vertex in the file (identity for a domain)
+  int file_vertices = 0;           // vertex count as read, before welding/dropping
+  bool from_domain = false;
+  ConeSpec cones;                  // a domain's cones as vertex indices; empty for a mesh file
+  Warnings warnings;               // reader and validator warnings
+  double seconds = 0;              // time spent loading
+};
+
+/// True when `path` names a planar domain spec (extension .json) rather than a mesh file.
+bool is_domain_spec_path(const std::string& path);
+
+/// Triangulates a domain spec with Gmsh (triangulate_domain); its cones become vertex indices.
+LoadedInput load_domain(const DomainSpec& spec, const ProgressSink& progress = {});
+
+/// Reads and validates a mesh file (read_mesh + require_valid) or reads and triangulates a
+/// domain spec (.json). Throws InputError naming the file and the problem.
+LoadedInput load_input(const std::string& path, const ProgressSink& progress = {});
+
+/// The cone spec to flatten `input` with: its domain cones, or the file at `cones_path`
+/// (vertex indices of the file re-indexed onto the validated mesh), or, for a mesh without
+/// a cone file, no interior cones and corners "auto". Throws InputError when a domain spec is
+/// given a second cone file or a cone names a vertex validation dropped.
+ConeSpec cone_spec_for(const LoadedInput& input, const std::string& cones_path);
+
+}  // namespace rq

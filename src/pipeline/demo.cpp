@@ -1,0 +1,39 @@
+// `ricciquad demo`: triangulate the default domain, report its info, flatten it.
+#include "ricciquad/pipeline/demo.h"
+
+#include <filesystem>
+#include <ostream>
+
+#include "ricciquad/core/error.h"
+#include "ricciquad/io/write_mesh.h"
+#include "ricciquad/pipeline/default_domain.h"
+
+namespace rq {
+
+DemoMesh demo_mesh(const std::string& dir, const ProgressSink& progress) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError("demo: cannot create the folder " + dir + " (" + ec.message() + "); pass --out a writable folder");
+  const std::filesystem::path base = std::filesystem::path(dir) / "rect-holes-4";
+  DemoMesh demo;
+  demo.spec_path = base.string() + ".json";
+  demo.mesh_path = base.string() + ".obj";
+  demo.flat_path = base.string() + ".flat.obj";
+  demo.report_path = base.string() + ".report.json";
+  write_file_atomically(demo.spec_path, [](std::ostream& out) { out << default_domain_json(); });
+  if (progress) progress("domain: triangulating the rectangle with two holes");
+  demo.input = load_domain(default_domain_spec(), progress);
+  write_mesh(demo.mesh_path, demo.input.V, demo.input.F);
+  demo.info = mesh_info(demo.input.V, demo.input.F);
+  return demo;
+}
+
+FlattenResult demo_flatten(const DemoMesh& demo, const ProgressSink& progress) {
+  FlattenOptions options;
+  options.progress = progress;
+  FlattenResult flat = flatten(demo.input, demo.input.cones, options);
+  write_flatten_outputs(flat, demo.flat_path, demo.report_path);
+  return flat;
+}
+
+}  // namespace rq

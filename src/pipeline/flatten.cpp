@@ -1,0 +1,135 @@
+// The flatten pipeline: cones → refinement around cones → Ricci flow → cut graph → layout → holonomy.
+#include "ricciquad/pipeline/flatten.h"
+
+#include <chrono>
+#include <filesystem>
+
+#include "ricciquad/conformal/cone_refinement.h"
+#include "ricciquad/core/error.h"
+#include "ricciquad/cut/cut_graph.h"
+#include "ricciquad/io/write_mesh.h"
+#include "ricciquad/mesh/intrinsic_geometry.h"
+#include "ricciquad/pipeline/report.h"
+
+namespace rq {
+namespace {
+
+/// Records the wall time of consecutive stages.
+class StageClock {
+ public:
+  explicit StageClock(std::vector<std::pair<std::string, double>>& out) : out_(out) {}
+  void done(const std::string& stage) {
+    const auto now = std::chrono::steady_clock::now();
+    out_.emplace_back(stage, std::chrono::duration<double>(now - last_).count());
+    last_ = now;
+  }
+  double total() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+
+ private:
+  std::vector<std::pair<std::string, double>>& out_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_ = start_;
+};
+
+/// The resolved cones as an explicit spec (vertex indices, corners listed), to re-resolve them
+/// on a refined mesh whose original vertices kept their indices.
+ConeSpec explicit_spec(const ConeSet& cones) {
+  ConeSpec spec;
+  spec.corners = ConeSpec::Corners::List;
+  for (const Cone& c : cones.cones) {
+    ConeEntry entry;
+    entry.vertex = c.vertex;
+    entry.valence = c.valence;
+    (c.boundary ? spec.corner_list : spec.cones).push_back(entry);
+  }
+  return spec;
+}
+
+Eigen::MatrixXd corner_uv_matrix(const Mesh& mesh, const Layout& layout) {
+  Eigen::MatrixXd uv(mesh.nCorners(), 2);
+  for (int c = 0; c < mesh.nCorners(); ++c) {
+    const Eigen::Vector2d& p = layout.uv[Corner{c}];
+    if (!p.allFinite())
+      throw NumericalError("layout: corner " + std::to_string(c) + " of face " + std::to_string(c / 3) +
+                           " has a non-finite uv; the metric is degenerate there, refine the mesh near it");
+    uv.row(c) = p.transpose();
+  }
+  return uv;
+}
+
+}  // namespace
+
+FlattenResult flatten(const LoadedInput& input, const ConeSpec& spec, const FlattenOptions& options) {
+  if (options.layout != "ricci")
+    throw InputError("flatten: --layout " + options.layout +
+                     " is not available; use --layout ricci (a seamless layout comes with a later stage)");
+  const ProgressSink& progress = options.progress;
+  FlattenResult r;
+  r.warnings = input.warnings;
+  r.seconds.emplace_back("load", input.seconds);
+  StageClock clock(r.seconds);
+
+  if (progress) progress("cones: resolving the cone spec and checking Gauss-Bonnet");
+  Mesh mesh(static_cast<int>(input.V.rows()), input.F);
+  r.input = topology(mesh, input.V);
+  ConeSet cones = resolve_cones(spec, mesh, input.V);
+  require_gauss_bonnet(mesh, cones);
+  r.gauss_bonnet = gauss_bonnet(mesh, cones);
+  clock.done("cones");
+
+  std::vector<std::pair<int, double>> cone_targets;
+  for (const Cone& c : cones.cones) cone_targets.emplace_back(c.vertex, cones.target_angle[c.vertex]);
+  TriangleArrays refined = refine_around_cones(input.V, input.F, cone_targets);
+  r.refinement_vertices = static_cast<int>(refined.V.rows() - input.V.rows());
+  if (r.refinement_vertices > 0 || refined.F.rows() != input.F.rows()) {
+    if (progress) progress("refine: split " + std::to_string(r.refinement_vertices) + " edges around cones");
+    mesh = Mesh(static_cast<int>(refined.V.rows()), refined.F);
+    cones = resolve_cones(explicit_spec(cones), mesh, refined.V);
+  }
+  r.V = std::move(refined.V);
+  r.F = mesh.faces();
+  clock.done("refine");
+
+  if (progress) progress("conformal: Ricci flow on " + std::to_string(mesh.nVertices()) + " vertices");
+  RicciFlowOptions flow;
+  flow.progress = progress;
+  r.metric = ricci_flow(mesh, edge_lengths(mesh, r.V), cones.target_angle, flow);
+  clock.done("conformal");
+
+  if (progress) progress("cut: cutting to a disk through " + std::to_string(cones.cones.size()) + " cones");
+  std::vector<int> interior_cones;   // boundary corners already lie on the cut surface's boundary
+  for (const Cone& c : cones.cones)
+    if (!c.boundary) interior_cones.push_back(c.vertex);
+  const CutGraph cut = cut_graph(mesh, r.metric.lengths, interior_cones);
+  clock.done("cut");
+
+  if (progress) progress("layout: laying out the cut surface");
+  const Layout flat = layout(mesh, r.metric.lengths, cut);
+  r.uv = corner_uv_matrix(mesh, flat);
+  r.layout = options.layout;
+  clock.done("layout");
+
+  VertexData<char> corner(static_cast<std::size_t>(mesh.nVertices()), 0);
+  for (const Cone& c : cones.cones)
+    if (c.boundary && c.valence != 2) corner[c.vertex] = 1;
+  r.holonomy = holonomy(mesh, cut, flat, corner);
+  clock.done("holonomy");
+
+  r.cones = std::move(cones);
+  r.total_seconds = input.seconds + clock.total();
+  return r;
+}
+
+void write_flatten_outputs(const FlattenResult& result, const std::string& obj_path, const std::string& report_path) {
+  const std::string report = flatten_report_json(result);   // refuses non-finite values before any write
+  write_obj_with_uv(obj_path, result.V, result.F, result.uv);
+  if (report_path.empty()) return;
+  try {
+    write_file_atomically(report_path, [&](std::ostream& out) { out << report << "\n"; });
+  } catch (...) {
+    std::error_code ignored;
+    std::filesystem::remove(obj_path, ignored);   // a failed run leaves no output behind
+    throw;
+  }
+}
+
+}  // namespace rq

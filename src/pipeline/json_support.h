@@ -1,0 +1,17 @@
+// JSON pieces shared by the info output and the flatten report (private to src/pipeline).
+#pragma once
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "ricciquad/mesh/topology.h"
+
+namespace rq {
+
+/// {vertices, faces, edges, euler, genus, components, boundary_loops: [{edges, length}]}.
+nlohmann::json topology_json(const Topology& topology);
+
+/// Throws NumericalError naming the first key (as a JSON path under `where`) whose number is
+/// not finite; nlohmann would otherwise write it as null.
+void require_finite_json(const nlohmann::json& value, const std::string& where);
+
+}  // namespace rq

@@ -1,0 +1,89 @@
+// Loading a mesh file or a domain spec into a validated triangle mesh.
+#include "ricciquad/pipeline/load_input.h"
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <numeric>
+
+#include "ricciquad/core/error.h"
+#include "ricciquad/io/read_mesh.h"
+#include "ricciquad/mesh/validate.h"
+
+namespace rq {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+bool is_domain_spec_path(const std::string& path) {
+  if (path.size() < 5) return false;
+  std::string ext = path.substr(path.size() - 5);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext == ".json";
+}
+
+LoadedInput load_domain(const DomainSpec& spec, const ProgressSink& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  DomainMesh domain = triangulate_domain(spec, progress);
+  LoadedInput input;
+  input.V = std::move(domain.V);
+  input.F = std::move(domain.F);
+  input.file_vertices = static_cast<int>(input.V.rows());
+  input.input_vertex.resize(static_cast<std::size_t>(input.V.rows()));
+  std::iota(input.input_vertex.begin(), input.input_vertex.end(), 0);
+  input.from_domain = true;
+  input.cones = std::move(domain.cones);
+  input.seconds = seconds_since(start);
+  return input;
+}
+
+LoadedInput load_input(const std::string& path, const ProgressSink& progress) {
+  if (is_domain_spec_path(path)) return load_domain(read_domain_spec(path), progress);
+  const auto start = std::chrono::steady_clock::now();
+  if (progress) progress("reading " + path);
+  const PolygonSoup soup = read_mesh(path);
+  ValidatedMesh mesh = require_valid(soup);
+  LoadedInput input;
+  input.V = std::move(mesh.V);
+  input.F = std::move(mesh.F);
+  input.input_vertex = std::move(mesh.input_vertex);
+  input.file_vertices = static_cast<int>(soup.V.rows());
+  input.warnings = soup.warnings;
+  for (const Finding& f : mesh.findings)
+    if (f.severity == Finding::Severity::Warning) input.warnings.add(f.message);
+  input.seconds = seconds_since(start);
+  return input;
+}
+
+ConeSpec cone_spec_for(const LoadedInput& input, const std::string& cones_path) {
+  if (input.from_domain) {
+    if (!cones_path.empty())
+      throw InputError("cones: the domain spec already carries its cones; drop --cones " + cones_path +
+                       " or move its entries into the domain spec's \"cones\"");
+    return input.cones;
+  }
+  if (cones_path.empty()) return ConeSpec{};   // no interior cones, corners "auto"
+  ConeSpec spec = read_cone_spec(cones_path);
+  // The validator may weld or drop vertices: map file indices onto the kept vertices.
+  std::vector<int> kept(static_cast<std::size_t>(input.file_vertices), -1);
+  for (std::size_t v = 0; v < input.input_vertex.size(); ++v) kept[input.input_vertex[v]] = static_cast<int>(v);
+  auto reindex = [&](std::vector<ConeEntry>& entries) {
+    for (ConeEntry& c : entries) {
+      if (!c.vertex || *c.vertex < 0 || *c.vertex >= input.file_vertices) continue;   // resolve_cones reports it
+      const int v = kept[static_cast<std::size_t>(*c.vertex)];
+      if (v < 0)
+        throw InputError("cones: " + cones_path + ": vertex " + std::to_string(*c.vertex) +
+                         " was welded into another vertex or dropped as unreferenced by validation; give its `position` instead or pick a vertex that a face uses");
+      c.vertex = v;
+    }
+  };
+  reindex(spec.cones);
+  reindex(spec.corner_list);
+  return spec;
+}
+
+}  // namespace rq
