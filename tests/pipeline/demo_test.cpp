@@ -1,0 +1,36 @@
+// The demo's mesh step (src/pipeline/demo.cpp); the whole demo runs end to end in tests/cli.
+#include "ricciquad/pipeline/demo.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "ricciquad/core/error.h"
+#include "ricciquad/pipeline/default_domain.h"
+#include "test_support.h"
+
+namespace rq {
+namespace {
+
+TEST(Demo, MeshStepWritesSpecAndMeshOfThePapersSize) {
+  const std::string dir = test::temp_dir() + "/demo";
+  const DemoMesh demo = demo_mesh(dir);
+  EXPECT_EQ(test::read_text(demo.spec_path), default_domain_json());
+  EXPECT_TRUE(std::filesystem::is_regular_file(demo.mesh_path));
+  ASSERT_TRUE(demo.info.valid()) << demo.info.error_summary;
+  EXPECT_EQ(demo.info.topology->euler, -1);
+  EXPECT_EQ(demo.info.topology->boundary_loop_sizes.size(), 3u);
+  EXPECT_GT(demo.input.V.rows(), 9000);
+  EXPECT_LT(demo.input.V.rows(), 12000);
+  EXPECT_EQ(demo.input.cones.cones.size(), 4u);
+  EXPECT_FALSE(std::filesystem::exists(demo.flat_path));   // written by demo_flatten only
+}
+
+TEST(Demo, FolderThatCannotBeCreatedIsAnInputError) {
+  const std::string dir = test::temp_dir();
+  test::write_text(dir + "/file", "x");
+  EXPECT_THROW(demo_mesh(dir + "/file/demo"), InputError);
+}
+
+}  // namespace
+}  // namespace rq

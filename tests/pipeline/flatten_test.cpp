@@ -1,0 +1,129 @@
+// The flatten pipeline on analytic cases and shared meshes (src/pipeline/flatten.cpp).
+#include "ricciquad/pipeline/flatten.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "ricciquad/core/error.h"
+#include "ricciquad/mesh/generators.h"
+#include "ricciquad/mesh/intrinsic_geometry.h"
+#include "test_support.h"
+
+namespace rq {
+namespace {
+
+LoadedInput input_of(const TriangleArrays& m) {
+  LoadedInput in;
+  in.V = m.V;
+  in.F = m.F;
+  in.file_vertices = static_cast<int>(m.V.rows());
+  for (int v = 0; v < m.V.rows(); ++v) in.input_vertex.push_back(v);
+  return in;
+}
+
+/// Angle sum at every vertex recomputed from the per-corner uv (the written layout).
+std::vector<double> uv_angle_sums(const FlattenResult& r) {
+  std::vector<double> sums(static_cast<std::size_t>(r.V.rows()), 0.0);
+  for (int f = 0; f < r.F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector2d p = r.uv.row(3 * f + k), a = r.uv.row(3 * f + (k + 1) % 3), b = r.uv.row(3 * f + (k + 2) % 3);
+      const Eigen::Vector2d e1 = a - p, e2 = b - p;
+      sums[r.F(f, k)] += std::atan2(e1.x() * e2.y() - e1.y() * e2.x(), e1.dot(e2));   // signed: inverted → negative
+    }
+  return sums;
+}
+
+void expect_angle_sums_match_targets(const FlattenResult& r) {
+  const std::vector<double> sums = uv_angle_sums(r);
+  for (int v = 0; v < r.V.rows(); ++v)
+    ASSERT_NEAR(sums[v], r.cones.target_angle[v], 1e-9) << "vertex " << v;
+}
+
+void expect_no_inverted_triangle(const FlattenResult& r) {
+  for (int f = 0; f < r.F.rows(); ++f) {
+    const Eigen::Vector2d a = r.uv.row(3 * f), b = r.uv.row(3 * f + 1), c = r.uv.row(3 * f + 2);
+    const Eigen::Vector2d e1 = b - a, e2 = c - a;
+    ASSERT_GT(e1.x() * e2.y() - e1.y() * e2.x(), 0) << "face " << f;
+  }
+}
+
+TEST(Flatten, RectangleWithAutoCornersLaysOutAsItself) {
+  const TriangleArrays grid = grid_rectangle(6, 3, 2.0, 1.0);
+  const FlattenResult r = flatten(input_of(grid), ConeSpec{});
+  EXPECT_EQ(r.refinement_vertices, 0);
+  ASSERT_EQ(r.cones.cones.size(), 4u);   // the four corners, valence 1
+  for (const Cone& c : r.cones.cones) {
+    EXPECT_TRUE(c.boundary);
+    EXPECT_EQ(c.valence, 1);
+  }
+  EXPECT_TRUE(r.gauss_bonnet.ok());
+  ASSERT_EQ(r.uv.rows(), 3 * grid.F.rows());
+  // The flat metric is the input's own: every uv triangle is congruent to its 3D triangle.
+  for (int f = 0; f < grid.F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const double uv_length = (r.uv.row(3 * f + k) - r.uv.row(3 * f + (k + 1) % 3)).norm();
+      const double length = (grid.V.row(grid.F(f, k)) - grid.V.row(grid.F(f, (k + 1) % 3))).norm();
+      EXPECT_NEAR(uv_length, length, 1e-9);
+    }
+  EXPECT_LT(r.holonomy.max_alignment_error, 1e-9);   // a rectangle: every side on an axis
+  expect_angle_sums_match_targets(r);
+  expect_no_inverted_triangle(r);
+  for (const char* stage : {"load", "cones", "refine", "conformal", "cut", "layout", "holonomy"}) {
+    bool found = false;
+    for (const auto& [name, s] : r.seconds) found |= name == stage && s >= 0;
+    EXPECT_TRUE(found) << stage;
+  }
+}
+
+TEST(Flatten, ConesNeedingRefinementGetItAndKeepTheInputVerticesFirst) {
+  // Vertex 11 = (1,2) of a 4×4 grid has 4 faces: too few for a cone angle of 5π/2.
+  const TriangleArrays grid = grid_rectangle(4, 4, 4.0, 4.0);
+  ConeSpec spec;
+  spec.cones = {ConeEntry{11, std::nullopt, 5}, ConeEntry{13, std::nullopt, 3}};
+  const FlattenResult r = flatten(input_of(grid), spec);
+  EXPECT_GT(r.refinement_vertices, 0);
+  EXPECT_EQ(r.V.rows(), grid.V.rows() + r.refinement_vertices);
+  EXPECT_TRUE(r.V.topRows(grid.V.rows()).isApprox(grid.V));
+  EXPECT_NEAR(r.cones.target_angle[11], 5 * M_PI / 2, 1e-15);
+  EXPECT_NEAR(r.cones.target_angle[13], 3 * M_PI / 2, 1e-15);
+  EXPECT_LE(r.metric.max_angle_error, 1e-10);
+  expect_angle_sums_match_targets(r);
+  expect_no_inverted_triangle(r);
+}
+
+TEST(Flatten, GaussBonnetViolationIsAnInputError) {
+  ConeSpec spec;
+  spec.corners = ConeSpec::Corners::None;   // a disk needs 4 units of corner curvature
+  EXPECT_THROW(flatten(input_of(grid_rectangle(3, 3, 1.0, 1.0)), spec), InputError);
+}
+
+TEST(Flatten, OnlyTheRicciLayoutExists) {
+  FlattenOptions options;
+  options.layout = "seamless";
+  EXPECT_THROW(flatten(input_of(grid_rectangle(2, 2, 1.0, 1.0)), ConeSpec{}, options), InputError);
+}
+
+TEST(Flatten, SharedGenusOneMeshesBecomeFlatTori) {
+  for (const char* name : {"torus.obj", "kitten.off"}) {
+    const FlattenResult r = flatten(load_input(test::shared_mesh(name)), ConeSpec{});
+    EXPECT_TRUE(r.cones.cones.empty()) << name;
+    EXPECT_LE(r.metric.max_angle_error, 1e-10) << name;
+    expect_angle_sums_match_targets(r);
+    expect_no_inverted_triangle(r);
+  }
+}
+
+TEST(Flatten, WritesNothingWhenTheReportCannotBeWritten) {
+  const FlattenResult r = flatten(input_of(grid_rectangle(2, 2, 1.0, 1.0)), ConeSpec{});
+  const std::string dir = test::temp_dir();
+  EXPECT_THROW(write_flatten_outputs(r, dir + "/flat.obj", "/nonexistent/folder/report.json"), InputError);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/flat.obj"));
+  write_flatten_outputs(r, dir + "/flat.obj", dir + "/report.json");
+  EXPECT_TRUE(std::filesystem::exists(dir + "/flat.obj"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/report.json"));
+}
+
+}  // namespace
+}  // namespace rq
