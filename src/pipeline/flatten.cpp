@@ -44,6 +44,14 @@ ConeSpec explicit_spec(const ConeSet& cones) {
   return spec;
 }
 
+/// Cones and corners: where cut segments and boundary chains split (layout.h).
+VertexData<char> singular_flags(const Mesh& mesh, const ConeSet& cones) {
+  VertexData<char> singular(static_cast<std::size_t>(mesh.nVertices()), 0);
+  for (const Cone& c : cones.cones)
+    if (c.valence != (c.boundary ? 2 : 4)) singular[c.vertex] = 1;
+  return singular;
+}
+
 Eigen::MatrixXd corner_uv_matrix(const Mesh& mesh, const Layout& layout) {
   Eigen::MatrixXd uv(mesh.nCorners(), 2);
   for (int c = 0; c < mesh.nCorners(); ++c) {
@@ -103,15 +111,13 @@ FlattenResult flatten(const LoadedInput& input, const ConeSpec& spec, const Flat
   clock.done("cut");
 
   if (progress) progress("layout: laying out the cut surface");
-  const Layout flat = layout(mesh, r.metric.lengths, cut);
+  const VertexData<char> singular = singular_flags(mesh, cones);
+  const Layout flat = layout(mesh, r.metric.lengths, cut, singular);
   r.uv = corner_uv_matrix(mesh, flat);
   r.layout = options.layout;
   clock.done("layout");
 
-  VertexData<char> corner(static_cast<std::size_t>(mesh.nVertices()), 0);
-  for (const Cone& c : cones.cones)
-    if (c.boundary && c.valence != 2) corner[c.vertex] = 1;
-  r.holonomy = holonomy(mesh, cut, flat, corner);
+  r.holonomy = holonomy(mesh, cut, flat, singular);
   clock.done("holonomy");
 
   r.cones = std::move(cones);

@@ -1,12 +1,11 @@
 // Loading a mesh file or a domain spec into a validated triangle mesh.
 #include "ricciquad/pipeline/load_input.h"
 
-#include <algorithm>
-#include <cctype>
 #include <chrono>
 #include <numeric>
 
 #include "ricciquad/core/error.h"
+#include "ricciquad/io/file_extension.h"
 #include "ricciquad/io/read_mesh.h"
 #include "ricciquad/mesh/validate.h"
 
@@ -19,12 +18,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-bool is_domain_spec_path(const std::string& path) {
-  if (path.size() < 5) return false;
-  std::string ext = path.substr(path.size() - 5);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext == ".json";
-}
+bool is_domain_spec_path(const std::string& path) { return lowercase_extension(path) == ".json"; }
 
 LoadedInput load_domain(const DomainSpec& spec, const ProgressSink& progress) {
   const auto start = std::chrono::steady_clock::now();

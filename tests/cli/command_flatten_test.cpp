@@ -133,7 +133,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCones{"InteriorConeOnBoundary", R"({"cones": [{"vertex": 2, "valence": 3}, {"vertex": 12, "valence": 5}]})",
                  {"boundary", "2"}},
         BadCones{"GaussBonnetViolated", R"({"cones": [{"vertex": 12, "valence": 5}], "corners": "auto"})",
-                 {"gauss", "3", "4"}},
+                 {"gauss", "curvature 3", "4χ = 4"}},
         BadCones{"NotJson", R"({"cones": [)", {"cones.json"}}),
     [](const ::testing::TestParamInfo<BadCones>& info) { return std::string(info.param.name); });
 
