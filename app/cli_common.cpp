@@ -46,8 +46,17 @@ int report_parse_error(const CLI::App& root, const CLI::ParseError& error) {
     std::cout << (dynamic_cast<const CLI::CallForHelp*>(&error) ? failed.help() : std::string(error.what()) + "\n");
     return kOk;
   }
+  std::string message = error.what();
+  const std::vector<std::string> unparsed = root.remaining(true);
+  if (!unparsed.empty() && selected.empty()) {   // name the word that was not understood
+    message = "unknown command \"" + unparsed.front() + "\"; the commands are";
+    for (const CLI::App* command : root.get_subcommands([](const CLI::App*) { return true; }))
+      message += " " + command->get_name();
+  } else if (!unparsed.empty()) {
+    message = "unknown option or extra argument \"" + unparsed.front() + "\" (" + message + ")";
+  }
   const std::string name = selected.empty() ? "" : " " + failed.get_name();
-  std::cerr << "ricciquad" << name << ": error: " << one_line(error.what()) << "\n\n" << failed.help();
+  std::cerr << "ricciquad" << name << ": error: " << one_line(message) << "\n\n" << failed.help();
   return kUsage;
 }
 

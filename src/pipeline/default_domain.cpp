@@ -12,10 +12,10 @@ std::string default_domain_json() {
   ],
   "target_vertices": 10500,
   "cones": [
-    {"position": [2.0, 0.5], "valence": 5},
-    {"position": [2.0, 1.5], "valence": 5},
-    {"position": [1.0, 0.3], "valence": 5},
-    {"position": [3.0, 1.7], "valence": 5}
+    {"position": [1.5, 0.5], "valence": 5},
+    {"position": [2.5, 0.5], "valence": 5},
+    {"position": [1.5, 1.5], "valence": 5},
+    {"position": [2.5, 1.5], "valence": 5}
   ],
   "corners": "none"
 }
