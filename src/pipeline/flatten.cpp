@@ -99,8 +99,10 @@ FlattenResult flatten(const LoadedInput& input, const ConeSpec& spec, const Flat
 
   if (progress) progress("conformal: Ricci flow on " + std::to_string(mesh.nVertices()) + " vertices");
   RicciFlowOptions flow;
+  flow.tolerance = options.flow_tolerance;
   flow.progress = progress;
   r.metric = ricci_flow(mesh, edge_lengths(mesh, r.V), cones.target_angle, flow);
+  r.flow_tolerance = flow.tolerance;
   clock.done("conformal");
 
   if (progress) progress("cut: cutting to a disk through " + std::to_string(cones.cones.size()) + " cones");

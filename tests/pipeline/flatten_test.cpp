@@ -52,19 +52,21 @@ void expect_no_inverted_triangle(const FlattenResult& r) {
 TEST(Flatten, RectangleWithAutoCornersLaysOutAsItself) {
   const TriangleArrays grid = grid_rectangle(6, 3, 2.0, 1.0);
   const FlattenResult r = flatten(input_of(grid), ConeSpec{});
-  EXPECT_EQ(r.refinement_vertices, 0);
   ASSERT_EQ(r.cones.cones.size(), 4u);   // the four corners, valence 1
   for (const Cone& c : r.cones.cones) {
     EXPECT_TRUE(c.boundary);
     EXPECT_EQ(c.valence, 1);
   }
   EXPECT_TRUE(r.gauss_bonnet.ok());
-  ASSERT_EQ(r.uv.rows(), 3 * grid.F.rows());
-  // The flat metric is the input's own: every uv triangle is congruent to its 3D triangle.
-  for (int f = 0; f < grid.F.rows(); ++f)
+  // The corners (0,1) and (2,1) have one face each; refinement gives them a second (vertices appended).
+  EXPECT_GT(r.refinement_vertices, 0);
+  EXPECT_TRUE(r.V.topRows(grid.V.rows()).isApprox(grid.V));
+  ASSERT_EQ(r.uv.rows(), 3 * r.F.rows());
+  // The flat metric is the plane's own: every uv triangle is congruent to its 3D triangle.
+  for (int f = 0; f < r.F.rows(); ++f)
     for (int k = 0; k < 3; ++k) {
       const double uv_length = (r.uv.row(3 * f + k) - r.uv.row(3 * f + (k + 1) % 3)).norm();
-      const double length = (grid.V.row(grid.F(f, k)) - grid.V.row(grid.F(f, (k + 1) % 3))).norm();
+      const double length = (r.V.row(r.F(f, k)) - r.V.row(r.F(f, (k + 1) % 3))).norm();
       EXPECT_NEAR(uv_length, length, 1e-9);
     }
   EXPECT_LT(r.holonomy.max_alignment_error, 1e-9);   // a rectangle: every side on an axis

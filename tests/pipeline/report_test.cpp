@@ -32,6 +32,7 @@ FlattenResult tiny_result() {
   r.metric.iterations = 3;
   r.metric.residual_history = {0.5, 1e-3, 1e-11};
   r.metric.max_angle_error = 1e-11;
+  r.flow_tolerance = 1e-10;
   r.holonomy.segments.resize(1);
   r.holonomy.segments[0].halfedges.resize(2);
   r.holonomy.segments[0].rotation = M_PI / 2;
@@ -54,6 +55,7 @@ TEST(Report, HasTheStableKeysWithTheResultsValues) {
   EXPECT_EQ(j["gauss_bonnet"]["ok"], true);
   EXPECT_EQ(j["conformal"]["iterations"], 3);
   EXPECT_EQ(j["conformal"]["residual_history"].size(), 3u);
+  EXPECT_DOUBLE_EQ(j["conformal"]["tolerance"].get<double>(), 1e-10);
   EXPECT_DOUBLE_EQ(j["holonomy"]["segments"][0]["rotation"].get<double>(), M_PI / 2);
   EXPECT_EQ(j["holonomy"]["segments"][0]["edges"], 2);
   EXPECT_EQ(j["holonomy"]["chains"][0]["edges"], 3);

@@ -17,6 +17,10 @@ namespace rq {
 /// Choices of the flatten pipeline.
 struct FlattenOptions {
   std::string layout = "ricci";   // the only layout until the seamless stage exists
+  // Ricci flow stop: max |target − angle sum|. Tighter than the flow's 1e-10 default because
+  // the layout sums the residual angle defects along its face tree: at 1e-10 the uv angle sums
+  // of torus.obj are off by 2e-9, at 1e-12 by 2e-12 (Newton needs one more step).
+  double flow_tolerance = 1e-12;
   ProgressSink progress;
 };
 
@@ -32,6 +36,7 @@ struct FlattenResult {
   ConeSet cones;                  // on the final mesh
   GaussBonnet gauss_bonnet;
   ConeMetric metric;
+  double flow_tolerance = 0;      // the stop criterion the metric was computed with
   Holonomy holonomy;
   std::vector<std::pair<std::string, double>> seconds;   // per stage, in pipeline order
   double total_seconds = 0;
