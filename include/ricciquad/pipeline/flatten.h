@@ -17,10 +17,7 @@ namespace rq {
 /// Choices of the flatten pipeline.
 struct FlattenOptions {
   std::string layout = "ricci";   // the only layout until the seamless stage exists
-  // Ricci flow stop: max |target − angle sum|. Tighter than the flow's 1e-10 default because
-  // the layout sums the residual angle defects along its face tree: at 1e-10 the uv angle sums
-  // of torus.obj are off by 2e-9, at 1e-12 by 2e-12 (Newton needs one more step).
-  double flow_tolerance = 1e-12;
+  double flow_tolerance = RicciFlowOptions().tolerance;   // Ricci flow stop: max |target − angle sum|
   ProgressSink progress;
 };
 
