@@ -6,6 +6,7 @@
 #include <string>
 
 #include "ricciquad/core/error.h"
+#include "ricciquad/layout/closure_least_squares.h"
 #include "ricciquad/mesh/intrinsic_geometry.h"
 
 namespace rq {
@@ -85,37 +86,39 @@ Layout layout(const Mesh& mesh, const EdgeData<double>& lengths, const CutGraph&
 
   // Every halfedge's direction angle is propagated through the face tree (turning by π minus
   // the interior angle at each corner) rather than re-measured from placed points, so rounding
-  // adds up instead of being amplified along the search; each cut vertex is placed once.
+  // adds up instead of being amplified along the search.
   std::vector<double> direction(static_cast<std::size_t>(mesh.nInteriorHalfedges()), 0.0);
   auto turn_around_face = [&](Halfedge h) {
     const Halfedge n = mesh.next(h), p = mesh.prev(h);
     direction[n.idx] = std::remainder(direction[h.idx] + M_PI - corner_angle(mesh, lengths, n), 2 * M_PI);
     direction[p.idx] = std::remainder(direction[n.idx] + M_PI - corner_angle(mesh, lengths, p), 2 * M_PI);
   };
-  std::vector<Eigen::Vector2d> position(static_cast<std::size_t>(cut_vertex.count), Eigen::Vector2d::Zero());
-  std::vector<char> placed(static_cast<std::size_t>(cut_vertex.count), 0);
-  auto id = [&](Halfedge h) { return cut_vertex.id[mesh.corner(h)]; };
-  // Places tail(prev(h)) from tail(h) along the reversed direction of prev(h).
-  auto place_third = [&](Halfedge h) {
-    const Halfedge p = mesh.prev(h);
-    if (placed[id(p)]) return;
-    position[id(p)] = position[id(h)] + lengths[mesh.edge(p)] * unit(direction[p.idx] + M_PI);
-    placed[id(p)] = 1;
-  };
-
-  const Halfedge r = mesh.halfedge(Face{search.order.front()});
+  const int root = search.order.front();
+  const Halfedge r = mesh.halfedge(Face{root});
   turn_around_face(r);
-  placed[id(r)] = 1;
-  position[id(mesh.next(r))] = Eigen::Vector2d(lengths[mesh.edge(r)], 0.0);
-  placed[id(mesh.next(r))] = 1;
-  place_third(r);
   for (std::size_t i = 1; i < search.order.size(); ++i) {
-    // Entered through t, whose twin's direction and both endpoints are known.
     const Halfedge t{search.entry[search.order[i]]};
     direction[t.idx] = std::remainder(direction[mesh.twin(t).idx] + M_PI, 2 * M_PI);
     turn_around_face(t);
-    place_third(t);
   }
+  // A metric flat up to a residual ε does not close up exactly: spread that over all faces.
+  balance_face_rotations(mesh, cut, root, direction);
+
+  // Each cut vertex is placed once, from the entry vertex of the first face reaching it.
+  std::vector<Eigen::Vector2d> position(static_cast<std::size_t>(cut_vertex.count), Eigen::Vector2d::Zero());
+  std::vector<char> placed(static_cast<std::size_t>(cut_vertex.count), 0);
+  auto id = [&](Halfedge h) { return cut_vertex.id[mesh.corner(h)]; };
+  auto place_head = [&](Halfedge h) {   // head(h) from tail(h) along h
+    const int head = id(mesh.next(h));
+    if (placed[head]) return;
+    position[head] = position[id(h)] + lengths[mesh.edge(h)] * unit(direction[h.idx]);
+    placed[head] = 1;
+  };
+  placed[id(r)] = 1;
+  place_head(r);
+  place_head(mesh.next(r));
+  for (std::size_t i = 1; i < search.order.size(); ++i) place_head(mesh.next(Halfedge{search.entry[search.order[i]]}));
+  least_squares_positions(mesh, cut_vertex, lengths, direction, id(r), position);
 
   Layout out;
   out.uv = CornerData<Eigen::Vector2d>(static_cast<std::size_t>(mesh.nCorners()), Eigen::Vector2d::Zero());

@@ -125,6 +125,17 @@ TEST(Layout, ConeFansAreIsometricAndNotInverted) {
   }
 }
 
+TEST(Layout, NearlyFlatMetricSpreadsItsClosureError) {
+  // An uncut disk whose centre has angle 2π(1 + δ): the fan cannot close up in the plane. Placed
+  // face by face, one seam would absorb a rotation of 2πδ times its distance from the centre in
+  // edge lengths (≈ 6e-8 here); spread out, no edge is off by more than about the defect itself.
+  const double delta = 1e-9;
+  const test::FlatMesh m = test::cone_fan(40, 10, 2 * M_PI * (1 + delta));
+  const Layout l = layout(m.mesh, m.lengths, no_cut(m.mesh));
+  EXPECT_LT(max_relative_length_error(m.mesh, m.lengths, l), 2 * M_PI * delta);
+  for (int f = 0; f < m.mesh.nFaces(); ++f) EXPECT_GT(signed_area(l, f), 0) << "face " << f;
+}
+
 TEST(Layout, ClosedSurfaceIsAlignedToItsFirstCutSegment) {
   const test::FlatMesh m = test::flat_torus(6, 5, 1.0, 1.0, 0.3);
   const CutGraph cut = cut_graph(m.mesh, m.lengths, {});

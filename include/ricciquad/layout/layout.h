@@ -21,11 +21,14 @@ VertexData<char> singular_vertices(const Mesh& mesh, const EdgeData<double>& len
 void require_vertex_flags(const Mesh& mesh, const VertexData<char>& singular);
 
 /// Lays out the cut mesh face by face (breadth-first across non-cut edges from a central face,
-/// each cut-surface vertex placed once from its triangle's angle and side length) so every
-/// triangle is isometric to its edge lengths; the layout is rotated so the first boundary chain
-/// (or the first cut segment when there is no boundary) points along +u from the origin.
-/// `singular` marks cones and corners (valence ≠ 4 inside, ≠ 2 on the boundary), where chains
-/// and segments split. Throws InputError when the cut surface is not a connected disk.
+/// halfedge directions carried through the face tree by the triangles' angles) so every
+/// triangle is isometric to its edge lengths; a metric that is flat only up to a residual is
+/// then balanced by least squares (closure_least_squares.h), spreading the misclosure instead
+/// of leaving it on one seam. Every cut-surface vertex gets one uv, shared by its corners. The
+/// layout is rotated so the first boundary chain (or the first cut segment when there is no
+/// boundary) points along +u from the origin. `singular` marks cones and corners (valence ≠ 4
+/// inside, ≠ 2 on the boundary), where chains and segments split. Throws InputError when the
+/// cut surface is not a connected disk.
 Layout layout(const Mesh& mesh, const EdgeData<double>& lengths, const CutGraph& cut,
               const VertexData<char>& singular);
 
