@@ -7,8 +7,12 @@
 #include <vector>
 
 #include "ricciquad/core/error.h"
+#include "ricciquad/io/read_mesh.h"
 #include "ricciquad/mesh/generators.h"
 #include "ricciquad/mesh/intrinsic_geometry.h"
+#include "ricciquad/mesh/topology.h"
+#include "ricciquad/mesh/validate.h"
+#include "test_support.h"
 
 namespace rq {
 namespace {
@@ -171,6 +175,43 @@ TEST(CutGraph, BadInputIsRefusedWithInputError) {
   EXPECT_THROW(cut_graph(s.mesh, short_lengths, {}), InputError);
   s.lengths[4] = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(cut_graph(s.mesh, s.lengths, {}), InputError);
+}
+
+/// k interior vertices far apart (farthest-point sampling by Euclidean distance from vertex 0's
+/// nearest interior vertex).
+std::vector<int> far_apart_interior_vertices(const Mesh& mesh, const Eigen::MatrixXd& V, int k) {
+  std::vector<int> pool;
+  for (int v = 0; v < mesh.nVertices(); ++v)
+    if (!mesh.isBoundary(Vertex{v})) pool.push_back(v);
+  std::vector<int> chosen{pool.front()};
+  std::vector<double> distance(pool.size(), std::numeric_limits<double>::infinity());
+  while (static_cast<int>(chosen.size()) < k) {
+    std::size_t best = 0;
+    for (std::size_t i = 0; i < pool.size(); ++i) {
+      distance[i] = std::min(distance[i], (V.row(pool[i]) - V.row(chosen.back())).norm());
+      if (distance[i] > distance[best]) best = i;
+    }
+    chosen.push_back(pool[best]);
+  }
+  return chosen;
+}
+
+TEST(CutGraph, EverySharedMeshIsCutIntoADiskThroughFarApartCones) {
+  int meshes = 0;
+  for (const std::string& name : test::shared_mesh_names()) {
+    if (name == "cow_nonmanifold.obj") continue;   // refused by validation (its own test)
+    SCOPED_TRACE(name);
+    const ValidatedMesh valid = require_valid(read_mesh(test::shared_mesh(name)));
+    const Surface s = surface({valid.V, valid.F});
+    const std::vector<int> cones = far_apart_interior_vertices(s.mesh, valid.V, 5);
+    const CutGraph cut = cut_graph(s.mesh, s.lengths, cones);
+    expect_disk_through_cones(s.mesh, cut, cones);
+    const Topology t = topology(s.mesh, valid.V);
+    if (t.boundary_loop_sizes.empty())   // closed: the cut graph has cycle rank 2g
+      EXPECT_EQ(cut_edge_count(cut) - cut_graph_vertex_count(s.mesh, cut) + 1, 2 * t.genus);
+    ++meshes;
+  }
+  EXPECT_GE(meshes, 13);
 }
 
 }  // namespace
