@@ -8,8 +8,11 @@
 
 #include "flat_meshes.h"
 #include "ricciquad/core/error.h"
+#include "ricciquad/io/read_mesh.h"
 #include "ricciquad/mesh/generators.h"
 #include "ricciquad/mesh/intrinsic_geometry.h"
+#include "ricciquad/mesh/validate.h"
+#include "test_support.h"
 
 namespace rq {
 namespace {
@@ -134,6 +137,35 @@ TEST(Layout, NearlyFlatMetricSpreadsItsClosureError) {
   const Layout l = layout(m.mesh, m.lengths, no_cut(m.mesh));
   EXPECT_LT(max_relative_length_error(m.mesh, m.lengths, l), 2 * M_PI * delta);
   for (int f = 0; f < m.mesh.nFaces(); ++f) EXPECT_GT(signed_area(l, f), 0) << "face " << f;
+}
+
+TEST(Layout, PlanarSharedMeshesAreReproducedUpToARigidMotion) {
+  int planar = 0;
+  for (const std::string& name : test::shared_mesh_names()) {
+    if (name == "cow_nonmanifold.obj") continue;   // refused by validation
+    const ValidatedMesh valid = require_valid(read_mesh(test::shared_mesh(name)));
+    if (valid.V.col(2).cwiseAbs().maxCoeff() != 0.0) continue;   // only z = 0 meshes are flat as given
+    SCOPED_TRACE(name);
+    ++planar;
+    const Mesh mesh(static_cast<int>(valid.V.rows()), valid.F);
+    const EdgeData<double> lengths = edge_lengths(mesh, valid.V);
+    const Layout l = layout(mesh, lengths, cut_graph(mesh, lengths, {}));
+    std::vector<Eigen::Vector2d> plane, uv;
+    for (int c = 0; c < mesh.nCorners(); ++c) {
+      plane.push_back(valid.V.row(mesh.vertex(Corner{c}).idx).head<2>().transpose());
+      uv.push_back(l.uv[c]);
+    }
+    const RigidMotion motion = fit_rigid_motion(plane, uv);
+    double worst = 0, extent = 0;
+    for (std::size_t i = 0; i < plane.size(); ++i) {
+      worst = std::max(worst, (motion.apply(plane[i]) - uv[i]).norm());
+      extent = std::max(extent, uv[i].norm());
+    }
+    EXPECT_LT(worst, 1e-12 * extent);
+    EXPECT_LT(max_relative_angle_sum_error(mesh, lengths, l), 1e-11);
+    for (int f = 0; f < mesh.nFaces(); ++f) ASSERT_GT(signed_area(l, f), 0) << "face " << f;
+  }
+  EXPECT_GE(planar, 2);   // mouth.obj (an annulus: its cut joins the loops) and robot.obj
 }
 
 TEST(Layout, ClosedSurfaceIsAlignedToItsFirstCutSegment) {
