@@ -180,6 +180,28 @@ TEST(Layout, ClosedSurfaceIsAlignedToItsFirstCutSegment) {
   EXPECT_NEAR(chord_direction(side), 0.0, 1e-15);
 }
 
+TEST(Layout, SingleTriangleHasItsSideLengths) {
+  Eigen::MatrixXi F(1, 3);
+  F << 0, 1, 2;
+  const Mesh mesh(3, F);
+  EdgeData<double> lengths(3);
+  for (int h = 0; h < 3; ++h) lengths[mesh.edge(Halfedge{h})] = 3.0 + h;   // sides 3, 4, 5
+  const Layout l = layout(mesh, lengths, no_cut(mesh));
+  EXPECT_LT(max_relative_length_error(mesh, lengths, l), 1e-15);
+  EXPECT_NEAR(signed_area(l, 0), 6.0, 1e-14);
+}
+
+TEST(Layout, TriangleBreakingTheTriangleInequalityStaysFinite) {
+  Eigen::MatrixXi F(1, 3);
+  F << 0, 1, 2;
+  const Mesh mesh(3, F);
+  EdgeData<double> lengths(3);
+  for (int h = 0; h < 3; ++h) lengths[mesh.edge(Halfedge{h})] = h == 0 ? 3.0 : 1.0;
+  const Layout l = layout(mesh, lengths, no_cut(mesh));
+  for (const Eigen::Vector2d& p : l.uv.raw()) EXPECT_TRUE(p.allFinite());
+  EXPECT_NEAR(signed_area(l, 0), 0.0, 1e-15);   // the extended angles (π, 0, 0) flatten it
+}
+
 TEST(Layout, CutThatLeavesNoDiskIsRefused) {
   const test::FlatMesh m = test::flat_torus(5, 5, 1.0, 1.0, 0.0);
   EXPECT_THROW(layout(m.mesh, m.lengths, no_cut(m.mesh)), InputError);
