@@ -57,11 +57,6 @@ int central_face(const Mesh& mesh, const CutGraph& cut) {
 /// The unit vector at angle `angle`.
 Eigen::Vector2d unit(double angle) { return Eigen::Vector2d(std::cos(angle), std::sin(angle)); }
 
-/// Angle at corner(h) of its face from the lengths (opposite edge(next(h))).
-double corner_angle(const Mesh& mesh, const EdgeData<double>& lengths, Halfedge h) {
-  return triangle_angle(lengths[mesh.edge(mesh.next(h))], lengths[mesh.edge(h)], lengths[mesh.edge(mesh.prev(h))]);
-}
-
 /// Rotates and translates `layout` so `points` (a polyline in it) starts at the origin along +u.
 void align_to(Layout& layout, const std::vector<Eigen::Vector2d>& points) {
   const RigidMotion motion{-chord_direction(points), Eigen::Vector2d::Zero()};
@@ -87,11 +82,12 @@ Layout layout(const Mesh& mesh, const EdgeData<double>& lengths, const CutGraph&
   // Every halfedge's direction angle is propagated through the face tree (turning by π minus
   // the interior angle at each corner) rather than re-measured from placed points, so rounding
   // adds up instead of being amplified along the search.
+  const CornerData<double> angle = corner_angles(mesh, lengths);
   std::vector<double> direction(static_cast<std::size_t>(mesh.nInteriorHalfedges()), 0.0);
   auto turn_around_face = [&](Halfedge h) {
     const Halfedge n = mesh.next(h), p = mesh.prev(h);
-    direction[n.idx] = std::remainder(direction[h.idx] + M_PI - corner_angle(mesh, lengths, n), 2 * M_PI);
-    direction[p.idx] = std::remainder(direction[n.idx] + M_PI - corner_angle(mesh, lengths, p), 2 * M_PI);
+    direction[n.idx] = std::remainder(direction[h.idx] + M_PI - angle[mesh.corner(n)], 2 * M_PI);
+    direction[p.idx] = std::remainder(direction[n.idx] + M_PI - angle[mesh.corner(p)], 2 * M_PI);
   };
   const int root = search.order.front();
   const Halfedge r = mesh.halfedge(Face{root});
