@@ -4,10 +4,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "ricciquad/conformal/cone_refinement.h"
 #include "ricciquad/core/error.h"
+#include "ricciquad/io/read_mesh.h"
+#include "ricciquad/mesh/topology.h"
+#include "ricciquad/mesh/validate.h"
+#include "test_support.h"
 #include "ricciquad/mesh/generators.h"
 #include "ricciquad/mesh/intrinsic_geometry.h"
 
@@ -119,6 +124,22 @@ TEST(RicciFlow, GaugeVertexKeepsScaleZero) {
   EXPECT_EQ(metric.u[0], 0.0);
 }
 
+TEST(RicciFlow, GaugeVertexCarriesTheTargetsGaussBonnetDefect) {
+  const TriangleArrays g = cube_surface(8, true);
+  const Mesh m(static_cast<int>(g.V.rows()), g.F);
+  VertexData<double> targets = regular_targets(m);
+  for (int c : cube_corners(g.V)) targets[c] = 3 * M_PI / 2;
+  targets[5] += 5e-10;   // within the Gauss–Bonnet tolerance, far above the flow's
+  const ConeMetric metric = ricci_flow(m, edge_lengths(m, g.V), targets);
+  const VertexData<double> sums = sums_of(m, metric.lengths);
+  long double defect = 0;   // Σ Θ̂ − Σ Θ: independent of the metric
+  for (int v = 0; v < m.nVertices(); ++v) defect += static_cast<long double>(targets[v]) - sums[v];
+  EXPECT_NEAR(metric.gauss_bonnet_defect, static_cast<double>(std::abs(defect)), 1e-11);
+  EXPECT_NEAR(metric.gauss_bonnet_defect, 5e-10, 1e-11);
+  EXPECT_LE(metric.max_angle_error, 1e-10);
+  for (int v = 1; v < m.nVertices(); ++v) EXPECT_NEAR(sums[v], targets[v], 1e-10) << "vertex " << v;
+}
+
 TEST(RicciFlow, GaussBonnetViolationIsInputError) {
   const TriangleArrays g = cube_surface(4, true);
   const Mesh m(static_cast<int>(g.V.rows()), g.F);
@@ -151,14 +172,16 @@ TEST(RicciFlow, TooFewIterationsIsNumericalError) {
   EXPECT_THROW(ricci_flow(m, edge_lengths(m, g.V), targets, options), NumericalError);
 }
 
-/// A torus(24, 12) with one cone of valence 12 (6π, at a vertex of degree 6) and 8 of valence 3
-/// spread around it, so that the curvatures sum to 0.
-struct ValenceTwelveTorus {
-  TriangleArrays g = torus(24, 12, 2.0, 0.7);
+/// cube_surface(12, true) with a cone of valence 8 (4π) at the degree-6 vertex on top, the cube
+/// corners with valence 2 (x > 0) or 3 (x < 0): curvatures −2π + 4π + 2π = 4π = 2πχ.
+struct LargeConeOnSphere {
+  TriangleArrays g = cube_surface(12, true);
   std::vector<std::pair<int, double>> cones;
-  ValenceTwelveTorus() {
-    cones.push_back({0, 6 * M_PI});
-    for (int i = 0; i < 8; ++i) cones.push_back({(3 * i + 1) * 12 + (i % 2 ? 6 : 3), 3 * M_PI / 2});
+  LargeConeOnSphere() {
+    Eigen::Index top;
+    (g.V.rowwise() - Eigen::RowVector3d(0, 0, 1)).rowwise().squaredNorm().minCoeff(&top);
+    cones.push_back({static_cast<int>(top), 4 * M_PI});
+    for (int c : cube_corners(g.V)) cones.push_back({c, g.V(c, 0) > 0 ? M_PI : 3 * M_PI / 2});
   }
   VertexData<double> targets(const Mesh& m) const {
     VertexData<double> t = regular_targets(m);
@@ -167,10 +190,10 @@ struct ValenceTwelveTorus {
   }
 };
 
-TEST(RicciFlow, UnreachableConeNeedsRefinement) {
-  const ValenceTwelveTorus c;
+TEST(RicciFlow, LargeConeNeedsRefinement) {
+  const LargeConeOnSphere c;
   const Mesh m(static_cast<int>(c.g.V.rows()), c.g.F);
-  ASSERT_EQ(m.degree(Vertex{0}), 6);
+  ASSERT_EQ(m.degree(Vertex{c.cones[0].first}), 6);
   EXPECT_THROW(ricci_flow(m, edge_lengths(m, c.g.V), c.targets(m)), NumericalError);
 
   const TriangleArrays r = refine_around_cones(c.g.V, c.g.F, c.cones);
@@ -180,6 +203,66 @@ TEST(RicciFlow, UnreachableConeNeedsRefinement) {
   const VertexData<double> sums = sums_of(refined, metric.lengths);
   for (int v = 0; v < refined.nVertices(); ++v) EXPECT_NEAR(sums[v], targets[v], 1e-10) << "vertex " << v;
   EXPECT_LT(metric.iterations, 30);
+}
+
+/// `count` interior vertices of V spread by farthest-point sampling (Euclidean).
+std::vector<int> spread_interior_vertices(const Mesh& m, const Eigen::MatrixXd& V, int count) {
+  std::vector<int> picked;
+  Eigen::VectorXd distance = Eigen::VectorXd::Constant(m.nVertices(), std::numeric_limits<double>::infinity());
+  for (int v = 0; v < m.nVertices(); ++v)
+    if (m.isBoundary(Vertex{v})) distance[v] = -1;
+  int next = 0;
+  while (m.isBoundary(Vertex{next})) ++next;
+  for (int k = 0; k < count; ++k) {
+    picked.push_back(next);
+    distance = distance.cwiseMin((V.rowwise() - V.row(next)).rowwise().norm());
+    for (int v = 0; v < m.nVertices(); ++v)
+      if (m.isBoundary(Vertex{v})) distance[v] = -1;
+    distance.maxCoeff(&next);
+  }
+  return picked;
+}
+
+// Property test over the closed shared meshes that validate: |4χ| spread cones of valence 3
+// (genus 0) or 5 (genus ≥ 2) satisfy Gauss–Bonnet; after refine_around_cones the flow either
+// reaches every target within 1e-9 in < 30 iterations or — the fixed triangulation's known
+// limit — throws NumericalError naming the degenerate face. Most meshes must converge.
+// (Meshes with boundary need the cones stage's automatic corners: tested with the pipeline.)
+TEST(RicciFlowSharedMeshes, ClosedMeshesReachTheirTargetsOrNameTheDegenerateFace) {
+  int converged = 0, closed = 0;
+  for (const std::string& name : test::shared_mesh_names()) {
+    ValidatedMesh mesh;
+    try {
+      mesh = require_valid(read_mesh(test::shared_mesh(name)));
+    } catch (const InputError&) {
+      continue;   // the robustness meshes (non-manifold, polygonal) are io/validate's business
+    }
+    const Mesh input(static_cast<int>(mesh.V.rows()), mesh.F);
+    if (!input.boundaryLoops().empty()) continue;
+    SCOPED_TRACE(name);
+    ++closed;
+    const int euler = topology(input, mesh.V).euler;
+    std::vector<std::pair<int, double>> cones;
+    for (int v : spread_interior_vertices(input, mesh.V, std::abs(4 * euler)))
+      cones.push_back({v, (euler > 0 ? 3 : 5) * M_PI / 2});
+    const TriangleArrays refined = refine_around_cones(mesh.V, mesh.F, cones);
+    const Mesh m(static_cast<int>(refined.V.rows()), refined.F);
+    VertexData<double> targets = regular_targets(m);
+    for (const auto& [v, angle] : cones) targets[v] = angle;
+    try {
+      const ConeMetric metric = ricci_flow(m, edge_lengths(m, refined.V), targets);
+      const VertexData<double> sums = sums_of(m, metric.lengths);
+      double worst = 0;
+      for (int v = 0; v < m.nVertices(); ++v) worst = std::max(worst, std::abs(sums[v] - targets[v]));
+      EXPECT_LE(worst, 1e-9);
+      EXPECT_LT(metric.iterations, 30);
+      ++converged;
+    } catch (const NumericalError& e) {
+      EXPECT_NE(std::string(e.what()).find("degenerates face"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_GE(closed, 8);
+  EXPECT_GE(2 * converged, closed);
 }
 
 }  // namespace

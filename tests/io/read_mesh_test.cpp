@@ -2,10 +2,12 @@
 #include "ricciquad/io/read_mesh.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <random>
 #include <sstream>
 
 #include "ricciquad/core/error.h"
@@ -60,6 +62,38 @@ TEST(ReadMesh, EverySharedMeshHasTheManifestCounts) {
   }
 }
 
+/// Reads `bytes` as a file called `name`; true when it gave a soup, false for an InputError.
+/// Any other exception escapes and fails the calling test.
+bool reads_or_input_error(const std::string& dir, const std::string& name, const std::string& bytes) {
+  const std::string path = dir + "/" + name;
+  test::write_text(path, bytes);
+  try {
+    read_mesh(path);
+    return true;
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
+TEST(ReadMesh, DamagedSharedMeshesGiveASoupOrAnInputError) {
+  const std::string dir = test::temp_dir();
+  std::mt19937 rng(11);
+  for (const std::string& name : test::shared_mesh_names()) {
+    SCOPED_TRACE(name);
+    const std::string bytes = test::read_text(test::shared_mesh(name));
+    std::uniform_int_distribution<std::size_t> position(0, bytes.size() - 1);
+    std::uniform_int_distribution<int> byte(0, 255);
+    int refused = 0;
+    for (int trial = 0; trial < 8; ++trial) {
+      refused += !reads_or_input_error(dir, name, bytes.substr(0, position(rng)));
+      std::string damaged = bytes;
+      damaged[position(rng)] = static_cast<char>(byte(rng));
+      reads_or_input_error(dir, name, damaged);
+    }
+    EXPECT_GT(refused, 0);  // a cut through the vertex or face block breaks the counts or a line
+  }
+}
+
 TEST(ReadMesh, SpotWithTextureCornersGivesTriangles) {
   const PolygonSoup soup = read_mesh(test::shared_mesh("spot.obj"));
   ASSERT_EQ(soup.faces.size(), 5856u);
@@ -71,9 +105,12 @@ TEST(ReadMesh, DoubleTorusKeepsItsPolygons) {
   const auto quads = manifest_column("quad"), polygons = manifest_column("poly");
   int n_quads = 0, n_polygons = 0, n_triangles = 0;
   for (const auto& face : soup.faces) {
-    if (face.size() == 3) ++n_triangles;
-    else if (face.size() == 4) ++n_quads;
-    else ++n_polygons;
+    if (face.size() == 3)
+      ++n_triangles;
+    else if (face.size() == 4)
+      ++n_quads;
+    else
+      ++n_polygons;
   }
   EXPECT_EQ(n_triangles, 0);
   EXPECT_EQ(n_quads, std::stoi(quads.at("double-torus-example.off")));
@@ -84,11 +121,13 @@ TEST(ReadMesh, DispatchesOnCaseInsensitiveExtension) {
   const std::string dir = test::temp_dir();
   test::write_text(dir + "/t.OFF", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
   test::write_text(dir + "/t.Obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-  test::write_text(dir + "/t.ply",
-                   "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-                   "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
-  test::write_text(dir + "/t.stl", "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
-                                   "endloop\nendfacet\nendsolid t\n");
+  test::write_text(
+      dir + "/t.ply",
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  test::write_text(dir + "/t.stl",
+                   "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
+                   "endloop\nendfacet\nendsolid t\n");
   for (const char* name : {"t.OFF", "t.Obj", "t.ply", "t.stl"}) {
     const PolygonSoup soup = read_mesh(dir + "/" + name);
     EXPECT_EQ(soup.V.rows(), 3) << name;
@@ -101,10 +140,13 @@ TEST(ReadMesh, FileProblemsAreInputErrors) {
   const std::string dir = test::temp_dir();
   EXPECT_EQ(read_error(dir + "/missing.obj"), dir + "/missing.obj: file not found (check the path)");
   test::write_text(dir + "/cloud.xyz", "1 2 3\n");
-  EXPECT_EQ(read_error(dir + "/cloud.xyz"), dir + "/cloud.xyz: unknown extension .xyz (use .obj .off .ply .stl)");
+  EXPECT_EQ(read_error(dir + "/cloud.xyz"),
+            dir + "/cloud.xyz: unknown extension .xyz (use .obj .off .ply .stl)");
   EXPECT_EQ(read_error(dir + "/noext"), dir + "/noext: unknown extension (none) (use .obj .off .ply .stl)");
   std::filesystem::create_directories(dir + "/folder.obj");
   EXPECT_EQ(read_error(dir + "/folder.obj"), dir + "/folder.obj: is a folder, not a mesh file");
+  ASSERT_EQ(::mkfifo((dir + "/pipe.obj").c_str(), 0600), 0);  // reading it would block forever
+  EXPECT_EQ(read_error(dir + "/pipe.obj"), dir + "/pipe.obj: is not a regular file (give a mesh file)");
 }
 
 TEST(ReadMesh, ErrorsNameThePathAndLine) {

@@ -9,7 +9,7 @@
 namespace rq {
 
 struct RicciFlowOptions {
-  double tolerance = 1e-10;   // max |target − angle sum| at convergence
+  double tolerance = 1e-10;   // max |target − angle sum| at convergence (gauge vertices aside)
   int max_iterations = 200;
   ProgressSink progress;
   LinearSolver solver = LinearSolver::Auto;   // Newton system backend (sparse_cholesky.h)
@@ -27,7 +27,11 @@ struct ConeMetric {
   int flips = 0;
   int factorizations = 0;                 // numeric Hessian factorizations (≤ iterations)
   std::vector<double> residual_history;   // max |angle error| after each iteration, first = initial
-  double max_angle_error = 0;
+  double max_angle_error = 0;             // max |Θ̂ − Θ| over every vertex but the gauge vertices
+  /// |Θ̂ − Θ| at the gauge vertices: Σ_v (Θ̂_v − Θ_v) = Σ Θ̂ − π·#F for every metric, so there the
+  /// error is the targets' floating-point Gauss–Bonnet defect (≈ #V·1e-16 from rounding π),
+  /// which no metric can remove; at most gauss_bonnet_tolerance plus the other residuals.
+  double gauss_bonnet_defect = 0;
   double seconds = 0;
 };
 
@@ -39,8 +43,8 @@ struct ConeMetric {
 /// at the first vertex of every connected component (its row and column are replaced by the
 /// identity; the step of the others is the exact Newton step, since E is invariant under
 /// u ↦ u + const). Boundary vertices are ordinary unknowns whose targets are angle sums.
-/// Steps: a Newton step with backtracking (accepted when ‖Θ̂ − Θ‖₂ decreases sufficiently, or
-/// else by Armijo on E); after a full step that cut the residual tenfold, the next step first
+/// Steps: a Newton step with backtracking (Armijo on E, or, where the predicted decrease is
+/// below E's round-off, sufficient decrease of ‖Θ̂ − Θ‖₂); after a full step that cut the residual tenfold, the next step first
 /// re-uses the last factorization (a chord step) and keeps it if ‖Θ̂ − Θ‖₂ shrinks fourfold.
 /// Throws InputError when sizes mismatch, lengths are not positive, or the targets violate
 /// Gauss–Bonnet (Σ Θ̂ over a component ≠ π·#faces) by more than gauss_bonnet_tolerance.
