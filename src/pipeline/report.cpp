@@ -48,6 +48,7 @@ std::string flatten_report_json(const FlattenResult& r) {
       {"gauss_bonnet", {{"prescribed", r.gauss_bonnet.prescribed}, {"required", r.gauss_bonnet.required},
                         {"ok", r.gauss_bonnet.ok()}, {"unit", "pi/2"}}},
       {"conformal", {{"iterations", m.iterations}, {"flips", m.flips}, {"max_angle_error", m.max_angle_error},
+                     {"gauss_bonnet_defect", m.gauss_bonnet_defect},
                      {"tolerance", r.flow_tolerance},
                      {"seconds", m.seconds}, {"residual_history", m.residual_history}}},
       {"holonomy", holonomy_json(r.holonomy)},

@@ -107,10 +107,8 @@ TEST(Flatten, OnlyTheRicciLayoutExists) {
   EXPECT_THROW(flatten(input_of(grid_rectangle(2, 2, 1.0, 1.0)), ConeSpec{}, options), InputError);
 }
 
-// torus.obj is left out: with the flow stopped at 1e-10 its uv angle sums are off by 2.1e-9, as
-// the layout adds up the residual angle defects along its face tree (see the cli branch report).
-TEST(Flatten, SharedGenusOneMeshBecomesAFlatTorus) {
-  for (const char* name : {"kitten.off"}) {
+TEST(Flatten, SharedGenusOneMeshesBecomeFlatTori) {
+  for (const char* name : {"torus.obj", "kitten.off"}) {
     const FlattenResult r = flatten(load_input(test::shared_mesh(name)), ConeSpec{});
     EXPECT_TRUE(r.cones.cones.empty()) << name;
     EXPECT_LE(r.metric.max_angle_error, 1e-10) << name;
