@@ -134,6 +134,7 @@ INSTANTIATE_TEST_SUITE_P(
                  {"boundary", "2"}},
         BadCones{"GaussBonnetViolated", R"({"cones": [{"vertex": 12, "valence": 5}], "corners": "auto"})",
                  {"gauss", "curvature 3", "4χ = 4"}},
+        BadCones{"CornerOnInteriorVertex", R"({"corners": [{"vertex": 12, "valence": 1}]})", {"12", "interior"}},
         BadCones{"NotJson", R"({"cones": [)", {"cones.json"}}),
     [](const ::testing::TestParamInfo<BadCones>& info) { return std::string(info.param.name); });
 

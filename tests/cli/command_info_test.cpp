@@ -137,6 +137,45 @@ INSTANTIATE_TEST_SUITE_P(
         BadMesh{"EmptyFile", "empty.obj", "", {"empty"}}),
     [](const ::testing::TestParamInfo<BadMesh>& info) { return std::string(info.param.name); });
 
+struct RepairedMesh {
+  const char* name;
+  const char* file;
+  const char* text;
+  int vertices, faces;
+  std::string warning;   // the warning finding must mention it
+};
+
+class CommandInfoRepairs : public ::testing::TestWithParam<RepairedMesh> {};
+
+TEST_P(CommandInfoRepairs, AcceptsWithAWarning) {
+  const RepairedMesh& m = GetParam();
+  const std::string dir = temp_dir();
+  const CliResult r = run_cli({"info", put_file(dir, m.file, m.text), "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("vertices").get<int>(), m.vertices);
+  EXPECT_EQ(j.at("faces").get<int>(), m.faces);
+  bool warned = false;
+  for (const auto& f : j.at("findings")) warned |= f.at("severity") == "warning" && mentions(f.at("message"), m.warning);
+  EXPECT_TRUE(warned) << r.out;
+}
+
+// The repairs of issue 2 §3: each keeps the mesh and says what it changed.
+INSTANTIATE_TEST_SUITE_P(
+    Issue2Section3, CommandInfoRepairs,
+    ::testing::Values(
+        RepairedMesh{"UnreferencedVertexDropped", "extra.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 9 9 9\nf 1 2 3\n", 3, 1,
+                     "unreferenced"},
+        RepairedMesh{"InconsistentOrientationFixed", "flip.obj",
+                     "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 4 3\n", 4, 2, "orient"},
+        RepairedMesh{"StlDuplicatesWelded", "two.stl",
+                     "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 1 1 0\nendloop\nendfacet\n"
+                     "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 1 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n",
+                     4, 2, "welded"},
+        RepairedMesh{"QuadTriangulated", "quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n", 4, 2,
+                     "triangulated"}),
+    [](const ::testing::TestParamInfo<RepairedMesh>& info) { return std::string(info.param.name); });
+
 TEST(CommandInfo, MissingFileIsBadInput) {
   const CliResult r = run_cli({"info", "/nonexistent/eight.off"});
   EXPECT_EQ(r.exit_code, 3);
