@@ -24,8 +24,8 @@ Command add_demo_command(CLI::App& root) {
             const ProgressSink progress = stderr_progress("demo", opt->quiet);
             const DemoMesh demo = demo_mesh(opt->out, progress);
             std::cout << "wrote " << demo.spec_path << " and " << demo.mesh_path << "\n" << mesh_info_text(demo.info);
+            print_warnings("demo", demo.input.warnings.messages);
             const FlattenResult flat = demo_flatten(demo, progress);
-            print_warnings("demo", flat.warnings.messages);
             std::cout << flatten_summary_text(flat) << "wrote " << demo.flat_path << " and " << demo.report_path
                       << "\n";
             return kOk;

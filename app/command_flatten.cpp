@@ -34,8 +34,8 @@ Command add_flatten_command(CLI::App& root) {
             options.layout = opt->layout;
             options.progress = stderr_progress("flatten", opt->quiet);
             const LoadedInput input = load_input(opt->input, options.progress);
+            print_warnings("flatten", input.warnings.messages);   // before a later stage may fail
             const FlattenResult result = flatten(input, cone_spec_for(input, opt->cones), options);
-            print_warnings("flatten", result.warnings.messages);
             write_flatten_outputs(result, opt->out, opt->report);
             std::cout << flatten_summary_text(result) << "wrote " << opt->out
                       << (opt->report.empty() ? "" : " and " + opt->report) << "\n";

@@ -70,6 +70,37 @@ TEST(CommandFlatten, MeshWithoutConesUsesAutoCorners) {
   EXPECT_EQ(count_lines_starting(read_text(dir + "/flat.obj"), "vt "), 3 * 32);
 }
 
+TEST(CommandFlatten, ConeIndicesReferToTheFileEvenWhenValidationDropsVertices) {
+  // File vertex 0 is unreferenced (dropped with a warning), so grid vertex k is file vertex k + 1.
+  const std::string dir = temp_dir();
+  const std::string mesh = put_file(dir, "grid.obj", "v 9 9 9\n" + [] {
+    std::string shifted;
+    std::istringstream in(kGrid);
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind("f ", 0) == 0) {
+        std::istringstream ls(line.substr(2));
+        int a, b, c;
+        ls >> a >> b >> c;
+        line = "f " + std::to_string(a + 1) + " " + std::to_string(b + 1) + " " + std::to_string(c + 1);
+      }
+      shifted += line + "\n";
+    }
+    return shifted;
+  }());
+  const std::string cones = put_file(dir, "cones.json", R"({"cones": [{"vertex": 13, "valence": 5}, {"vertex": 7, "valence": 3}]})");
+  const CliResult r = run_cli({"flatten", mesh, "--cones", cones, "-o", dir + "/flat.obj", "--report", dir + "/r.json", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(mentions(r.err, "ricciquad flatten: warning:")) << r.err;   // printed even with --quiet
+  EXPECT_TRUE(mentions(r.err, "unreferenced")) << r.err;
+  const nlohmann::json report = nlohmann::json::parse(read_text(dir + "/r.json"));
+  std::vector<std::vector<double>> interior;
+  for (const auto& c : report["cones"])
+    if (!c["boundary"].get<bool>()) interior.push_back(c["position"].get<std::vector<double>>());
+  ASSERT_EQ(interior.size(), 2u);
+  EXPECT_EQ(interior[0], (std::vector<double>{1, 1, 0}));   // sorted by vertex: grid vertices 6 and 12
+  EXPECT_EQ(interior[1], (std::vector<double>{2, 2, 0}));
+}
+
 TEST(CommandFlatten, UnknownLayoutIsAUsageError) {
   const std::string dir = temp_dir();
   const std::string mesh = put_file(dir, "grid.obj", kGrid);
