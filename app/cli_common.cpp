@@ -42,8 +42,9 @@ int run_guarded(const std::string& command, const std::function<int()>& action) 
 int report_parse_error(const CLI::App& root, const CLI::ParseError& error) {
   const std::vector<CLI::App*> selected = root.get_subcommands();
   const CLI::App& failed = selected.empty() ? root : *selected.back();
+  const std::string usage = selected.empty() ? root.help() : failed.help(root.get_name());   // "ricciquad <command>"
   if (error.get_exit_code() == 0) {   // --help or --version
-    std::cout << (dynamic_cast<const CLI::CallForHelp*>(&error) ? failed.help() : std::string(error.what()) + "\n");
+    std::cout << (dynamic_cast<const CLI::CallForHelp*>(&error) ? usage : std::string(error.what()) + "\n");
     return kOk;
   }
   std::string message = error.what();
@@ -56,7 +57,7 @@ int report_parse_error(const CLI::App& root, const CLI::ParseError& error) {
     message = "unknown option or extra argument \"" + unparsed.front() + "\" (" + message + ")";
   }
   const std::string name = selected.empty() ? "" : " " + failed.get_name();
-  std::cerr << "ricciquad" << name << ": error: " << one_line(message) << "\n\n" << failed.help();
+  std::cerr << "ricciquad" << name << ": error: " << one_line(message) << "\n\n" << usage;
   return kUsage;
 }
 

@@ -25,7 +25,7 @@ TEST(CliCommon, EveryCommandHasHelp) {
   for (const std::string& command : kCommands) {
     const CliResult r = run_cli({command, "--help"});
     EXPECT_EQ(r.exit_code, 0) << command;
-    EXPECT_TRUE(mentions(r.out, "usage")) << command << ": " << r.out;
+    EXPECT_TRUE(mentions(r.out, "usage: ricciquad " + command)) << command << ": " << r.out;
     EXPECT_TRUE(mentions(r.out, "--quiet")) << command;
   }
 }
@@ -36,7 +36,7 @@ TEST(CliCommon, UnknownOptionGivesExit2WithTheCommandsUsage) {
     EXPECT_EQ(r.exit_code, 2) << command;
     EXPECT_TRUE(mentions(r.err, "ricciquad " + command + ": error:")) << r.err;
     EXPECT_TRUE(mentions(r.err, "--no-such-option")) << r.err;
-    EXPECT_TRUE(mentions(r.err, "usage")) << r.err;
+    EXPECT_TRUE(mentions(r.err, "usage: ricciquad " + command)) << r.err;
   }
 }
 
