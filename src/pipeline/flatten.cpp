@@ -1,10 +1,10 @@
-// The flatten pipeline: cones → refinement around cones → Ricci flow → cut graph → layout → holonomy.
+// The flatten pipeline: cones → (adaptively refined) Ricci flow → cut graph → layout → holonomy.
 #include "ricciquad/pipeline/flatten.h"
 
 #include <chrono>
 #include <filesystem>
 
-#include "ricciquad/conformal/cone_refinement.h"
+#include "ricciquad/conformal/adaptive_ricci_flow.h"
 #include "ricciquad/core/error.h"
 #include "ricciquad/cut/cut_graph.h"
 #include "ricciquad/io/write_mesh.h"
@@ -84,24 +84,23 @@ FlattenResult flatten(const LoadedInput& input, const ConeSpec& spec, const Flat
   r.gauss_bonnet = gauss_bonnet(mesh, cones);
   clock.done("cones");
 
+  if (progress) progress("conformal: Ricci flow on " + std::to_string(input.V.rows()) + " vertices");
   std::vector<std::pair<int, double>> cone_targets;
   for (const Cone& c : cones.cones) cone_targets.emplace_back(c.vertex, cones.target_angle[c.vertex]);
-  TriangleArrays refined = refine_around_cones(input.V, input.F, cone_targets);
-  r.refinement_vertices = static_cast<int>(refined.V.rows() - input.V.rows());
-  if (r.refinement_vertices > 0 || refined.F.rows() != input.F.rows()) {
-    if (progress) progress("refine: split " + std::to_string(r.refinement_vertices) + " edges around cones");
-    mesh = Mesh(static_cast<int>(refined.V.rows()), refined.F);
-    cones = resolve_cones(explicit_spec(cones), mesh, refined.V);
-  }
-  r.V = std::move(refined.V);
-  r.F = mesh.faces();
-  clock.done("refine");
-
-  if (progress) progress("conformal: Ricci flow on " + std::to_string(mesh.nVertices()) + " vertices");
   RicciFlowOptions flow;
   flow.tolerance = options.flow_tolerance;
   flow.progress = progress;
-  r.metric = ricci_flow(mesh, edge_lengths(mesh, r.V), cones.target_angle, flow);
+  AdaptiveConeMetric adaptive = adaptive_ricci_flow(input.V, input.F, cone_targets, flow);
+  r.refinement_vertices = static_cast<int>(adaptive.mesh.V.rows() - input.V.rows());
+  r.refinement_rounds = adaptive.refinement_rounds;
+  if (adaptive.mesh.F.rows() != input.F.rows()) {
+    if (progress) progress("conformal: added " + std::to_string(r.refinement_vertices) + " vertices where the metric needed them");
+    mesh = Mesh(static_cast<int>(adaptive.mesh.V.rows()), adaptive.mesh.F);
+    cones = resolve_cones(explicit_spec(cones), mesh, adaptive.mesh.V);
+  }
+  r.V = std::move(adaptive.mesh.V);
+  r.F = mesh.faces();
+  r.metric = std::move(adaptive.metric);
   r.flow_tolerance = flow.tolerance;
   clock.done("conformal");
 

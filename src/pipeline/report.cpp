@@ -42,7 +42,8 @@ std::string flatten_report_json(const FlattenResult& r) {
   const ConeMetric& m = r.metric;
   nlohmann::json report = {
       {"input", topology_json(r.input)},
-      {"output", {{"vertices", r.V.rows()}, {"faces", r.F.rows()}, {"refinement_vertices", r.refinement_vertices}}},
+      {"output", {{"vertices", r.V.rows()}, {"faces", r.F.rows()}, {"refinement_vertices", r.refinement_vertices},
+                  {"refinement_rounds", r.refinement_rounds}}},
       {"layout", r.layout},
       {"cones", cones_json(r)},
       {"gauss_bonnet", {{"prescribed", r.gauss_bonnet.prescribed}, {"required", r.gauss_bonnet.required},
@@ -61,7 +62,7 @@ std::string flatten_report_json(const FlattenResult& r) {
 std::string flatten_summary_text(const FlattenResult& r) {
   std::ostringstream out;
   out << "flattened " << r.V.rows() << " vertices, " << r.F.rows() << " faces (" << r.refinement_vertices
-      << " added around cones), " << r.cones.cones.size() << " cones\n"
+      << " added by refinement), " << r.cones.cones.size() << " cones\n"
       << "conformal: " << r.metric.iterations << " Newton iterations, max angle error " << r.metric.max_angle_error
       << ", " << r.metric.seconds << " s\n"
       << "holonomy: " << r.holonomy.segments.size() << " cut segments, max rotation error "

@@ -101,6 +101,31 @@ TEST(CommandFlatten, ConeIndicesReferToTheFileEvenWhenValidationDropsVertices) {
   EXPECT_EQ(interior[1], (std::vector<double>{2, 2, 0}));
 }
 
+/// Runs flatten with `args` (input first) and returns its report.
+nlohmann::json flatten_report(std::vector<std::string> args) {
+  const std::string dir = temp_dir();
+  for (const std::string& extra : {std::string("-o"), dir + "/flat.obj", std::string("--report"), dir + "/r.json",
+                                   std::string("--quiet")})
+    args.push_back(extra);
+  args.insert(args.begin(), "flatten");
+  const CliResult r = run_cli(args);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return r.exit_code == 0 ? nlohmann::json::parse(read_text(dir + "/r.json")) : nlohmann::json{};
+}
+
+// Issue 3, done when: symmetric cones on the rectangle with two holes give rotations in {k·π/2};
+// the eight with one cone of valence 12 gives rotations far from them (the paper's counter-example).
+TEST(CommandFlatten, PapersHolonomyObservations) {
+  const nlohmann::json rect = flatten_report({example("rect-holes-1.json")});
+  ASSERT_FALSE(rect.empty());
+  EXPECT_LT(rect["holonomy"]["rotation_error_before"].get<double>(), 1e-9);
+  EXPECT_FALSE(rect["holonomy"]["segments"].empty());
+  const nlohmann::json eight = flatten_report({example("eight.obj"), "--cones", example("eight-1.cones.json")});
+  ASSERT_FALSE(eight.empty());
+  EXPECT_GT(eight["holonomy"]["rotation_error_before"].get<double>(), 0.5);   // at most π/4 ≈ 0.785
+  EXPECT_LE(eight["conformal"]["max_angle_error"].get<double>(), 1e-10);
+}
+
 TEST(CommandFlatten, UnknownLayoutIsAUsageError) {
   const std::string dir = temp_dir();
   const std::string mesh = put_file(dir, "grid.obj", kGrid);

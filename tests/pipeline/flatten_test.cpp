@@ -72,7 +72,7 @@ TEST(Flatten, RectangleWithAutoCornersLaysOutAsItself) {
   EXPECT_LT(r.holonomy.max_alignment_error, 1e-9);   // a rectangle: every side on an axis
   expect_angle_sums_match_targets(r);
   expect_no_inverted_triangle(r);
-  for (const char* stage : {"load", "cones", "refine", "conformal", "cut", "layout", "holonomy"}) {
+  for (const char* stage : {"load", "cones", "conformal", "cut", "layout", "holonomy"}) {
     bool found = false;
     for (const auto& [name, s] : r.seconds) found |= name == stage && s >= 0;
     EXPECT_TRUE(found) << stage;

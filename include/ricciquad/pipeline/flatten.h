@@ -29,7 +29,8 @@ struct FlattenResult {
   Eigen::MatrixXd uv;             // #F·3 × 2, row 3f+j for corner j of face f
   std::string layout;             // the layout that made uv (FlattenOptions::layout)
   Topology input;                 // of the input mesh, before refinement
-  int refinement_vertices = 0;    // vertices added around cones
+  int refinement_vertices = 0;    // vertices added around cones and where the metric degenerated
+  int refinement_rounds = 0;      // flows re-run after splitting degenerate triangles
   ConeSet cones;                  // on the final mesh
   GaussBonnet gauss_bonnet;
   ConeMetric metric;
@@ -41,7 +42,8 @@ struct FlattenResult {
 };
 
 /// Runs the pipeline on a loaded input: resolve_cones, require_gauss_bonnet,
-/// refine_around_cones, ricci_flow, cut_graph, layout, holonomy. Throws InputError for a bad
+/// adaptive_ricci_flow (refine_around_cones, ricci_flow, splits where the metric degenerates),
+/// cut_graph, layout, holonomy. Throws InputError for a bad
 /// cone spec or layout name, NumericalError when a stage fails or a result is not finite.
 FlattenResult flatten(const LoadedInput& input, const ConeSpec& cones, const FlattenOptions& options = {});
 
