@@ -8,8 +8,11 @@
 
 #include "flat_meshes.h"
 #include "ricciquad/core/error.h"
+#include "ricciquad/io/read_mesh.h"
 #include "ricciquad/mesh/generators.h"
 #include "ricciquad/mesh/intrinsic_geometry.h"
+#include "ricciquad/mesh/validate.h"
+#include "test_support.h"
 
 namespace rq {
 namespace {
@@ -125,6 +128,46 @@ TEST(Layout, ConeFansAreIsometricAndNotInverted) {
   }
 }
 
+TEST(Layout, NearlyFlatMetricSpreadsItsClosureError) {
+  // An uncut disk whose centre has angle 2π(1 + δ): the fan cannot close up in the plane. Placed
+  // face by face, one seam would absorb a rotation of 2πδ times its distance from the centre in
+  // edge lengths (≈ 6e-8 here); spread out, no edge is off by more than about the defect itself.
+  const double delta = 1e-9;
+  const test::FlatMesh m = test::cone_fan(40, 10, 2 * M_PI * (1 + delta));
+  const Layout l = layout(m.mesh, m.lengths, no_cut(m.mesh));
+  EXPECT_LT(max_relative_length_error(m.mesh, m.lengths, l), 2 * M_PI * delta);
+  for (int f = 0; f < m.mesh.nFaces(); ++f) EXPECT_GT(signed_area(l, f), 0) << "face " << f;
+}
+
+TEST(Layout, PlanarSharedMeshesAreReproducedUpToARigidMotion) {
+  int planar = 0;
+  for (const std::string& name : test::shared_mesh_names()) {
+    if (name == "cow_nonmanifold.obj") continue;   // refused by validation
+    const ValidatedMesh valid = require_valid(read_mesh(test::shared_mesh(name)));
+    if (valid.V.col(2).cwiseAbs().maxCoeff() != 0.0) continue;   // only z = 0 meshes are flat as given
+    SCOPED_TRACE(name);
+    ++planar;
+    const Mesh mesh(static_cast<int>(valid.V.rows()), valid.F);
+    const EdgeData<double> lengths = edge_lengths(mesh, valid.V);
+    const Layout l = layout(mesh, lengths, cut_graph(mesh, lengths, {}));
+    std::vector<Eigen::Vector2d> plane, uv;
+    for (int c = 0; c < mesh.nCorners(); ++c) {
+      plane.push_back(valid.V.row(mesh.vertex(Corner{c}).idx).head<2>().transpose());
+      uv.push_back(l.uv[c]);
+    }
+    const RigidMotion motion = fit_rigid_motion(plane, uv);
+    double worst = 0, extent = 0;
+    for (std::size_t i = 0; i < plane.size(); ++i) {
+      worst = std::max(worst, (motion.apply(plane[i]) - uv[i]).norm());
+      extent = std::max(extent, uv[i].norm());
+    }
+    EXPECT_LT(worst, 1e-12 * extent);
+    EXPECT_LT(max_relative_angle_sum_error(mesh, lengths, l), 1e-11);
+    for (int f = 0; f < mesh.nFaces(); ++f) ASSERT_GT(signed_area(l, f), 0) << "face " << f;
+  }
+  EXPECT_GE(planar, 2);   // mouth.obj (an annulus: its cut joins the loops) and robot.obj
+}
+
 TEST(Layout, ClosedSurfaceIsAlignedToItsFirstCutSegment) {
   const test::FlatMesh m = test::flat_torus(6, 5, 1.0, 1.0, 0.3);
   const CutGraph cut = cut_graph(m.mesh, m.lengths, {});
@@ -135,6 +178,28 @@ TEST(Layout, ClosedSurfaceIsAlignedToItsFirstCutSegment) {
   const std::vector<Eigen::Vector2d> side = path_uv(m.mesh, l, segments.front().halfedges);
   EXPECT_LT(side.front().norm(), 1e-15);
   EXPECT_NEAR(chord_direction(side), 0.0, 1e-15);
+}
+
+TEST(Layout, SingleTriangleHasItsSideLengths) {
+  Eigen::MatrixXi F(1, 3);
+  F << 0, 1, 2;
+  const Mesh mesh(3, F);
+  EdgeData<double> lengths(3);
+  for (int h = 0; h < 3; ++h) lengths[mesh.edge(Halfedge{h})] = 3.0 + h;   // sides 3, 4, 5
+  const Layout l = layout(mesh, lengths, no_cut(mesh));
+  EXPECT_LT(max_relative_length_error(mesh, lengths, l), 1e-15);
+  EXPECT_NEAR(signed_area(l, 0), 6.0, 1e-14);
+}
+
+TEST(Layout, TriangleBreakingTheTriangleInequalityStaysFinite) {
+  Eigen::MatrixXi F(1, 3);
+  F << 0, 1, 2;
+  const Mesh mesh(3, F);
+  EdgeData<double> lengths(3);
+  for (int h = 0; h < 3; ++h) lengths[mesh.edge(Halfedge{h})] = h == 0 ? 3.0 : 1.0;
+  const Layout l = layout(mesh, lengths, no_cut(mesh));
+  for (const Eigen::Vector2d& p : l.uv.raw()) EXPECT_TRUE(p.allFinite());
+  EXPECT_NEAR(signed_area(l, 0), 0.0, 1e-15);   // the extended angles (π, 0, 0) flatten it
 }
 
 TEST(Layout, CutThatLeavesNoDiskIsRefused) {
