@@ -3,6 +3,7 @@
 
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCore>
+#include <algorithm>
 #include <cmath>
 
 #include "ricciquad/core/error.h"
@@ -59,21 +60,38 @@ class PinnedLaplacian {
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> solver_;
 };
 
+/// direction(twin h) − direction(h) − π wrapped to (−π, π], for an interior halfedge h.
+double mismatch(const Mesh& mesh, const std::vector<double>& direction, Halfedge h) {
+  return std::remainder(direction[mesh.twin(h).idx] - direction[h.idx] - M_PI, 2 * M_PI);
+}
+
+bool crosses_between_faces(const Mesh& mesh, const CutGraph& cut, int e) {
+  return !mesh.isBoundary(Edge{e}) && !cut.is_cut[e];
+}
+
 }  // namespace
+
+double max_direction_mismatch(const Mesh& mesh, const CutGraph& cut, const std::vector<double>& direction) {
+  double worst = 0;
+  for (int e = 0; e < mesh.nEdges(); ++e)
+    if (crosses_between_faces(mesh, cut, e))
+      worst = std::max(worst, std::abs(mismatch(mesh, direction, mesh.halfedge(Edge{e}))));
+  return worst;
+}
 
 void balance_face_rotations(const Mesh& mesh, const CutGraph& cut, int root, std::vector<double>& direction) {
   if (mesh.nFaces() < 2) return;
   std::vector<std::pair<int, int>> links;
   Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(mesh.nFaces(), 1);
   for (int e = 0; e < mesh.nEdges(); ++e) {
-    if (mesh.isBoundary(Edge{e}) || cut.is_cut[e]) continue;
-    const Halfedge h = mesh.halfedge(Edge{e}), t = mesh.twin(h);
-    const int f = mesh.face(h).idx, g = mesh.face(t).idx;
-    // Minimise Σ (mismatch + ψ_g − ψ_f)²: normal equations L·ψ = b with b_f += m, b_g −= m.
-    const double mismatch = std::remainder(direction[t.idx] - direction[h.idx] - M_PI, 2 * M_PI);
+    if (!crosses_between_faces(mesh, cut, e)) continue;
+    const Halfedge h = mesh.halfedge(Edge{e});
+    const int f = mesh.face(h).idx, g = mesh.face(mesh.twin(h)).idx;
+    // Minimise Σ (m + ψ_g − ψ_f)²: normal equations L·ψ = b with b_f += m, b_g −= m.
+    const double m = mismatch(mesh, direction, h);
     links.emplace_back(f, g);
-    rhs(f) += mismatch;
-    rhs(g) -= mismatch;
+    rhs(f) += m;
+    rhs(g) -= m;
   }
   const Eigen::MatrixXd offset = PinnedLaplacian(mesh.nFaces(), root, links).solve(rhs);
   for (int h = 0; h < mesh.nInteriorHalfedges(); ++h)

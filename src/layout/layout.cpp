@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "ricciquad/core/error.h"
@@ -97,8 +98,13 @@ Layout layout(const Mesh& mesh, const EdgeData<double>& lengths, const CutGraph&
     direction[t.idx] = std::remainder(direction[mesh.twin(t).idx] + M_PI, 2 * M_PI);
     turn_around_face(t);
   }
-  // A metric flat up to a residual ε does not close up exactly: spread that over all faces.
-  balance_face_rotations(mesh, cut, root, direction);
+  // A metric flat up to a residual ε does not close up exactly: spread that over all faces,
+  // unless the misclosure is within the rounding bound of the propagation (a few ulp of 2π per
+  // step along the two search paths that meet at an edge).
+  const int depth = search.depth[search.order.back()];
+  const double rounding_bound = 8 * std::numeric_limits<double>::epsilon() * 2 * M_PI * (1 + depth);
+  const bool balance = max_direction_mismatch(mesh, cut, direction) > rounding_bound;
+  if (balance) balance_face_rotations(mesh, cut, root, direction);
 
   // Each cut vertex is placed once, from the entry vertex of the first face reaching it.
   std::vector<Eigen::Vector2d> position(static_cast<std::size_t>(cut_vertex.count), Eigen::Vector2d::Zero());
@@ -114,7 +120,7 @@ Layout layout(const Mesh& mesh, const EdgeData<double>& lengths, const CutGraph&
   place_head(r);
   place_head(mesh.next(r));
   for (std::size_t i = 1; i < search.order.size(); ++i) place_head(mesh.next(Halfedge{search.entry[search.order[i]]}));
-  least_squares_positions(mesh, cut_vertex, lengths, direction, id(r), position);
+  if (balance) least_squares_positions(mesh, cut_vertex, lengths, direction, id(r), position);
 
   Layout out;
   out.uv = CornerData<Eigen::Vector2d>(static_cast<std::size_t>(mesh.nCorners()), Eigen::Vector2d::Zero());

@@ -75,8 +75,10 @@ TEST(ClosureLeastSquares, DefectAroundAVertexIsSharedByItsFan) {
   double before = 0;
   for (double x : mismatches(fan.mesh, d)) before = std::max(before, std::abs(x));
   EXPECT_NEAR(before, 2 * M_PI * delta, 1e-14);   // a few roundings of angles near 2π
+  EXPECT_EQ(max_direction_mismatch(fan.mesh, no_cut(fan.mesh), d), before);
   balance_face_rotations(fan.mesh, no_cut(fan.mesh), 0, d);
   for (double x : mismatches(fan.mesh, d)) EXPECT_NEAR(std::abs(x), 2 * M_PI * delta / m, 1e-14);
+  EXPECT_NEAR(max_direction_mismatch(fan.mesh, no_cut(fan.mesh), d), 2 * M_PI * delta / m, 1e-14);
 }
 
 TEST(ClosureLeastSquares, ConsistentEdgeVectorsRestoreThePositions) {

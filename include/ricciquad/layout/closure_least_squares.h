@@ -8,6 +8,11 @@
 
 namespace rq {
 
+/// Largest mismatch, over the non-cut interior edges, between the directions (one angle per
+/// interior halfedge) that the edge's two halfedges get: |direction(twin) − direction(h) − π|
+/// wrapped to [0, π]; 0 for a layout that closes up exactly.
+double max_direction_mismatch(const Mesh& mesh, const CutGraph& cut, const std::vector<double>& direction);
+
 /// Adds to every face a rotation offset (the same for its three halfedges in `direction`, one
 /// angle per interior halfedge) minimising, over the non-cut interior edges, the squared
 /// mismatch of the two directions an edge gets (they should differ by π); face `root` stays.
