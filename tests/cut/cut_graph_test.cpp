@@ -150,6 +150,16 @@ TEST(CutGraph, TorusWithConesKeepsGeneratorsAndConePaths) {
   EXPECT_EQ(cut_edge_count(cut) - cut_graph_vertex_count(s.mesh, cut) + 1, 2);
 }
 
+TEST(CutGraph, PuncturedTorusIsCutIntoADiskThroughItsCones) {
+  const TriangleArrays t = torus(12, 8, 2.0, 0.7);
+  const Surface s = surface({t.V, t.F.bottomRows(t.F.rows() - 2)});   // one quad removed: a hole
+  ASSERT_EQ(s.mesh.boundaryLoops().size(), 1u);
+  const std::vector<int> cones{30, 61};
+  const CutGraph cut = cut_graph(s.mesh, s.lengths, cones);
+  expect_disk_through_cones(s.mesh, cut, cones);
+  EXPECT_GT(cut_edge_count(cut), 0);   // the two handle generators run from the hole
+}
+
 TEST(CutGraph, AnnulusIsCutAlongAPathJoiningItsLoops) {
   // A square ring: the 7×7 grid with its middle cell removed.
   const TriangleArrays grid = grid_rectangle(7, 7, 1.0, 1.0);
