@@ -4,13 +4,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "flat_meshes.h"
+#include "ricciquad/conformal/ricci_flow.h"
 #include "ricciquad/core/error.h"
 #include "ricciquad/io/read_mesh.h"
 #include "ricciquad/mesh/generators.h"
 #include "ricciquad/mesh/intrinsic_geometry.h"
+#include "ricciquad/mesh/topology.h"
 #include "ricciquad/mesh/validate.h"
 #include "test_support.h"
 
@@ -166,6 +169,63 @@ TEST(Layout, PlanarSharedMeshesAreReproducedUpToARigidMotion) {
     for (int f = 0; f < mesh.nFaces(); ++f) ASSERT_GT(signed_area(l, f), 0) << "face " << f;
   }
   EXPECT_GE(planar, 2);   // mouth.obj (an annulus: its cut joins the loops) and robot.obj
+}
+
+/// k vertices of `pool` far apart (farthest-point sampling by Euclidean distance).
+std::vector<int> far_apart(const Eigen::MatrixXd& V, const std::vector<int>& pool, int k) {
+  std::vector<int> chosen{pool.front()};
+  std::vector<double> distance(pool.size(), std::numeric_limits<double>::infinity());
+  while (static_cast<int>(chosen.size()) < k) {
+    std::size_t best = 0;
+    for (std::size_t i = 0; i < pool.size(); ++i) {
+      distance[i] = std::min(distance[i], (V.row(pool[i]) - V.row(chosen.back())).norm());
+      if (distance[i] > distance[best]) best = i;
+    }
+    chosen.push_back(pool[best]);
+  }
+  return chosen;
+}
+
+TEST(Layout, RicciFlatMetricsOfSharedMeshesLayOutFaithfully) {
+  // Cones valid for Gauss–Bonnet: 8 of valence 3 on a closed genus-0 surface, none on a torus,
+  // 4 boundary corners of valence 1 on a disk, 2 interior cones of valence 6 on head (χ = −1).
+  for (const char* name : {"kitten.off", "torus.obj", "fandisk.off", "spot.obj", "nefertiti.off", "head.off"}) {
+    SCOPED_TRACE(name);
+    const ValidatedMesh valid = require_valid(read_mesh(test::shared_mesh(name)));
+    const Mesh mesh(static_cast<int>(valid.V.rows()), valid.F);
+    const Topology t = topology(mesh, valid.V);
+    std::vector<int> interior, boundary, cones;
+    for (int v = 0; v < mesh.nVertices(); ++v) (mesh.isBoundary(Vertex{v}) ? boundary : interior).push_back(v);
+    VertexData<double> target(static_cast<std::size_t>(mesh.nVertices()));
+    VertexData<char> singular(static_cast<std::size_t>(mesh.nVertices()), 0);
+    for (int v = 0; v < mesh.nVertices(); ++v) target[v] = mesh.isBoundary(Vertex{v}) ? M_PI : 2 * M_PI;
+    if (t.boundary_loop_sizes.empty() && t.genus == 0) {
+      cones = far_apart(valid.V, interior, 8);
+      for (int c : cones) target[c] = 3 * M_PI / 2;
+    } else if (t.boundary_loop_sizes.size() == 1) {
+      for (int c : far_apart(valid.V, boundary, 4)) {
+        target[c] = M_PI / 2;
+        singular[c] = 1;
+      }
+    } else if (t.euler == -1) {
+      cones = far_apart(valid.V, interior, 2);
+      for (int c : cones) target[c] = 3 * M_PI;
+    }
+    for (int c : cones) singular[c] = 1;
+    const ConeMetric metric = ricci_flow(mesh, edge_lengths(mesh, valid.V), target);
+    const CutGraph cut = cut_graph(mesh, metric.lengths, cones);
+    const Layout l = layout(mesh, metric.lengths, cut, singular);
+    for (int f = 0; f < mesh.nFaces(); ++f) ASSERT_GT(signed_area(l, f), 0) << "face " << f;
+    CornerData<double> uv_angles(static_cast<std::size_t>(mesh.nCorners()));
+    for (int c = 0; c < mesh.nCorners(); ++c) {
+      const Eigen::Vector2d u = l.uv[mesh.next(Halfedge{c}).idx] - l.uv[c], v = l.uv[mesh.prev(Halfedge{c}).idx] - l.uv[c];
+      uv_angles[c] = std::atan2(u.x() * v.y() - u.y() * v.x(), u.dot(v));
+    }
+    const VertexData<double> sums = angle_sums(mesh, uv_angles);
+    for (int v = 0; v < mesh.nVertices(); ++v) ASSERT_NEAR(sums[v], target[v], 1e-9) << "vertex " << v;
+    // Cone rotations are quarter turns; only head's cut between its boundary loops may turn freely.
+    if (t.boundary_loop_sizes.empty()) EXPECT_LT(holonomy(mesh, cut, l, singular).max_rotation_error, 1e-9);
+  }
 }
 
 TEST(Layout, ClosedSurfaceIsAlignedToItsFirstCutSegment) {
