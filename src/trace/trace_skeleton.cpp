@@ -1,0 +1,99 @@
+// trace_skeleton: prongs from every singular vertex, motorcycle graph, arcs and patches.
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "ricciquad/core/error.h"
+#include "ricciquad/trace/motorcycle_graph.h"
+#include "ricciquad/trace/prong_starts.h"
+#include "ricciquad/trace/skeleton.h"
+#include "ricciquad/trace/skeleton_graph.h"
+#include "ricciquad/trace/skeleton_patches.h"
+
+namespace rq {
+namespace {
+
+void require_sizes(const Mesh& mesh, const Layout& uv, const CutGraph& cut, const VertexData<int>& valence) {
+  if (static_cast<int>(uv.uv.size()) != mesh.nCorners())
+    throw InputError("trace: the seamless map has " + std::to_string(uv.uv.size()) + " corner uvs but the mesh has " +
+                     std::to_string(mesh.nCorners()) + " corners; pass the layout of this mesh");
+  for (int c = 0; c < mesh.nCorners(); ++c)
+    if (!uv.uv[c].allFinite())
+      throw InputError("trace: the seamless map has a non-finite uv at corner " + std::to_string(c) + " (face " +
+                       std::to_string(c / 3) + "); pass a complete layout");
+  require_cut_matches(mesh, cut);
+  if (static_cast<int>(valence.size()) != mesh.nVertices())
+    throw InputError("trace: the valence array has " + std::to_string(valence.size()) + " entries but the mesh has " +
+                     std::to_string(mesh.nVertices()) + " vertices; pass ConeSet::valence of this mesh");
+  for (int v = 0; v < mesh.nVertices(); ++v)
+    if (valence[v] < 1)
+      throw InputError("trace: vertex " + std::to_string(v) + " has valence " + std::to_string(valence[v]) +
+                       "; valences must be at least 1");
+}
+
+}  // namespace
+
+std::string node_kind_name(NodeKind kind) {
+  switch (kind) {
+    case NodeKind::Cone: return "cone";
+    case NodeKind::Corner: return "corner";
+    case NodeKind::TJunction: return "t_junction";
+    case NodeKind::Crossing: return "crossing";
+    case NodeKind::BoundaryHit: return "boundary_hit";
+    case NodeKind::LoopPoint: return "loop_point";
+  }
+  return "unknown";
+}
+
+Skeleton trace_skeleton(const Mesh& mesh, const Layout& seamless_uv, const CutGraph& cut,
+                        const VertexData<int>& valence, const TraceOptions& options) {
+  require_sizes(mesh, seamless_uv, cut, valence);
+  const TraceInput in{mesh, seamless_uv.uv, cut, valence};
+  const std::vector<ProngStart> starts = prong_starts(in);
+  const long budget = options.max_face_crossings > 0
+                          ? options.max_face_crossings
+                          : (8L * mesh.nFaces() + 4096) * static_cast<long>(std::max<std::size_t>(starts.size(), 1));
+  const MotorcycleGraph graph = motorcycle_graph(in, starts, budget);
+
+  Skeleton skeleton;
+  skeleton.prongs = static_cast<int>(starts.size());
+  skeleton_graph(in, graph, skeleton);
+  for (SkeletonNode& node : skeleton.nodes)
+    if (node.kind == NodeKind::TJunction && node.degree >= 4) node.kind = NodeKind::Crossing;
+  for (const SkeletonNode& node : skeleton.nodes) skeleton.t_junctions += node.kind == NodeKind::TJunction;
+  for (const SkeletonArc& arc : skeleton.arcs) skeleton.critical_arcs += arc.kind == ArcKind::Critical;
+  skeleton_patches(skeleton);
+
+  const int euler = mesh.nVertices() - mesh.nEdges() + mesh.nFaces();
+  const int graph_euler = static_cast<int>(skeleton.nodes.size()) - static_cast<int>(skeleton.arcs.size()) +
+                          static_cast<int>(skeleton.patches.size());
+  skeleton.all_rectangles = !skeleton.patches.empty() && graph_euler == euler;
+  if (skeleton.nodes.empty())
+    skeleton.warnings.add("trace: the surface has no cone, no corner and no boundary, so the skeleton is empty; "
+                          "prescribe cones to get a quad layout");
+  if (graph_euler != euler)
+    skeleton.warnings.add("trace: the skeleton has nodes − arcs + patches = " + std::to_string(graph_euler) +
+                          " but the surface has Euler characteristic " + std::to_string(euler) +
+                          ": some patch is not a disk");
+  for (std::size_t i = 0; i < skeleton.patches.size(); ++i)
+    if (!skeleton.patches[i].rectangle) {
+      skeleton.all_rectangles = false;
+      skeleton.warnings.add("trace: skeleton patch " + std::to_string(i) + " has " +
+                            std::to_string(skeleton.patches[i].corners) + " corners and " +
+                            std::to_string(skeleton.patches[i].arcs.size()) + " sides; it is not a rectangle");
+    }
+  return skeleton;
+}
+
+std::vector<Eigen::MatrixXd> skeleton_polylines(const Skeleton& skeleton, const Eigen::MatrixXd& V) {
+  std::vector<Eigen::MatrixXd> lines;
+  for (const SkeletonArc& arc : skeleton.arcs) {
+    Eigen::MatrixXd P(static_cast<Eigen::Index>(arc.points.size()), 3);
+    for (std::size_t i = 0; i < arc.points.size(); ++i)
+      P.row(static_cast<Eigen::Index>(i)) = surface_position(arc.points[i], V).transpose();
+    lines.push_back(P);
+  }
+  return lines;
+}
+
+}  // namespace rq
