@@ -10,7 +10,7 @@ namespace rq::cli {
 
 Command add_flatten_command(CLI::App& root) {
   struct Options {
-    std::string input, cones, out, report, layout = "ricci";
+    std::string input, cones, out, report, layout = "seamless";
     bool quiet = false;
   };
   auto opt = std::make_shared<Options>();
@@ -25,8 +25,9 @@ Command add_flatten_command(CLI::App& root) {
       ->required();
   app->add_option("--report", opt->report, "JSON report (docs/formats.md), written atomically");
   app->add_option("--layout", opt->layout,
-                  "Layout: ricci (the pure Ricci-flow layout; a later stage adds seamless)")
-      ->check(CLI::IsMember({"ricci"}))
+                  "Layout: seamless (quarter-turn transitions, axis-aligned boundaries: the conformal structure "
+                  "deformation) or ricci (the pure Ricci-flow layout)")
+      ->check(CLI::IsMember({"seamless", "ricci"}))
       ->capture_default_str();
   add_quiet_flag(*app, opt->quiet);
   return {app, [opt] {

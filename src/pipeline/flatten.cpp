@@ -67,9 +67,8 @@ Eigen::MatrixXd corner_uv_matrix(const Mesh& mesh, const Layout& layout) {
 }  // namespace
 
 FlattenResult flatten(const LoadedInput& input, const ConeSpec& spec, const FlattenOptions& options) {
-  if (options.layout != "ricci")
-    throw InputError("flatten: --layout " + options.layout +
-                     " is not available; use --layout ricci (a seamless layout comes with a later stage)");
+  if (options.layout != "ricci" && options.layout != "seamless")
+    throw InputError("flatten: unknown layout \"" + options.layout + "\"; use seamless or ricci");
   const ProgressSink& progress = options.progress;
   FlattenResult r;
   r.warnings = input.warnings;
@@ -120,6 +119,22 @@ FlattenResult flatten(const LoadedInput& input, const ConeSpec& spec, const Flat
 
   r.holonomy = holonomy(mesh, cut, flat, singular);
   clock.done("holonomy");
+
+  if (options.layout == "seamless") {
+    if (progress) progress("seamless: deforming the metric to quarter-turn holonomy and aligned boundaries");
+    SeamlessOptions deformation;
+    deformation.progress = progress;
+    r.seamless_metric = seamless_metric(mesh, r.metric.lengths, cones.target_angle, deformation);
+    const Layout seamless = layout(mesh, r.seamless_metric.lengths, cut, singular);
+    r.uv = corner_uv_matrix(mesh, seamless);
+    r.holonomy_after = holonomy(mesh, cut, seamless, singular);
+    r.distortion = conformal_distortion(mesh, r.V, seamless);
+    r.seamless = true;
+    if (r.distortion.inverted > 0)
+      throw NumericalError("seamless: " + std::to_string(r.distortion.inverted) +
+                           " triangles are inverted in the seamless layout; refine the mesh or move the cones");
+    clock.done("seamless");
+  }
 
   r.cones = std::move(cones);
   r.total_seconds = input.seconds + clock.total();

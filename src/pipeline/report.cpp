@@ -18,7 +18,9 @@ nlohmann::json cones_json(const FlattenResult& r) {
   return cones;
 }
 
-nlohmann::json holonomy_json(const Holonomy& h) {
+/// Segments and chains of the written layout, with the before (and, when seamless, after) maxima.
+nlohmann::json holonomy_json(const FlattenResult& r) {
+  const Holonomy& h = r.seamless ? r.holonomy_after : r.holonomy;
   nlohmann::json segments = nlohmann::json::array(), chains = nlohmann::json::array();
   for (const CutSegment& s : h.segments)
     segments.push_back({{"rotation", s.rotation},
@@ -27,10 +29,15 @@ nlohmann::json holonomy_json(const Holonomy& h) {
                         {"edges", s.halfedges.size()}});
   for (const BoundaryChain& c : h.chains)
     chains.push_back({{"direction", c.direction}, {"alignment_error", c.alignment_error}, {"edges", c.halfedges.size()}});
-  return {{"rotation_error_before", h.max_rotation_error},
-          {"alignment_error_before", h.max_alignment_error},
-          {"segments", segments},
-          {"chains", chains}};
+  nlohmann::json out = {{"rotation_error_before", r.holonomy.max_rotation_error},
+                        {"alignment_error_before", r.holonomy.max_alignment_error},
+                        {"segments", segments},
+                        {"chains", chains}};
+  if (r.seamless) {
+    out["rotation_error_after"] = r.holonomy_after.max_rotation_error;
+    out["alignment_error_after"] = r.holonomy_after.max_alignment_error;
+  }
+  return out;
 }
 
 }  // namespace
@@ -52,9 +59,21 @@ std::string flatten_report_json(const FlattenResult& r) {
                      {"gauss_bonnet_defect", m.gauss_bonnet_defect},
                      {"tolerance", r.flow_tolerance},
                      {"seconds", m.seconds}, {"residual_history", m.residual_history}}},
-      {"holonomy", holonomy_json(r.holonomy)},
+      {"holonomy", holonomy_json(r)},
       {"seconds", seconds},
       {"warnings", r.warnings.messages}};
+  if (r.seamless) {
+    const SeamlessMetric& s = r.seamless_metric;
+    report["seamless"] = {{"inverted_triangles", r.distortion.inverted},
+                          {"iterations", s.iterations},
+                          {"handle_loops", s.handle_loops},
+                          {"boundary_paths", s.boundary_paths},
+                          {"max_constraint_error", s.max_constraint_error},
+                          {"residual_history", s.residual_history},
+                          {"seconds", s.seconds}};
+    report["distortion"] = {{"mean", r.distortion.mean}, {"max", r.distortion.max},
+                            {"degenerate", r.distortion.degenerate}, {"measure", "sigma1/sigma2"}};
+  }
   require_finite_json(report, "report");
   return report.dump(2);
 }
@@ -67,8 +86,13 @@ std::string flatten_summary_text(const FlattenResult& r) {
       << ", " << r.metric.seconds << " s\n"
       << "holonomy: " << r.holonomy.segments.size() << " cut segments, max rotation error "
       << r.holonomy.max_rotation_error << "; " << r.holonomy.chains.size() << " boundary chains, max alignment error "
-      << r.holonomy.max_alignment_error << "\n"
-      << "total " << r.total_seconds << " s\n";
+      << r.holonomy.max_alignment_error << "\n";
+  if (r.seamless)
+    out << "seamless: " << r.seamless_metric.iterations << " Newton iterations; after: max rotation error "
+        << r.holonomy_after.max_rotation_error << ", max alignment error " << r.holonomy_after.max_alignment_error
+        << "; " << r.distortion.inverted << " inverted triangles, conformal distortion mean " << r.distortion.mean
+        << " max " << r.distortion.max << "\n";
+  out << "total " << r.total_seconds << " s\n";
   return out.str();
 }
 

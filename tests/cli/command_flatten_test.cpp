@@ -116,11 +116,11 @@ nlohmann::json flatten_report(std::vector<std::string> args) {
 // Issue 3, done when: symmetric cones on the rectangle with two holes give rotations in {k·π/2};
 // the eight with one cone of valence 12 gives rotations far from them (the paper's counter-example).
 TEST(CommandFlatten, PapersHolonomyObservations) {
-  const nlohmann::json rect = flatten_report({example("rect-holes-1.json")});
+  const nlohmann::json rect = flatten_report({example("rect-holes-1.json"), "--layout", "ricci"});
   ASSERT_FALSE(rect.empty());
   EXPECT_LT(rect["holonomy"]["rotation_error_before"].get<double>(), 1e-9);
   EXPECT_FALSE(rect["holonomy"]["segments"].empty());
-  const nlohmann::json eight = flatten_report({example("eight.obj"), "--cones", example("eight-1.cones.json")});
+  const nlohmann::json eight = flatten_report({example("eight.obj"), "--cones", example("eight-1.cones.json"), "--layout", "ricci"});
   ASSERT_FALSE(eight.empty());
   EXPECT_GT(eight["holonomy"]["rotation_error_before"].get<double>(), 0.5);   // at most π/4 ≈ 0.785
   EXPECT_LE(eight["conformal"]["max_angle_error"].get<double>(), 1e-10);
@@ -129,9 +129,9 @@ TEST(CommandFlatten, PapersHolonomyObservations) {
 TEST(CommandFlatten, UnknownLayoutIsAUsageError) {
   const std::string dir = temp_dir();
   const std::string mesh = put_file(dir, "grid.obj", kGrid);
-  const CliResult r = run_cli({"flatten", mesh, "-o", dir + "/flat.obj", "--layout", "seamless"});
+  const CliResult r = run_cli({"flatten", mesh, "-o", dir + "/flat.obj", "--layout", "harmonic"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_TRUE(mentions(r.err, "seamless")) << r.err;
+  EXPECT_TRUE(mentions(r.err, "harmonic")) << r.err;
   EXPECT_FALSE(fs::exists(dir + "/flat.obj"));
 }
 

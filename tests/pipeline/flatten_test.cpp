@@ -10,6 +10,7 @@
 #include "ricciquad/mesh/generators.h"
 #include "ricciquad/mesh/intrinsic_geometry.h"
 #include "test_support.h"
+#include "uv_checks.h"
 
 namespace rq {
 namespace {
@@ -21,32 +22,6 @@ LoadedInput input_of(const TriangleArrays& m) {
   in.file_vertices = static_cast<int>(m.V.rows());
   for (int v = 0; v < m.V.rows(); ++v) in.input_vertex.push_back(v);
   return in;
-}
-
-/// Angle sum at every vertex recomputed from the per-corner uv (the written layout).
-std::vector<double> uv_angle_sums(const FlattenResult& r) {
-  std::vector<double> sums(static_cast<std::size_t>(r.V.rows()), 0.0);
-  for (int f = 0; f < r.F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector2d p = r.uv.row(3 * f + k), a = r.uv.row(3 * f + (k + 1) % 3), b = r.uv.row(3 * f + (k + 2) % 3);
-      const Eigen::Vector2d e1 = a - p, e2 = b - p;
-      sums[r.F(f, k)] += std::atan2(e1.x() * e2.y() - e1.y() * e2.x(), e1.dot(e2));   // signed: inverted → negative
-    }
-  return sums;
-}
-
-void expect_angle_sums_match_targets(const FlattenResult& r) {
-  const std::vector<double> sums = uv_angle_sums(r);
-  for (int v = 0; v < r.V.rows(); ++v)
-    ASSERT_NEAR(sums[v], r.cones.target_angle[v], 1e-9) << "vertex " << v;
-}
-
-void expect_no_inverted_triangle(const FlattenResult& r) {
-  for (int f = 0; f < r.F.rows(); ++f) {
-    const Eigen::Vector2d a = r.uv.row(3 * f), b = r.uv.row(3 * f + 1), c = r.uv.row(3 * f + 2);
-    const Eigen::Vector2d e1 = b - a, e2 = c - a;
-    ASSERT_GT(e1.x() * e2.y() - e1.y() * e2.x(), 0) << "face " << f;
-  }
 }
 
 TEST(Flatten, RectangleWithAutoCornersLaysOutAsItself) {
@@ -101,9 +76,9 @@ TEST(Flatten, GaussBonnetViolationIsAnInputError) {
   EXPECT_THROW(flatten(input_of(grid_rectangle(3, 3, 1.0, 1.0)), spec), InputError);
 }
 
-TEST(Flatten, OnlyTheRicciLayoutExists) {
+TEST(Flatten, UnknownLayoutIsAnInputError) {
   FlattenOptions options;
-  options.layout = "seamless";
+  options.layout = "harmonic";
   EXPECT_THROW(flatten(input_of(grid_rectangle(2, 2, 1.0, 1.0)), ConeSpec{}, options), InputError);
 }
 

@@ -11,12 +11,14 @@
 #include "ricciquad/layout/layout.h"
 #include "ricciquad/mesh/topology.h"
 #include "ricciquad/pipeline/load_input.h"
+#include "ricciquad/seamless/distortion.h"
+#include "ricciquad/seamless/seamless.h"
 
 namespace rq {
 
 /// Choices of the flatten pipeline.
 struct FlattenOptions {
-  std::string layout = "ricci";   // the only layout until the seamless stage exists
+  std::string layout = "seamless";   // "seamless" (conformal structure deformation) or "ricci"
   double flow_tolerance = RicciFlowOptions().tolerance;   // Ricci flow stop: max |target − angle sum|
   ProgressSink progress;
 };
@@ -35,7 +37,11 @@ struct FlattenResult {
   GaussBonnet gauss_bonnet;
   ConeMetric metric;
   double flow_tolerance = 0;      // the stop criterion the metric was computed with
-  Holonomy holonomy;
+  Holonomy holonomy;               // of the Ricci-flow layout ("before")
+  bool seamless = false;           // uv is the seamless layout (then the three fields below are set)
+  SeamlessMetric seamless_metric;
+  Holonomy holonomy_after;         // of the seamless layout
+  Distortion distortion;           // of the written uv against the input geometry
   std::vector<std::pair<std::string, double>> seconds;   // per stage, in pipeline order
   double total_seconds = 0;
   Warnings warnings;
@@ -43,7 +49,8 @@ struct FlattenResult {
 
 /// Runs the pipeline on a loaded input: resolve_cones, require_gauss_bonnet,
 /// adaptive_ricci_flow (refine_around_cones, ricci_flow, splits where the metric degenerates),
-/// cut_graph, layout, holonomy. Throws InputError for a bad
+/// cut_graph, layout, holonomy, and for the seamless layout seamless_metric, layout, holonomy
+/// again and conformal_distortion. Throws InputError for a bad
 /// cone spec or layout name, NumericalError when a stage fails or a result is not finite.
 FlattenResult flatten(const LoadedInput& input, const ConeSpec& cones, const FlattenOptions& options = {});
 
