@@ -13,7 +13,10 @@ AdaptiveConeMetric adaptive_ricci_flow(const Eigen::MatrixXd& V, const Eigen::Ma
                                        const std::vector<std::pair<int, double>>& cone_targets,
                                        const RicciFlowOptions& options, int max_rounds) {
   AdaptiveConeMetric out;
-  out.mesh = refine_around_cones(V, F, cone_targets);
+  // The input triangulation first: refinement is only worth its distorted triangles (which
+  // slow or block the seamless deformation) when the flow on the input degenerates.
+  out.mesh = TriangleArrays{V, F};
+  bool refined_around_cones = false;
   RicciFlowOptions unchecked = options;
   unchecked.check_degenerate = false;
   for (;; ++out.refinement_rounds) {
@@ -26,6 +29,14 @@ AdaptiveConeMetric adaptive_ricci_flow(const Eigen::MatrixXd& V, const Eigen::Ma
     const std::vector<Corner> flattened = flattened_corners(mesh, angles);
     if (flattened.empty()) return out;
     if (out.refinement_rounds == max_rounds) require_nondegenerate_triangles(mesh, angles, targets);
+    if (!refined_around_cones) {
+      refined_around_cones = true;
+      const TriangleArrays refined = refine_around_cones(out.mesh.V, out.mesh.F, cone_targets);
+      if (refined.F.rows() != out.mesh.F.rows()) {
+        out.mesh = refined;
+        continue;
+      }
+    }
     std::vector<std::pair<int, int>> splits;
     for (Corner c : flattened) splits.push_back({mesh.face(c).idx, mesh.vertex(c).idx});
     out.mesh = split_opposite_edges(out.mesh.V, out.mesh.F, splits);

@@ -33,8 +33,8 @@ TEST(Flatten, RectangleWithAutoCornersLaysOutAsItself) {
     EXPECT_EQ(c.valence, 1);
   }
   EXPECT_TRUE(r.gauss_bonnet.ok());
-  // The corners (0,1) and (2,1) have one face each; refinement gives them a second (vertices appended).
-  EXPECT_GT(r.refinement_vertices, 0);
+  // The input is already flat with these targets: nothing is refined.
+  EXPECT_EQ(r.refinement_vertices, 0);
   EXPECT_TRUE(r.V.topRows(grid.V.rows()).isApprox(grid.V));
   ASSERT_EQ(r.uv.rows(), 3 * r.F.rows());
   // The flat metric is the plane's own: every uv triangle is congruent to its 3D triangle.
@@ -55,16 +55,18 @@ TEST(Flatten, RectangleWithAutoCornersLaysOutAsItself) {
 }
 
 TEST(Flatten, ConesNeedingRefinementGetItAndKeepTheInputVerticesFirst) {
-  // Vertex 11 = (1,2) of a 4×4 grid has 4 faces: too few for a cone angle of 5π/2.
+  // Vertex 11 = (1,2) of a 4×4 grid has 4 faces: a cone angle of 4π would need a mean corner
+  // angle of π there, so the flow on the input degenerates and refinement must step in.
   const TriangleArrays grid = grid_rectangle(4, 4, 4.0, 4.0);
   ConeSpec spec;
-  spec.cones = {ConeEntry{11, std::nullopt, 5}, ConeEntry{13, std::nullopt, 3}};
+  spec.cones = {ConeEntry{11, std::nullopt, 8}, ConeEntry{7, std::nullopt, 3}, ConeEntry{8, std::nullopt, 3},
+                ConeEntry{17, std::nullopt, 3}, ConeEntry{18, std::nullopt, 3}};
   const FlattenResult r = flatten(input_of(grid), spec);
   EXPECT_GT(r.refinement_vertices, 0);
   EXPECT_EQ(r.V.rows(), grid.V.rows() + r.refinement_vertices);
   EXPECT_TRUE(r.V.topRows(grid.V.rows()).isApprox(grid.V));
-  EXPECT_NEAR(r.cones.target_angle[11], 5 * M_PI / 2, 1e-15);
-  EXPECT_NEAR(r.cones.target_angle[13], 3 * M_PI / 2, 1e-15);
+  EXPECT_NEAR(r.cones.target_angle[11], 4 * M_PI, 1e-15);
+  EXPECT_NEAR(r.cones.target_angle[7], 3 * M_PI / 2, 1e-15);
   EXPECT_LE(r.metric.max_angle_error, 1e-10);
   expect_angle_sums_match_targets(r);
   expect_no_inverted_triangle(r);

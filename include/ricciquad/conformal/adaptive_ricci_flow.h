@@ -16,8 +16,8 @@ struct AdaptiveConeMetric {
   int refinement_rounds = 0;   // flows re-run after splitting degenerate triangles
 };
 
-/// refine_around_cones, then ricci_flow; while the converged metric has degenerate triangles,
-/// splits the edge opposite each flattened corner (flattened_corners) at its midpoint and
+/// ricci_flow on the input triangulation; when the converged metric has degenerate triangles,
+/// refine_around_cones and flow again; while it still has degenerate triangles, splits the edge opposite each flattened corner (flattened_corners) at its midpoint and
 /// re-runs, at most max_rounds times (a fixed-triangulation stand-in for Ptolemy flips, which
 /// a later issue adds). Targets: cone_targets (cones and boundary corners), 2π at the other
 /// interior and π at the other boundary vertices. Throws what ricci_flow throws, and its
