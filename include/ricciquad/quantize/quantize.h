@@ -1,0 +1,46 @@
+// Quantization of the skeleton (DESIGN.md §3.3, issue 5 §2): an integer length per arc so
+// every rectangular patch becomes an integer rectangle.
+#pragma once
+#include <vector>
+
+#include "ricciquad/trace/skeleton.h"
+
+namespace rq {
+
+/// Limits of the integer program.
+struct QuantizeOptions {
+  /// Smallest integer length of an arc; 1 keeps every node apart (no cone collapses onto a
+  /// cone or the boundary). 0 is allowed but the extractor needs ≥ 1.
+  int min_segments = 1;
+  /// Wall-clock limit of the GLPK branch-and-bound in seconds.
+  double time_limit_seconds = 60;
+};
+
+/// Integer arc lengths and what they cost.
+struct Quantization {
+  std::vector<int> segments;     // per skeleton arc: number of quad edges along it
+  double target_size = 0;        // the h the targets len_a / h were computed with
+  double objective = 0;          // Σ_a w_a |n_a − len_a/h|, w_a = 1 / max(len_a/h, 1)
+  double max_relative_error = 0; // max_a |n_a − len_a/h| / max(len_a/h, 1)
+};
+
+/// Solves the mixed-integer program of Campen–Bommes–Kobbelt 2015 (QGP) on the T-mesh with
+/// GLPK: minimise Σ_a w_a |n_a − len_a/h| (w_a = 1/max(len_a/h, 1), a relative error, so long
+/// arcs may deviate more in absolute terms) subject to equal integer sums on opposite sides of
+/// every patch and n_a ≥ options.min_segments. Throws InputError for a non-rectangular patch or
+/// a non-positive/non-finite target size, NumericalError when the program has no solution.
+Quantization quantize_skeleton(const Skeleton& skeleton, double target_size, const QuantizeOptions& options = {});
+
+/// Total uv area of the patches (width × height, each the mean of two opposite sides).
+double skeleton_uv_area(const Skeleton& skeleton);
+
+/// Target size for about `faces` quads (`--faces N`): h = sqrt(uv area / N). Throws
+/// InputError when faces < 1.
+double target_size_for_faces(const Skeleton& skeleton, int faces);
+
+/// Default target size when neither `--size` nor `--faces` is given: about half as many quads
+/// as the input has triangles (so the quad mesh has roughly the input's vertex count), but at
+/// least one quad per patch.
+double default_target_size(const Skeleton& skeleton, int input_faces);
+
+}  // namespace rq

@@ -1,0 +1,108 @@
+// Integer arc lengths of the skeleton by mixed-integer programming with GLPK.
+#include <glpk.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "ricciquad/core/error.h"
+#include "ricciquad/quantize/patch_sides.h"
+#include "ricciquad/quantize/quantize.h"
+
+namespace rq {
+namespace {
+
+/// Owns a GLPK problem object.
+struct ProblemDeleter {
+  void operator()(glp_prob* p) const { glp_delete_prob(p); }
+};
+using Problem = std::unique_ptr<glp_prob, ProblemDeleter>;
+
+/// Column of arc a's integer length; its over/under deviations follow it.
+int length_column(int a) { return 3 * a + 1; }
+
+/// Adds the row Σ side_a − Σ side_b = 0 (coefficients merged per arc, so an arc on both sides cancels).
+void add_equal_sides(glp_prob* lp, const std::vector<SideDart>& side_a, const std::vector<SideDart>& side_b) {
+  std::map<int, double> coefficient;
+  for (const SideDart& d : side_a) coefficient[d.arc] += 1;
+  for (const SideDart& d : side_b) coefficient[d.arc] -= 1;
+  std::vector<int> index{0};
+  std::vector<double> value{0};
+  for (const auto& [arc, c] : coefficient)
+    if (c != 0) index.push_back(length_column(arc)), value.push_back(c);
+  if (index.size() == 1) return;
+  const int row = glp_add_rows(lp, 1);
+  glp_set_row_bnds(lp, row, GLP_FX, 0, 0);
+  glp_set_mat_row(lp, row, static_cast<int>(index.size()) - 1, index.data(), value.data());
+}
+
+}  // namespace
+
+Quantization quantize_skeleton(const Skeleton& skeleton, double target_size, const QuantizeOptions& options) {
+  if (!(target_size > 0) || !std::isfinite(target_size))
+    throw InputError("quantize: target size " + std::to_string(target_size) +
+                     " must be positive and finite (--size H with H > 0, or --faces N with N ≥ 1)");
+  if (options.min_segments < 0)
+    throw InputError("quantize: min_segments must be ≥ 0, got " + std::to_string(options.min_segments));
+  const int arcs = static_cast<int>(skeleton.arcs.size());
+  Quantization result;
+  result.target_size = target_size;
+  if (arcs == 0) return result;
+
+  Problem lp(glp_create_prob());
+  glp_set_obj_dir(lp.get(), GLP_MIN);
+  glp_add_cols(lp.get(), 3 * arcs);
+  std::vector<double> target(static_cast<std::size_t>(arcs));
+  for (int a = 0; a < arcs; ++a) {
+    const double t = skeleton.arcs[static_cast<std::size_t>(a)].uv_length / target_size;
+    target[static_cast<std::size_t>(a)] = t;
+    const double weight = 1 / std::max(t, 1.0);
+    const int n = length_column(a);
+    glp_set_col_kind(lp.get(), n, GLP_IV);
+    glp_set_col_bnds(lp.get(), n, GLP_LO, options.min_segments, 0);
+    for (int dev = n + 1; dev <= n + 2; ++dev) {
+      glp_set_col_bnds(lp.get(), dev, GLP_LO, 0, 0);
+      glp_set_obj_coef(lp.get(), dev, weight);
+    }
+    const int row = glp_add_rows(lp.get(), 1);   // n − over + under = t
+    glp_set_row_bnds(lp.get(), row, GLP_FX, t, t);
+    const int index[] = {0, n, n + 1, n + 2};
+    const double value[] = {0, 1, -1, 1};
+    glp_set_mat_row(lp.get(), row, 3, index, value);
+  }
+  for (int p = 0; p < static_cast<int>(skeleton.patches.size()); ++p) {
+    const PatchSides sides = patch_sides(skeleton.patches[static_cast<std::size_t>(p)], p);
+    add_equal_sides(lp.get(), sides[0], sides[2]);
+    add_equal_sides(lp.get(), sides[1], sides[3]);
+  }
+
+  glp_iocp parm;
+  glp_init_iocp(&parm);
+  parm.presolve = GLP_ON;
+  parm.msg_lev = GLP_MSG_OFF;
+  parm.tm_lim = static_cast<int>(std::min(options.time_limit_seconds * 1000, 2.0e9));
+  const int code = glp_intopt(lp.get(), &parm);
+  const int status = glp_mip_status(lp.get());
+  if (code == GLP_ENOPFS || code == GLP_ENODFS || status == GLP_NOFEAS)
+    throw NumericalError("quantize: no integer arc lengths ≥ " + std::to_string(options.min_segments) +
+                         " make opposite sides of every patch equal (" + std::to_string(skeleton.patches.size()) +
+                         " patches, " + std::to_string(arcs) + " arcs)");
+  if (status != GLP_OPT && status != GLP_FEAS)
+    throw NumericalError("quantize: GLPK branch-and-bound failed (glp_intopt code " + std::to_string(code) +
+                         ") within " + std::to_string(options.time_limit_seconds) + " s");
+
+  result.segments.resize(static_cast<std::size_t>(arcs));
+  for (int a = 0; a < arcs; ++a) {
+    const int n = static_cast<int>(std::lround(glp_mip_col_val(lp.get(), length_column(a))));
+    const double t = target[static_cast<std::size_t>(a)];
+    result.segments[static_cast<std::size_t>(a)] = n;
+    const double relative = std::abs(n - t) / std::max(t, 1.0);
+    result.objective += relative;
+    result.max_relative_error = std::max(result.max_relative_error, relative);
+  }
+  return result;
+}
+
+}  // namespace rq

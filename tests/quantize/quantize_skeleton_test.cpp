@@ -1,0 +1,86 @@
+// Tests of quantize_skeleton over the synthetic skeletons.
+#include "ricciquad/quantize/quantize.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "quantize_cases.h"
+#include "ricciquad/core/error.h"
+#include "ricciquad/quantize/patch_sides.h"
+
+namespace rq {
+namespace {
+
+int side_sum(const Quantization& q, const std::vector<SideDart>& side) {
+  int n = 0;
+  for (const SideDart& d : side) n += q.segments[static_cast<std::size_t>(d.arc)];
+  return n;
+}
+
+void expect_consistent(const Skeleton& s, const Quantization& q, int min_segments) {
+  ASSERT_EQ(q.segments.size(), s.arcs.size());
+  for (int n : q.segments) EXPECT_GE(n, min_segments);
+  for (int p = 0; p < static_cast<int>(s.patches.size()); ++p) {
+    const PatchSides sides = patch_sides(s.patches[static_cast<std::size_t>(p)], p);
+    EXPECT_EQ(side_sum(q, sides[0]), side_sum(q, sides[2])) << "patch " << p;
+    EXPECT_EQ(side_sum(q, sides[1]), side_sum(q, sides[3])) << "patch " << p;
+  }
+}
+
+TEST(QuantizeSkeleton, ExactTargetsAreReproducedWithZeroCost) {
+  // The staircase's arcs have uv lengths 1, 2, 3, ...; h = 1/3 gives integer targets that are
+  // already consistent (they come from a real rectangle decomposition).
+  const test::TracedCase c = test::traced(
+      "staircase", test::cell_domain(4, 4, 3, [](int i, int j) { return !((j == 3 && i <= 1) || (i == 3 && j == 0)); }));
+  const Quantization q = quantize_skeleton(c.skeleton, 1.0 / 3);
+  expect_consistent(c.skeleton, q, 1);
+  EXPECT_NEAR(q.objective, 0, 1e-9);
+  for (std::size_t a = 0; a < c.skeleton.arcs.size(); ++a)
+    EXPECT_EQ(q.segments[a], std::lround(c.skeleton.arcs[a].uv_length * 3));
+}
+
+TEST(QuantizeSkeleton, OppositeSidesEqualAndLengthsNearTargetsOnEveryCase) {
+  for (const test::TracedCase& c : test::traced_cases())
+    for (double h : {0.37, 0.13, 0.061}) {
+      SCOPED_TRACE(c.name + " h=" + std::to_string(h));
+      const Quantization q = quantize_skeleton(c.skeleton, h);
+      expect_consistent(c.skeleton, q, 1);
+      EXPECT_EQ(q.target_size, h);
+      // The maps are seamless rectangles, so the real lengths nearly satisfy the constraints:
+      // rounding error stays below one segment per arc (plus one where the n ≥ 1 bound binds).
+      for (std::size_t a = 0; a < c.skeleton.arcs.size(); ++a) {
+        const double t = c.skeleton.arcs[a].uv_length / h;
+        EXPECT_LE(std::abs(q.segments[a] - t), std::max(1.0, 1.0 - t + 1e-9) + 1e-9) << "arc " << a;
+      }
+    }
+}
+
+TEST(QuantizeSkeleton, ShortArcsStayAtLeastOneSegment) {
+  const test::TracedCase c = test::traced("cone_disk_5", test::cone_disk(5, 4, 0.0, 0.2));
+  const Quantization q = quantize_skeleton(c.skeleton, 10.0);   // every target ≪ 1
+  expect_consistent(c.skeleton, q, 1);
+  for (int n : q.segments) EXPECT_EQ(n, 1);
+}
+
+TEST(QuantizeSkeleton, MinimumZeroAllowsCollapsingArcs) {
+  const test::TracedCase c = test::traced("rectangle", test::cell_domain(3, 2, 4, [](int, int) { return true; }));
+  QuantizeOptions options;
+  options.min_segments = 0;
+  const Quantization q = quantize_skeleton(c.skeleton, 100.0, options);
+  expect_consistent(c.skeleton, q, 0);
+  for (int n : q.segments) EXPECT_EQ(n, 0);
+}
+
+TEST(QuantizeSkeleton, RejectsBadTargetSizesAndNonRectangles) {
+  const test::TracedCase c = test::traced("rectangle", test::cell_domain(3, 2, 4, [](int, int) { return true; }));
+  EXPECT_THROW(quantize_skeleton(c.skeleton, 0.0), InputError);
+  EXPECT_THROW(quantize_skeleton(c.skeleton, -1.0), InputError);
+  EXPECT_THROW(quantize_skeleton(c.skeleton, std::nan("")), InputError);
+  Skeleton broken = c.skeleton;
+  broken.patches[0].rectangle = false;
+  EXPECT_THROW(quantize_skeleton(broken, 0.5), InputError);
+}
+
+}  // namespace
+}  // namespace rq
