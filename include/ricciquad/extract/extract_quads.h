@@ -1,0 +1,32 @@
+// Quad extraction (DESIGN.md §3.3, issue 5 §3): every a×b integer patch becomes an a×b grid
+// of quads on the input surface, sharing the grid points on patch borders.
+#pragma once
+#include <Eigen/Core>
+#include <vector>
+
+#include "ricciquad/layout/layout.h"
+#include "ricciquad/mesh/mesh.h"
+#include "ricciquad/quantize/quantize.h"
+#include "ricciquad/trace/skeleton.h"
+
+namespace rq {
+
+/// An all-quad mesh.
+struct QuadMesh {
+  Eigen::MatrixXd V;                     // #V×3 positions
+  Eigen::MatrixXi Q;                     // #Q×4 vertex indices, counter-clockwise
+  std::vector<int> singular_vertices;    // the quad vertices at skeleton cones and corners
+};
+
+/// Builds the quad mesh of a quantized skeleton: arc grid points at equal uv-length fractions
+/// along each arc (shared by both neighbouring patches), patch interior points by transfinite
+/// (Coons) interpolation of the border points in the patch's uv rectangle, located on the
+/// surface in the patch developed from `seamless_uv` and placed on V by barycentric coordinates.
+/// Departure from the issue: the map is not re-solved with integer constraints; each patch's
+/// real uv rectangle is mapped affinely (per axis) onto its integer grid. Throws InputError
+/// when `quantization` does not fit the skeleton (sizes, zero arcs, unequal opposite sides),
+/// NumericalError when a grid point cannot be located on the surface.
+QuadMesh extract_quads(const Mesh& mesh, const Eigen::MatrixXd& V, const Layout& seamless_uv,
+                       const Skeleton& skeleton, const Quantization& quantization);
+
+}  // namespace rq

@@ -1,0 +1,43 @@
+// One rectangular skeleton patch developed into a single plane chart (issue 5 §3): the mesh
+// faces over the patch unfolded edge by edge (across cuts too), so uv points of the patch's
+// rectangle can be located on the surface.
+#pragma once
+#include <Eigen/Core>
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "ricciquad/mesh/mesh.h"
+#include "ricciquad/trace/surface_point.h"
+
+namespace rq {
+
+/// The patch frame: origin at the patch's first corner, x along side 0, y into the patch.
+struct PatchFrame {
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();   // in the chart of `seed_face`
+  Eigen::Vector2d x_axis = Eigen::Vector2d::UnitX();  // unit; y axis is its quarter turn ccw
+  int seed_face = -1;
+  double width = 0, height = 0;                       // rectangle [0,width]×[0,height]
+};
+
+/// Faces of the patch with their corners in the patch frame, bucketed for point location.
+struct PatchChart {
+  std::vector<int> faces;
+  std::vector<std::array<Eigen::Vector2d, 3>> corners;   // per face, ordered as its corners 0..2
+  double inset = 0;
+  int cells = 1;                                          // buckets per axis
+  std::vector<std::vector<int>> buckets;                  // indices into `faces`
+};
+
+/// Develops the faces meeting the rectangle shrunk by `inset` (breadth-first from the seed face,
+/// each neighbour placed rigidly on the shared edge, never expanding past a face outside the
+/// shrunk rectangle, so the walk cannot wrap around a cone into another sheet).
+PatchChart develop_patch(const Mesh& mesh, const CornerData<Eigen::Vector2d>& uv, const PatchFrame& frame,
+                         double inset);
+
+/// The surface point at patch-frame position p (inside the shrunk rectangle), or nothing when
+/// no developed face holds it.
+std::optional<SurfacePoint> locate_in_patch(const Mesh& mesh, const PatchChart& chart, const PatchFrame& frame,
+                                            const Eigen::Vector2d& p);
+
+}  // namespace rq

@@ -1,0 +1,144 @@
+// Conforming quad mesh from the integer patch grids.
+#include "ricciquad/extract/extract_quads.h"
+
+#include <algorithm>
+#include <string>
+
+#include "ricciquad/core/error.h"
+#include "ricciquad/extract/arc_samples.h"
+#include "ricciquad/extract/patch_chart.h"
+#include "ricciquad/quantize/patch_sides.h"
+
+namespace rq {
+namespace {
+
+/// Quad vertices created so far, with the shared ones (nodes, arc points) indexed once.
+struct VertexPool {
+  std::vector<Eigen::Vector3d> positions;
+  int add(const Eigen::Vector3d& x) {
+    positions.push_back(x);
+    return static_cast<int>(positions.size()) - 1;
+  }
+};
+
+/// Quad-vertex ids and patch-frame positions (along the side, from its start) of one side.
+struct SideGrid {
+  std::vector<int> ids;
+  std::vector<double> along;
+};
+
+/// The frame of a patch: origin at the start of side 0, x along its first non-degenerate piece.
+PatchFrame patch_frame(const Mesh& mesh, const CornerData<Eigen::Vector2d>& uv, const Skeleton& skeleton,
+                       const PatchSides& sides, int patch) {
+  const SideDart first = sides[0].front();
+  std::vector<SurfacePoint> points = skeleton.arcs[static_cast<std::size_t>(first.arc)].points;
+  if (!first.forward) std::reverse(points.begin(), points.end());
+  double before = 0;   // uv length of degenerate pieces skipped at the start
+  for (const ArcPiece& piece : arc_pieces(mesh, uv, points, first.arc)) {
+    before += piece.length;
+    if (!(piece.length > 1e-12 * skeleton.arcs[static_cast<std::size_t>(first.arc)].uv_length)) continue;
+    before -= piece.length;
+    PatchFrame frame;
+    frame.seed_face = piece.face;
+    const Eigen::Vector2d from = chart_uv(uv, piece.face, piece.from), to = chart_uv(uv, piece.face, piece.to);
+    const Eigen::Vector2d d = (to - from).normalized();
+    // Side 0 starts at the corner, `before` back along the line of this piece.
+    frame.origin = from - d * before;
+    frame.x_axis = d;
+    frame.width = (side_uv_length(skeleton, sides[0]) + side_uv_length(skeleton, sides[2])) / 2;
+    frame.height = (side_uv_length(skeleton, sides[1]) + side_uv_length(skeleton, sides[3])) / 2;
+    return frame;
+  }
+  throw NumericalError("extract: the first arc of patch " + std::to_string(patch) + " has zero uv length");
+}
+
+}  // namespace
+
+QuadMesh extract_quads(const Mesh& mesh, const Eigen::MatrixXd& V, const Layout& seamless_uv,
+                       const Skeleton& skeleton, const Quantization& quantization) {
+  const CornerData<Eigen::Vector2d>& uv = seamless_uv.uv;
+  if (quantization.segments.size() != skeleton.arcs.size())
+    throw InputError("extract: the quantization has " + std::to_string(quantization.segments.size()) +
+                     " arc lengths for " + std::to_string(skeleton.arcs.size()) + " skeleton arcs");
+  if (uv.size() != static_cast<std::size_t>(mesh.nCorners()) || V.rows() != mesh.nVertices() || V.cols() != 3)
+    throw InputError("extract: the seamless map or the positions do not fit the mesh");
+  VertexPool pool;
+  std::vector<int> node_id(skeleton.nodes.size());
+  QuadMesh out;
+  for (std::size_t n = 0; n < skeleton.nodes.size(); ++n) {
+    node_id[n] = pool.add(surface_position(skeleton.nodes[n].point, V));
+    const NodeKind kind = skeleton.nodes[n].kind;
+    if (kind == NodeKind::Cone || kind == NodeKind::Corner) out.singular_vertices.push_back(node_id[n]);
+  }
+  std::vector<std::vector<int>> arc_ids(skeleton.arcs.size());   // from node .. to node
+  for (int a = 0; a < static_cast<int>(skeleton.arcs.size()); ++a) {
+    const int n = quantization.segments[static_cast<std::size_t>(a)];
+    const std::vector<SurfacePoint> samples = arc_subdivision(mesh, uv, skeleton, a, n);
+    std::vector<int>& ids = arc_ids[static_cast<std::size_t>(a)];
+    ids.push_back(node_id[static_cast<std::size_t>(skeleton.arcs[static_cast<std::size_t>(a)].from)]);
+    for (int k = 1; k < n; ++k) ids.push_back(pool.add(surface_position(samples[static_cast<std::size_t>(k)], V)));
+    ids.push_back(node_id[static_cast<std::size_t>(skeleton.arcs[static_cast<std::size_t>(a)].to)]);
+  }
+
+  std::vector<Eigen::Vector4i> quads;
+  for (int p = 0; p < static_cast<int>(skeleton.patches.size()); ++p) {
+    const PatchSides sides = patch_sides(skeleton.patches[static_cast<std::size_t>(p)], p);
+    const PatchFrame frame = patch_frame(mesh, uv, skeleton, sides, p);
+    std::array<SideGrid, 4> grid;
+    for (int s = 0; s < 4; ++s) {
+      const double side_length = side_uv_length(skeleton, sides[static_cast<std::size_t>(s)]);
+      const double scale = (s % 2 == 0 ? frame.width : frame.height) / side_length;
+      SideGrid& g = grid[static_cast<std::size_t>(s)];
+      double offset = 0;
+      for (const SideDart& d : sides[static_cast<std::size_t>(s)]) {
+        std::vector<int> ids = arc_ids[static_cast<std::size_t>(d.arc)];
+        if (!d.forward) std::reverse(ids.begin(), ids.end());
+        const double length = skeleton.arcs[static_cast<std::size_t>(d.arc)].uv_length * scale;
+        const int n = static_cast<int>(ids.size()) - 1;
+        for (int k = g.ids.empty() ? 0 : 1; k <= n; ++k) {
+          g.ids.push_back(ids[static_cast<std::size_t>(k)]);
+          g.along.push_back(offset + length * k / n);
+        }
+        offset += length;
+      }
+    }
+    const int a = static_cast<int>(grid[0].ids.size()) - 1, b = static_cast<int>(grid[1].ids.size()) - 1;
+    if (static_cast<int>(grid[2].ids.size()) - 1 != a || static_cast<int>(grid[3].ids.size()) - 1 != b)
+      throw InputError("extract: opposite sides of patch " + std::to_string(p) +
+                       " have different integer lengths; quantize the skeleton with quantize_skeleton()");
+    // Border positions in the frame: x of the bottom/top points, y of the right/left points.
+    auto bottom_x = [&](int i) { return grid[0].along[static_cast<std::size_t>(i)]; };
+    auto top_x = [&](int i) { return frame.width - grid[2].along[static_cast<std::size_t>(a - i)]; };
+    auto right_y = [&](int j) { return grid[1].along[static_cast<std::size_t>(j)]; };
+    auto left_y = [&](int j) { return frame.height - grid[3].along[static_cast<std::size_t>(b - j)]; };
+    double spacing = std::min(frame.width, frame.height);
+    for (const SideGrid& g : grid)
+      for (std::size_t k = 0; k + 1 < g.along.size(); ++k) spacing = std::min(spacing, g.along[k + 1] - g.along[k]);
+    std::vector<int> id(static_cast<std::size_t>((a + 1) * (b + 1)), -1);
+    auto at = [&](int i, int j) -> int& { return id[static_cast<std::size_t>(j * (a + 1) + i)]; };
+    for (int i = 0; i <= a; ++i) at(i, 0) = grid[0].ids[static_cast<std::size_t>(i)], at(i, b) = grid[2].ids[static_cast<std::size_t>(a - i)];
+    for (int j = 0; j <= b; ++j) at(a, j) = grid[1].ids[static_cast<std::size_t>(j)], at(0, j) = grid[3].ids[static_cast<std::size_t>(b - j)];
+    if (a > 1 && b > 1) {
+      const PatchChart chart = develop_patch(mesh, uv, frame, spacing / 4);
+      for (int j = 1; j < b; ++j)
+        for (int i = 1; i < a; ++i) {
+          const double xi = double(i) / a, eta = double(j) / b;
+          const Eigen::Vector2d q((1 - eta) * bottom_x(i) + eta * top_x(i), (1 - xi) * left_y(j) + xi * right_y(j));
+          const std::optional<SurfacePoint> point = locate_in_patch(mesh, chart, frame, q);
+          if (!point)
+            throw NumericalError("extract: grid point (" + std::to_string(i) + ", " + std::to_string(j) + ") of patch " +
+                                 std::to_string(p) + " lies in no developed face");
+          at(i, j) = pool.add(surface_position(*point, V));
+        }
+    }
+    for (int j = 0; j < b; ++j)
+      for (int i = 0; i < a; ++i) quads.emplace_back(at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+  }
+  out.V.resize(static_cast<Eigen::Index>(pool.positions.size()), 3);
+  for (std::size_t v = 0; v < pool.positions.size(); ++v) out.V.row(static_cast<Eigen::Index>(v)) = pool.positions[v].transpose();
+  out.Q.resize(static_cast<Eigen::Index>(quads.size()), 4);
+  for (std::size_t q = 0; q < quads.size(); ++q) out.Q.row(static_cast<Eigen::Index>(q)) = quads[q].transpose();
+  return out;
+}
+
+}  // namespace rq

@@ -1,0 +1,117 @@
+// Development of a patch's faces into its frame and point location there.
+#include "ricciquad/extract/patch_chart.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <unordered_set>
+
+namespace rq {
+namespace {
+
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+/// Separating-axis test of a triangle against the box [lo, hi] (box axes, then edge normals).
+bool triangle_meets_box(const std::array<Eigen::Vector2d, 3>& t, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+  for (int d = 0; d < 2; ++d) {
+    const double mn = std::min({t[0][d], t[1][d], t[2][d]}), mx = std::max({t[0][d], t[1][d], t[2][d]});
+    if (mx < lo[d] || mn > hi[d]) return false;
+  }
+  for (int e = 0; e < 3; ++e) {
+    const Eigen::Vector2d a = t[static_cast<std::size_t>(e)], b = t[static_cast<std::size_t>((e + 1) % 3)];
+    const Eigen::Vector2d c = t[static_cast<std::size_t>((e + 2) % 3)];
+    const Eigen::Vector2d n(a.y() - b.y(), b.x() - a.x());
+    const double tri = n.dot(c - a);
+    double box_min = INFINITY, box_max = -INFINITY;
+    for (const Eigen::Vector2d& q : {lo, hi, Eigen::Vector2d(lo.x(), hi.y()), Eigen::Vector2d(hi.x(), lo.y())}) {
+      box_min = std::min(box_min, n.dot(q - a));
+      box_max = std::max(box_max, n.dot(q - a));
+    }
+    if (std::max(tri, 0.0) < box_min || std::min(tri, 0.0) > box_max) return false;
+  }
+  return true;
+}
+
+/// The bucket range of a box in a chart of `cells`² buckets over the rectangle.
+std::array<int, 4> bucket_range(const PatchChart& chart, const PatchFrame& frame, Eigen::Vector2d lo, Eigen::Vector2d hi) {
+  auto cell = [&](double v, double size) {
+    return std::clamp(static_cast<int>(std::floor(v / size * chart.cells)), 0, chart.cells - 1);
+  };
+  return {cell(lo.x(), frame.width), cell(hi.x(), frame.width), cell(lo.y(), frame.height), cell(hi.y(), frame.height)};
+}
+
+}  // namespace
+
+PatchChart develop_patch(const Mesh& mesh, const CornerData<Eigen::Vector2d>& uv, const PatchFrame& frame,
+                         double inset) {
+  PatchChart chart;
+  chart.inset = inset;
+  const Eigen::Vector2d lo(inset, inset), hi(frame.width - inset, frame.height - inset);
+  const Eigen::Vector2d y_axis(-frame.x_axis.y(), frame.x_axis.x());
+  auto to_frame = [&](const Eigen::Vector2d& p) {
+    const Eigen::Vector2d d = p - frame.origin;
+    return Eigen::Vector2d(d.dot(frame.x_axis), d.dot(y_axis));
+  };
+  std::unordered_set<int> seen{frame.seed_face};
+  std::deque<std::pair<int, std::array<Eigen::Vector2d, 3>>> queue;
+  std::array<Eigen::Vector2d, 3> seed;
+  for (int k = 0; k < 3; ++k) seed[static_cast<std::size_t>(k)] = to_frame(uv[3 * frame.seed_face + k]);
+  queue.push_back({frame.seed_face, seed});
+  bool first = true;
+  while (!queue.empty()) {
+    const auto [f, tri] = queue.front();
+    queue.pop_front();
+    const bool inside = triangle_meets_box(tri, lo, hi);
+    if (inside) chart.faces.push_back(f), chart.corners.push_back(tri);
+    if (!inside && !first) continue;
+    first = false;
+    for (int k = 0; k < 3; ++k) {
+      const Halfedge twin = mesh.twin(Halfedge{3 * f + k});
+      if (mesh.isBoundary(twin)) continue;
+      const int g = mesh.face(twin).idx;
+      if (!seen.insert(g).second) continue;
+      // twin runs head→tail of h: its tail sits at tri[k+1], its head at tri[k].
+      const int kt = twin.idx - 3 * g;
+      const Eigen::Vector2d a = uv[twin.idx], b = uv[3 * g + (kt + 1) % 3];
+      const Eigen::Vector2d A = tri[static_cast<std::size_t>((k + 1) % 3)], B = tri[static_cast<std::size_t>(k)];
+      const double angle = std::atan2(cross(b - a, B - A), (b - a).dot(B - A));
+      const Eigen::Rotation2Dd turn(angle);
+      std::array<Eigen::Vector2d, 3> placed;
+      for (int j = 0; j < 3; ++j) placed[static_cast<std::size_t>(j)] = A + turn * (uv[3 * g + j] - a);
+      placed[static_cast<std::size_t>(kt)] = A;
+      placed[static_cast<std::size_t>((kt + 1) % 3)] = B;
+      queue.push_back({g, placed});
+    }
+  }
+  chart.cells = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(chart.faces.size()) / 2)));
+  chart.buckets.assign(static_cast<std::size_t>(chart.cells * chart.cells), {});
+  for (int i = 0; i < static_cast<int>(chart.faces.size()); ++i) {
+    const auto& t = chart.corners[static_cast<std::size_t>(i)];
+    const Eigen::Vector2d tlo = t[0].cwiseMin(t[1]).cwiseMin(t[2]), thi = t[0].cwiseMax(t[1]).cwiseMax(t[2]);
+    const std::array<int, 4> r = bucket_range(chart, frame, tlo, thi);
+    for (int y = r[2]; y <= r[3]; ++y)
+      for (int x = r[0]; x <= r[1]; ++x) chart.buckets[static_cast<std::size_t>(y * chart.cells + x)].push_back(i);
+  }
+  return chart;
+}
+
+std::optional<SurfacePoint> locate_in_patch(const Mesh& mesh, const PatchChart& chart, const PatchFrame& frame,
+                                            const Eigen::Vector2d& p) {
+  const std::array<int, 4> r = bucket_range(chart, frame, p, p);
+  int best = -1;
+  Eigen::Vector3d best_bary;
+  double best_min = -1e-9;   // tolerate round-off on shared edges; the most interior face wins
+  for (int i : chart.buckets[static_cast<std::size_t>(r[2] * chart.cells + r[0])]) {
+    const auto& t = chart.corners[static_cast<std::size_t>(i)];
+    const Eigen::Vector3d bary = barycentric(t[0], t[1], t[2], p);
+    if (bary.allFinite() && bary.minCoeff() > best_min) best = i, best_min = bary.minCoeff(), best_bary = bary;
+  }
+  if (best < 0) return std::nullopt;
+  const int f = chart.faces[static_cast<std::size_t>(best)];
+  const Eigen::Vector3d clamped = best_bary.cwiseMax(0.0) / best_bary.cwiseMax(0.0).sum();
+  return face_point(f, Eigen::Vector3i(mesh.vertex(Face{f}, 0).idx, mesh.vertex(Face{f}, 1).idx, mesh.vertex(Face{f}, 2).idx),
+                    clamped);
+}
+
+}  // namespace rq
