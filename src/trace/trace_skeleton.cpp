@@ -17,9 +17,7 @@ void require_sizes(const Mesh& mesh, const Layout& uv, const CutGraph& cut, cons
   if (static_cast<int>(uv.uv.size()) != mesh.nCorners())
     throw InputError("trace: the seamless map has " + std::to_string(uv.uv.size()) + " corner uvs but the mesh has " +
                      std::to_string(mesh.nCorners()) + " corners; pass the layout of this mesh");
-  if (static_cast<int>(cut.is_cut.size()) != mesh.nEdges())
-    throw InputError("trace: the cut graph has " + std::to_string(cut.is_cut.size()) + " edges but the mesh has " +
-                     std::to_string(mesh.nEdges()) + "; pass the cut graph of this mesh");
+  require_cut_matches(mesh, cut);
   if (static_cast<int>(valence.size()) != mesh.nVertices())
     throw InputError("trace: the valence array has " + std::to_string(valence.size()) + " entries but the mesh has " +
                      std::to_string(mesh.nVertices()) + " vertices; pass ConeSet::valence of this mesh");
@@ -66,6 +64,9 @@ Skeleton trace_skeleton(const Mesh& mesh, const Layout& seamless_uv, const CutGr
   const int graph_euler = static_cast<int>(skeleton.nodes.size()) - static_cast<int>(skeleton.arcs.size()) +
                           static_cast<int>(skeleton.patches.size());
   skeleton.all_rectangles = !skeleton.patches.empty() && graph_euler == euler;
+  if (skeleton.nodes.empty())
+    skeleton.warnings.add("trace: the surface has no cone, no corner and no boundary, so the skeleton is empty; "
+                          "prescribe cones to get a quad layout");
   if (graph_euler != euler)
     skeleton.warnings.add("trace: the skeleton has nodes − arcs + patches = " + std::to_string(graph_euler) +
                           " but the surface has Euler characteristic " + std::to_string(euler) +

@@ -160,12 +160,22 @@ inline SeamlessCase cone_disk(int k, int n, double frame = 0, double jitter = 0,
 
 /// The surface of the cube [−1,1]³ (n×n squares per side) with each side's own planar frame
 /// as its uv, turned by `frame` radians: every cube edge is a cut, every cube corner a cone of
-/// valence 3; with frame ≠ 0 the prongs cross the sides obliquely.
-inline SeamlessCase flat_cube(int n, double frame = 0) {
+/// valence 3; with frame ≠ 0 the prongs cross the sides obliquely. `jitter` (≤ 0.25) moves the
+/// vertices inside the sides within their side by up to jitter·(2/n).
+inline SeamlessCase flat_cube(int n, double frame = 0, double jitter = 0, unsigned seed = 1) {
   SeamlessCase c;
   const TriangleArrays cube = cube_surface(n, false);
   c.V = cube.V;
   c.F = cube.F;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int v = 0; v < c.V.rows() && jitter > 0; ++v) {
+    int on_side = 0;
+    for (int k = 0; k < 3; ++k) on_side += std::fabs(c.V(v, k)) == 1.0;
+    if (on_side != 1) continue;   // on a cube edge or corner: stays
+    for (int k = 0; k < 3; ++k)
+      if (std::fabs(c.V(v, k)) != 1.0) c.V(v, k) += u(rng) * jitter * 2.0 / n;
+  }
   c.uv.uv = CornerData<Eigen::Vector2d>(static_cast<std::size_t>(3 * c.F.rows()));
   for (int f = 0; f < c.F.rows(); ++f) {
     const Eigen::Vector3d centroid = (c.V.row(c.F(f, 0)) + c.V.row(c.F(f, 1)) + c.V.row(c.F(f, 2))).transpose() / 3;
@@ -180,6 +190,25 @@ inline SeamlessCase flat_cube(int n, double frame = 0) {
       c.uv.uv[3 * f + k] = Eigen::Rotation2Dd(frame) * Eigen::Vector2d(p.dot(t1), p.dot(t2)) + offset;
     }
   }
+  finish_case(c);
+  return c;
+}
+
+/// The torus of revolution (n×m quads) with the flat unwrapped grid as uv: no cone at all,
+/// the two seams are cuts with pure translations.
+inline SeamlessCase flat_torus(int n, int m) {
+  SeamlessCase c;
+  const TriangleArrays t = torus(n, m, 2.0, 0.7);
+  c.V = t.V;
+  c.F = t.F;
+  c.uv.uv = CornerData<Eigen::Vector2d>(static_cast<std::size_t>(3 * c.F.rows()));
+  int f = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j) {   // the generator's quad (i, j): faces (a, b, d) and (a, d, c)
+      const Eigen::Vector2d a(i, j), b(i + 1, j), cc(i, j + 1), d(i + 1, j + 1);
+      c.uv.uv[3 * f] = a, c.uv.uv[3 * f + 1] = b, c.uv.uv[3 * f + 2] = d, ++f;
+      c.uv.uv[3 * f] = a, c.uv.uv[3 * f + 1] = d, c.uv.uv[3 * f + 2] = cc, ++f;
+    }
   finish_case(c);
   return c;
 }

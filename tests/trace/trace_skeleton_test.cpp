@@ -88,6 +88,21 @@ TEST(TraceSkeleton, LShapeWithJitteredInteriorCrossesTrianglesObliquely) {
   expect_valid(s, c);
 }
 
+TEST(TraceSkeleton, MapTiltedByRoundingErrorsIsTracedConsistently) {
+  // A seamless map whose axes are off the mesh edges by ±1e-13 rad (what a numerical solver
+  // delivers): the prongs now graze along the grid lines through thin slivers of triangles.
+  for (double tilt : {1e-13, -1e-13, 3e-9}) {
+    SeamlessCase c = test::cell_domain(2, 2, 4, [](int i, int j) { return !(i == 1 && j == 1); });
+    for (Eigen::Vector2d& p : c.uv.uv.raw()) p = Eigen::Rotation2Dd(tilt) * p;
+    const Skeleton s = trace(c);
+    EXPECT_EQ(s.prongs, 2);
+    EXPECT_EQ(s.patches.size(), 3u);
+    expect_valid(s, c);
+    for (const SkeletonArc& arc : s.arcs)
+      if (arc.kind == ArcKind::Separatrix) EXPECT_NEAR(arc.uv_length, 1.0, 1e-8);
+  }
+}
+
 class ConeDisk : public ::testing::TestWithParam<int> {};
 
 TEST_P(ConeDisk, ValenceKConeHasKProngsAndKPatches) {
@@ -160,13 +175,15 @@ class TurnedCube : public ::testing::TestWithParam<double> {};
 TEST_P(TurnedCube, ObliqueProngsFormAMotorcycleGraphOfRectangles) {
   // The cross field turned against the cube's edges: the 24 prongs spiral over the sides and
   // every one of them stops on an earlier trail (no boundary, no head-on pair).
-  const SeamlessCase c = test::flat_cube(5, GetParam());
-  const Skeleton s = trace(c);
-  EXPECT_EQ(s.prongs, 24);
-  EXPECT_EQ(s.critical_arcs, 0);
-  EXPECT_EQ(s.t_junctions + 2 * count_kind(s, NodeKind::Crossing), 24);
-  EXPECT_EQ(static_cast<int>(s.patches.size()), 2 - 8 + 24);   // χ − cones + prongs
-  expect_valid(s, c);
+  for (double jitter : {0.0, 0.2}) {   // jitter: the sides' inner vertices moved off the grid
+    const SeamlessCase c = test::flat_cube(5, GetParam(), jitter);
+    const Skeleton s = trace(c);
+    EXPECT_EQ(s.prongs, 24);
+    EXPECT_EQ(s.critical_arcs, 0);
+    EXPECT_EQ(s.t_junctions + 2 * count_kind(s, NodeKind::Crossing), 24);
+    EXPECT_EQ(static_cast<int>(s.patches.size()), 2 - 8 + 24);   // χ − cones + prongs
+    expect_valid(s, c);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Frames, TurnedCube, ::testing::Values(0.1, 0.35, 0.7, 1.2, -0.4));
@@ -212,6 +229,16 @@ TEST(TraceSkeleton, FaceCrossingCapStopsTheTracerWithANumericalError) {
   TraceOptions options;
   options.max_face_crossings = 20;
   EXPECT_THROW(trace_skeleton(c.mesh, c.uv, c.cut, c.valence, options), NumericalError);
+}
+
+TEST(TraceSkeleton, SurfaceWithoutConesOrBoundaryGivesAnEmptySkeletonAndSaysSo) {
+  const SeamlessCase c = test::flat_torus(8, 5);
+  const Skeleton s = trace(c);
+  EXPECT_EQ(s.prongs, 0);
+  EXPECT_TRUE(s.nodes.empty());
+  EXPECT_TRUE(s.patches.empty());
+  EXPECT_FALSE(s.all_rectangles);
+  EXPECT_FALSE(s.warnings.messages.empty());
 }
 
 TEST(TraceSkeleton, RejectsMismatchedInputsAndNonSeamlessMaps) {
