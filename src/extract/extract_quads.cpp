@@ -62,6 +62,9 @@ QuadMesh extract_quads(const Mesh& mesh, const Eigen::MatrixXd& V, const Layout&
                      " arc lengths for " + std::to_string(skeleton.arcs.size()) + " skeleton arcs");
   if (uv.size() != static_cast<std::size_t>(mesh.nCorners()) || V.rows() != mesh.nVertices() || V.cols() != 3)
     throw InputError("extract: the seamless map or the positions do not fit the mesh");
+  if (skeleton.patches.empty())
+    throw InputError("extract: the skeleton has no patches (a closed surface without cones has no separatrices); "
+                     "prescribe cones so the surface splits into rectangles");
   VertexPool pool;
   std::vector<int> node_id(skeleton.nodes.size());
   QuadMesh out;

@@ -139,5 +139,12 @@ TEST(ExtractQuads, RejectsQuantizationsThatDoNotFit) {
   EXPECT_THROW(extract_quads(c.map.mesh, c.map.V, c.map.uv, c.skeleton, unequal), InputError);
 }
 
+TEST(ExtractQuads, RejectsAnEmptySkeleton) {
+  const test::TracedCase c = test::traced("torus", test::flat_torus(8, 5));   // no cone: no separatrix
+  const Quantization q = quantize_skeleton(c.skeleton, 0.5);
+  EXPECT_TRUE(q.segments.empty());
+  EXPECT_THROW(extract_quads(c.map.mesh, c.map.V, c.map.uv, c.skeleton, q), InputError);
+}
+
 }  // namespace
 }  // namespace rq

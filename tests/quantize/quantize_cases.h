@@ -34,6 +34,7 @@ inline std::vector<TracedCase> traced_cases() {
   for (int k : {3, 5, 6}) cases.push_back(traced("cone_disk_" + std::to_string(k), cone_disk(k, 4, 0.0, 0.2)));
   cases.push_back(traced("flat_cube", flat_cube(3)));
   cases.push_back(traced("turned_cube", flat_cube(5, 0.35)));
+  cases.push_back(traced("turned_cube_jittered", flat_cube(5, 0.7, 0.2)));
   return cases;
 }
 

@@ -24,8 +24,8 @@ struct QuadMesh {
 /// surface in the patch developed from `seamless_uv` and placed on V by barycentric coordinates.
 /// Departure from the issue: the map is not re-solved with integer constraints; each patch's
 /// real uv rectangle is mapped affinely (per axis) onto its integer grid. Throws InputError
-/// when `quantization` does not fit the skeleton (sizes, zero arcs, unequal opposite sides),
-/// NumericalError when a grid point cannot be located on the surface.
+/// when the skeleton has no patches or `quantization` does not fit it (sizes, zero arcs,
+/// unequal opposite sides), NumericalError when a grid point cannot be located on the surface.
 QuadMesh extract_quads(const Mesh& mesh, const Eigen::MatrixXd& V, const Layout& seamless_uv,
                        const Skeleton& skeleton, const Quantization& quantization);
 
