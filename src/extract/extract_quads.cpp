@@ -114,15 +114,12 @@ QuadMesh extract_quads(const Mesh& mesh, const Eigen::MatrixXd& V, const Layout&
     auto top_x = [&](int i) { return frame.width - grid[2].along[static_cast<std::size_t>(a - i)]; };
     auto right_y = [&](int j) { return grid[1].along[static_cast<std::size_t>(j)]; };
     auto left_y = [&](int j) { return frame.height - grid[3].along[static_cast<std::size_t>(b - j)]; };
-    double spacing = std::min(frame.width, frame.height);
-    for (const SideGrid& g : grid)
-      for (std::size_t k = 0; k + 1 < g.along.size(); ++k) spacing = std::min(spacing, g.along[k + 1] - g.along[k]);
     std::vector<int> id(static_cast<std::size_t>((a + 1) * (b + 1)), -1);
     auto at = [&](int i, int j) -> int& { return id[static_cast<std::size_t>(j * (a + 1) + i)]; };
     for (int i = 0; i <= a; ++i) at(i, 0) = grid[0].ids[static_cast<std::size_t>(i)], at(i, b) = grid[2].ids[static_cast<std::size_t>(a - i)];
     for (int j = 0; j <= b; ++j) at(a, j) = grid[1].ids[static_cast<std::size_t>(j)], at(0, j) = grid[3].ids[static_cast<std::size_t>(b - j)];
     if (a > 1 && b > 1) {
-      const PatchChart chart = develop_patch(mesh, uv, frame, spacing / 4);
+      const PatchChart chart = develop_patch(mesh, uv, frame, 1e-9 * std::min(frame.width, frame.height));
       for (int j = 1; j < b; ++j)
         for (int i = 1; i < a; ++i) {
           const double xi = double(i) / a, eta = double(j) / b;

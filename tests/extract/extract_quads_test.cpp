@@ -139,6 +139,18 @@ TEST(ExtractQuads, RejectsQuantizationsThatDoNotFit) {
   EXPECT_THROW(extract_quads(c.map.mesh, c.map.V, c.map.uv, c.skeleton, unequal), InputError);
 }
 
+TEST(ExtractQuads, CoarseGridOnAFineMeshLocatesEveryPoint) {
+  // Grid cells many triangles wide: the corner faces of a patch lie far from every grid point,
+  // so the development must not stop there (regression: it once stopped at the seed face).
+  auto stair = [](int i, int j) { return !((j == 3 && i <= 1) || (i == 3 && j == 0)); };
+  for (const test::TracedCase& c : {test::traced("fine_staircase", test::cell_domain(4, 4, 12, stair, 0.2)),
+                                     test::traced("fine_turned_cube", test::flat_cube(16, 0.35, 0.2))}) {
+    SCOPED_TRACE(c.name);
+    const QuadMesh q = extract(c, 0.4);
+    expect_valid_quad_mesh(c, q);
+  }
+}
+
 TEST(ExtractQuads, RejectsAnEmptySkeleton) {
   const test::TracedCase c = test::traced("torus", test::flat_torus(8, 5));   // no cone: no separatrix
   const Quantization q = quantize_skeleton(c.skeleton, 0.5);

@@ -37,9 +37,9 @@ TEST(PatchChart, InsetKeepsTheDevelopmentInsideOneSheetAroundACone) {
   PatchFrame frame;
   frame.seed_face = seed;
   frame.width = frame.height = 1;
-  const PatchChart chart = develop_patch(c.mesh, c.uv.uv, frame, 0.1);
-  // square 0 has 4·4·2 faces; its neighbours along the spokes meet the inset square only at
-  // its border, so at most the faces of square 0 are developed.
+  const PatchChart chart = develop_patch(c.mesh, c.uv.uv, frame, 1e-9);
+  // square 0 has 4·4·2 faces; its neighbours across the spokes touch the square only on its
+  // border, so exactly the faces of square 0 are developed.
   EXPECT_EQ(chart.faces.size(), 32u);
   for (double x : {0.15, 0.5, 0.85})
     for (double y : {0.15, 0.5, 0.85}) {
