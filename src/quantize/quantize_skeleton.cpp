@@ -56,7 +56,11 @@ Quantization quantize_skeleton(const Skeleton& skeleton, double target_size, con
   glp_add_cols(lp.get(), 3 * arcs);
   std::vector<double> target(static_cast<std::size_t>(arcs));
   for (int a = 0; a < arcs; ++a) {
-    const double t = skeleton.arcs[static_cast<std::size_t>(a)].uv_length / target_size;
+    const double length = skeleton.arcs[static_cast<std::size_t>(a)].uv_length;
+    if (!(length > 0) || !std::isfinite(length))
+      throw InputError("quantize: skeleton arc " + std::to_string(a) + " has uv length " + std::to_string(length) +
+                       "; every arc needs a positive, finite length (re-trace the skeleton)");
+    const double t = length / target_size;
     target[static_cast<std::size_t>(a)] = t;
     const double weight = 1 / std::max(t, 1.0);
     const int n = length_column(a);

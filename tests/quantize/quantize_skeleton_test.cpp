@@ -56,6 +56,38 @@ TEST(QuantizeSkeleton, OppositeSidesEqualAndLengthsNearTargetsOnEveryCase) {
     }
 }
 
+TEST(QuantizeSkeleton, ObjectiveIsMinimalAgainstScaledCellCounts) {
+  // The staircase's arcs are whole cells long; n_a = r·len_a is feasible for every integer r ≥ 1.
+  const test::TracedCase c = test::traced(
+      "staircase", test::cell_domain(4, 4, 3, [](int i, int j) { return !((j == 3 && i <= 1) || (i == 3 && j == 0)); }));
+  for (double h : {0.29, 0.41, 0.7, 1.6}) {
+    SCOPED_TRACE("h=" + std::to_string(h));
+    const Quantization q = quantize_skeleton(c.skeleton, h);
+    double recomputed = 0;
+    for (std::size_t a = 0; a < c.skeleton.arcs.size(); ++a) {
+      const double t = c.skeleton.arcs[a].uv_length / h;
+      recomputed += std::abs(q.segments[a] - t) / std::max(t, 1.0);
+    }
+    EXPECT_NEAR(q.objective, recomputed, 1e-9);
+    for (int r = 1; r <= 6; ++r) {
+      double scaled = 0;
+      for (const SkeletonArc& arc : c.skeleton.arcs) {
+        const double t = arc.uv_length / h;
+        scaled += std::abs(r * std::round(arc.uv_length) - t) / std::max(t, 1.0);
+      }
+      EXPECT_LE(q.objective, scaled + 1e-9) << "r=" << r;
+    }
+  }
+}
+
+TEST(QuantizeSkeleton, RejectsArcsWithoutLength) {
+  test::TracedCase c = test::traced("rectangle", test::cell_domain(3, 2, 4, [](int, int) { return true; }));
+  c.skeleton.arcs[2].uv_length = 0;
+  EXPECT_THROW(quantize_skeleton(c.skeleton, 0.5), InputError);
+  c.skeleton.arcs[2].uv_length = std::nan("");
+  EXPECT_THROW(quantize_skeleton(c.skeleton, 0.5), InputError);
+}
+
 TEST(QuantizeSkeleton, ShortArcsStayAtLeastOneSegment) {
   const test::TracedCase c = test::traced("cone_disk_5", test::cone_disk(5, 4, 0.0, 0.2));
   const Quantization q = quantize_skeleton(c.skeleton, 10.0);   // every target ≪ 1
