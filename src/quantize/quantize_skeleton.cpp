@@ -86,6 +86,10 @@ Quantization quantize_skeleton(const Skeleton& skeleton, double target_size, con
   glp_init_iocp(&parm);
   parm.presolve = GLP_ON;
   parm.msg_lev = GLP_MSG_OFF;
+  parm.mir_cuts = GLP_ON;    // mixed-integer rounding and Gomory cuts tighten the L1 relaxation
+  parm.gmi_cuts = GLP_ON;
+  parm.fp_heur = GLP_ON;     // feasibility pump: an early incumbent for the gap test
+  parm.mip_gap = options.relative_gap;
   parm.tm_lim = static_cast<int>(std::min(options.time_limit_seconds * 1000, 2.0e9));
   const int code = glp_intopt(lp.get(), &parm);
   const int status = glp_mip_status(lp.get());
@@ -97,6 +101,7 @@ Quantization quantize_skeleton(const Skeleton& skeleton, double target_size, con
     throw NumericalError("quantize: GLPK branch-and-bound failed (glp_intopt code " + std::to_string(code) +
                          ") within " + std::to_string(options.time_limit_seconds) + " s");
 
+  result.proven_optimal = status == GLP_OPT && code == 0;
   result.segments.resize(static_cast<std::size_t>(arcs));
   for (int a = 0; a < arcs; ++a) {
     const int n = static_cast<int>(std::lround(glp_mip_col_val(lp.get(), length_column(a))));

@@ -12,8 +12,12 @@ struct QuantizeOptions {
   /// Smallest integer length of an arc; 1 keeps every node apart (no cone collapses onto a
   /// cone or the boundary). 0 is allowed but the extractor needs ≥ 1.
   int min_segments = 1;
-  /// Wall-clock limit of the GLPK branch-and-bound in seconds.
-  double time_limit_seconds = 60;
+  /// Branch-and-bound stops once the incumbent is within this relative gap of the bound
+  /// (the L1 objective has many near-ties, whose optimality is slow to prove).
+  double relative_gap = 0.02;
+  /// Wall-clock limit of the GLPK branch-and-bound in seconds; the best solution found by then
+  /// is returned (proven_optimal = false), none found is a NumericalError.
+  double time_limit_seconds = 10;
 };
 
 /// Integer arc lengths and what they cost.
@@ -22,6 +26,7 @@ struct Quantization {
   double target_size = 0;        // the h the targets len_a / h were computed with
   double objective = 0;          // Σ_a w_a |n_a − len_a/h|, w_a = 1 / max(len_a/h, 1)
   double max_relative_error = 0; // max_a |n_a − len_a/h| / max(len_a/h, 1)
+  bool proven_optimal = false;   // GLPK proved the objective within relative_gap of optimal
 };
 
 /// Solves the mixed-integer program of Campen–Bommes–Kobbelt 2015 (QGP) on the T-mesh with
