@@ -8,6 +8,14 @@
 #include <set>
 
 #include "ricciquad/core/error.h"
+#include "ricciquad/cones/cone_spec.h"
+#include "ricciquad/conformal/ricci_flow.h"
+#include "ricciquad/domain/domain.h"
+#include "ricciquad/io/read_mesh.h"
+#include "test_support.h"
+#include "ricciquad/seamless/seamless.h"
+#include "ricciquad/layout/layout.h"
+#include "ricciquad/mesh/intrinsic_geometry.h"
 #include "synthetic_maps.h"
 
 namespace rq {
@@ -24,8 +32,10 @@ int count_kind(const Skeleton& s, NodeKind kind) {
 }
 
 /// Properties every skeleton must have: arcs between valid nodes, polylines that start and end
-/// at their nodes, every patch a rectangle, Euler characteristic of the graph = the surface's.
-void expect_valid(const Skeleton& s, const SeamlessCase& c) {
+/// at their nodes, every patch a rectangle whose opposite sides have equal uv length (up to
+/// `side_tolerance`, relative; the maps are exactly seamless unless a test perturbs them),
+/// Euler characteristic of the graph = the surface's.
+void expect_valid(const Skeleton& s, const SeamlessCase& c, double side_tolerance = 1e-9) {
   for (const std::string& w : s.warnings.messages) ADD_FAILURE() << w;
   EXPECT_TRUE(s.all_rectangles);
   for (const SkeletonPatch& p : s.patches) {
@@ -47,6 +57,15 @@ void expect_valid(const Skeleton& s, const SeamlessCase& c) {
     EXPECT_LT((lines[a].row(0).transpose() - from).norm(), 1e-12);
     EXPECT_LT((lines[a].row(lines[a].rows() - 1).transpose() - to).norm(), 1e-12);
     EXPECT_TRUE(lines[a].allFinite());
+  }
+  for (const SkeletonPatch& p : s.patches) {   // a flat rectangle: opposite sides equally long in uv
+    ASSERT_EQ(p.sides.size(), 4u);
+    double side[4] = {0, 0, 0, 0};
+    for (int k = 0; k < 4; ++k)
+      for (int i : p.sides[static_cast<std::size_t>(k)])
+        side[k] += s.arcs[static_cast<std::size_t>(p.arcs[static_cast<std::size_t>(i)])].uv_length;
+    EXPECT_NEAR(side[0], side[2], side_tolerance * (1 + side[0]));
+    EXPECT_NEAR(side[1], side[3], side_tolerance * (1 + side[1]));
   }
   const int euler = c.mesh.nVertices() - c.mesh.nEdges() + c.mesh.nFaces();
   EXPECT_EQ(static_cast<int>(s.nodes.size()) - static_cast<int>(s.arcs.size()) + static_cast<int>(s.patches.size()),
@@ -97,7 +116,7 @@ TEST(TraceSkeleton, MapTiltedByRoundingErrorsIsTracedConsistently) {
     const Skeleton s = trace(c);
     EXPECT_EQ(s.prongs, 2);
     EXPECT_EQ(s.patches.size(), 3u);
-    expect_valid(s, c);
+    expect_valid(s, c, 1e-9 + 2 * std::fabs(tilt));   // the tilted boundary skews sides by ~tilt
     for (const SkeletonArc& arc : s.arcs)
       if (arc.kind == ArcKind::Separatrix) EXPECT_NEAR(arc.uv_length, 1.0, 1e-8);
   }
@@ -224,6 +243,137 @@ TEST(TraceSkeleton, RandomPolyominoesGiveRectangularSkeletons) {
   EXPECT_GT(critical, 200);
 }
 
+TEST(TraceSkeleton, GmshTriangulatedDomainWithASquareHole) {
+  // An unstructured Frontal-Delaunay mesh of [0,4]×[0,3] minus [1,2]×[1,2] with uv = xy: the
+  // hole's corners are concave (valence 3); their 8 prongs run through arbitrary triangles to the
+  // outer boundary, cutting the annulus into 8 rectangles.
+  const DomainSpec spec = parse_domain_spec(
+      R"({"outer": {"polygon": [[0,0],[4,0],[4,3],[0,3]]},
+          "holes": [{"polygon": [[1,1],[2,1],[2,2],[1,2]]}], "mesh_size": 0.15})",
+      "test");
+  const DomainMesh dm = triangulate_domain(spec);
+  const SeamlessCase c = test::planar_map(dm.V, dm.F);
+  const Skeleton s = trace(c);
+  EXPECT_EQ(s.prongs, 8);
+  EXPECT_EQ(count_kind(s, NodeKind::Corner), 8);
+  EXPECT_EQ(count_kind(s, NodeKind::BoundaryHit), 8);
+  EXPECT_EQ(s.patches.size(), 8u);
+  expect_valid(s, c);
+  std::multiset<double> lengths;   // to x=0, y=0, y=3: 1 each; to x=4: 2
+  for (const SkeletonArc& arc : s.arcs)
+    if (arc.kind == ArcKind::Separatrix) lengths.insert(std::round(arc.uv_length * 1e9) / 1e9);
+  EXPECT_EQ(lengths, (std::multiset<double>{1, 1, 1, 1, 1, 1, 2, 2}));
+}
+
+TEST(TraceSkeleton, GmshTriangulatedStaircaseHasTwoTJunctions) {
+  // The staircase of StaircaseProngsStopOnEarlierTrails, meshed by Gmsh instead of a grid.
+  const DomainSpec spec = parse_domain_spec(
+      R"({"outer": {"polygon": [[0,0],[3,0],[3,1],[4,1],[4,4],[2,4],[2,3],[0,3]]}, "mesh_size": 0.2})", "test");
+  const DomainMesh dm = triangulate_domain(spec);
+  const SeamlessCase c = test::planar_map(dm.V, dm.F);
+  const Skeleton s = trace(c);
+  EXPECT_EQ(s.prongs, 4);
+  EXPECT_EQ(s.t_junctions, 2);
+  EXPECT_EQ(s.patches.size(), 5u);
+  expect_valid(s, c);
+}
+
+TEST(TraceSkeleton, TracesTheLayoutStageOutputOfAFlatDomain) {
+  // Pipeline check: the layout stage lays the staircase out from its edge lengths alone (a
+  // rigid motion of the plane, rounded), and the tracer runs on that uv.
+  const DomainSpec spec = parse_domain_spec(
+      R"({"outer": {"polygon": [[0,0],[3,0],[3,1],[4,1],[4,4],[2,4],[2,3],[0,3]]}, "mesh_size": 0.25})", "test");
+  const DomainMesh dm = triangulate_domain(spec);
+  SeamlessCase c = test::planar_map(dm.V, dm.F);
+  const EdgeData<double> lengths = edge_lengths(c.mesh, c.V);
+  c.cut = cut_graph(c.mesh, lengths, {});
+  c.uv = layout(c.mesh, lengths, c.cut);
+  const Skeleton s = trace_skeleton(c.mesh, c.uv, c.cut, c.valence);
+  EXPECT_EQ(s.prongs, 4);
+  EXPECT_EQ(s.t_junctions, 2);
+  EXPECT_EQ(s.patches.size(), 5u);
+  expect_valid(s, c);
+}
+
+/// The skeleton of a domain spec after the whole pipeline before this stage (Gmsh, cone
+/// resolution, Ricci flow, seamless metric, cut graph, layout).
+Skeleton pipeline_skeleton(const DomainSpec& spec, SeamlessCase& c) {
+  const DomainMesh dm = triangulate_domain(spec);
+  c.V = dm.V;
+  c.F = dm.F;
+  c.mesh = Mesh(static_cast<int>(dm.V.rows()), dm.F);
+  const ConeSet cones = resolve_cones(dm.cones, c.mesh, dm.V);
+  const ConeMetric flat = ricci_flow(c.mesh, edge_lengths(c.mesh, dm.V), cones.target_angle);
+  const SeamlessMetric seamless = seamless_metric(c.mesh, flat.lengths, cones.target_angle);
+  std::vector<int> cone_vertices;
+  for (const Cone& cone : cones.cones) cone_vertices.push_back(cone.vertex);
+  c.cut = cut_graph(c.mesh, seamless.lengths, cone_vertices);
+  c.uv = layout(c.mesh, seamless.lengths, c.cut);
+  c.valence = cones.valence;
+  return trace(c);
+}
+
+TEST(TraceSkeleton, PaperRectangleWithHolesExamplesGiveRectangularSkeletons) {
+  // examples/rect-holes-*.json (the paper's first experiment), at 3000 instead of 10500 vertices.
+  const std::vector<std::pair<std::string, int>> examples = {
+      {"rect-holes-1.json", 8}, {"rect-holes-2.json", 12}, {"rect-holes-4.json", 20}, {"rect-holes-12.json", 40}};
+  for (const auto& [name, prongs] : examples) {
+    SCOPED_TRACE(name);
+    DomainSpec spec = read_domain_spec(test::example(name));
+    spec.target_vertices = 3000;
+    spec.mesh_size = 0;
+    SeamlessCase c;
+    const Skeleton s = pipeline_skeleton(spec, c);
+    EXPECT_EQ(s.prongs, prongs);
+    EXPECT_GT(s.t_junctions, 0);
+    expect_valid(s, c, 1e-8);   // the seamless constraints hold to ~1e-12 rad
+  }
+}
+
+TEST(TraceSkeleton, GenusTwoEightWithPaperConesGivesRectangularSkeletons) {
+  // The coarse shared eight.off (genus 2, 315 vertices) with examples/eight-{4,8}.cones.json:
+  // handle loops in the cut graph, so prongs cross cuts with quarter-turn transitions.
+  const PolygonSoup soup = read_mesh(test::shared_mesh("eight.off"));
+  Eigen::MatrixXi F(static_cast<Eigen::Index>(soup.faces.size()), 3);
+  for (std::size_t f = 0; f < soup.faces.size(); ++f)
+    for (int k = 0; k < 3; ++k) F(static_cast<Eigen::Index>(f), k) = soup.faces[f].at(static_cast<std::size_t>(k));
+  for (const auto& [name, prongs] : std::vector<std::pair<std::string, int>>{{"eight-4.cones.json", 24},
+                                                                             {"eight-8.cones.json", 40}}) {
+    SCOPED_TRACE(name);
+    SeamlessCase c;
+    c.V = soup.V;
+    c.F = F;
+    c.mesh = Mesh(static_cast<int>(soup.V.rows()), F);
+    const ConeSet cones = resolve_cones(read_cone_spec(test::example(name)), c.mesh, c.V);
+    const ConeMetric flat = ricci_flow(c.mesh, edge_lengths(c.mesh, c.V), cones.target_angle);
+    const SeamlessMetric seamless = seamless_metric(c.mesh, flat.lengths, cones.target_angle);
+    std::vector<int> cone_vertices;
+    for (const Cone& cone : cones.cones) cone_vertices.push_back(cone.vertex);
+    c.cut = cut_graph(c.mesh, seamless.lengths, cone_vertices);
+    c.uv = layout(c.mesh, seamless.lengths, c.cut);
+    c.valence = cones.valence;
+    const Skeleton s = trace(c);
+    EXPECT_EQ(s.prongs, prongs);
+    expect_valid(s, c, 1e-8);
+  }
+}
+
+TEST(TraceSkeleton, TracesTheSeamlessStageOutputWithTwoCones) {
+  // The pipeline up to here: Gmsh domain with a valence-5 and a valence-3 cone, Ricci flow,
+  // seamless metric (Penner-coordinate Newton), cut graph and layout, all from the other stages.
+  const DomainSpec spec = parse_domain_spec(
+      R"({"outer": {"polygon": [[0,0],[4,0],[4,2],[0,2]]}, "mesh_size": 0.12,
+          "cones": [{"position": [1.3, 0.8], "valence": 5}, {"position": [2.6, 1.3], "valence": 3}],
+          "corners": "auto"})",
+      "test");
+  SeamlessCase c;
+  const Skeleton s = pipeline_skeleton(spec, c);
+  EXPECT_EQ(s.prongs, 5 + 3);
+  EXPECT_EQ(count_kind(s, NodeKind::Cone), 2);
+  EXPECT_EQ(count_kind(s, NodeKind::Corner), 4);
+  expect_valid(s, c, 1e-8);   // the seamless constraints hold to ~1e-12 rad, lengths to ~1e-9
+}
+
 TEST(TraceSkeleton, FaceCrossingCapStopsTheTracerWithANumericalError) {
   const SeamlessCase c = test::flat_cube(5, 0.35);
   TraceOptions options;
@@ -246,6 +396,11 @@ TEST(TraceSkeleton, RejectsMismatchedInputsAndNonSeamlessMaps) {
   VertexData<int> short_valence(3, 4);
   EXPECT_THROW(trace_skeleton(c.mesh, c.uv, c.cut, short_valence), InputError);
   c.valence[0] = 2;   // a corner of angle π/2 declared straight
+  EXPECT_THROW(trace_skeleton(c.mesh, c.uv, c.cut, c.valence), NumericalError);
+  c.valence[0] = 1;
+  c.uv.uv[4].x() = std::nan("");
+  EXPECT_THROW(trace_skeleton(c.mesh, c.uv, c.cut, c.valence), InputError);
+  c.uv.uv[4] = c.uv.uv[3];   // a degenerate (zero-area) uv triangle
   EXPECT_THROW(trace_skeleton(c.mesh, c.uv, c.cut, c.valence), NumericalError);
 }
 
