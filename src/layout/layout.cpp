@@ -3,9 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "ricciquad/core/error.h"
+#include "ricciquad/layout/closure_least_squares.h"
 #include "ricciquad/mesh/intrinsic_geometry.h"
 
 namespace rq {
@@ -56,11 +58,6 @@ int central_face(const Mesh& mesh, const CutGraph& cut) {
 /// The unit vector at angle `angle`.
 Eigen::Vector2d unit(double angle) { return Eigen::Vector2d(std::cos(angle), std::sin(angle)); }
 
-/// Angle at corner(h) of its face from the lengths (opposite edge(next(h))).
-double corner_angle(const Mesh& mesh, const EdgeData<double>& lengths, Halfedge h) {
-  return triangle_angle(lengths[mesh.edge(mesh.next(h))], lengths[mesh.edge(h)], lengths[mesh.edge(mesh.prev(h))]);
-}
-
 /// Rotates and translates `layout` so `points` (a polyline in it) starts at the origin along +u.
 void align_to(Layout& layout, const std::vector<Eigen::Vector2d>& points) {
   const RigidMotion motion{-chord_direction(points), Eigen::Vector2d::Zero()};
@@ -85,37 +82,45 @@ Layout layout(const Mesh& mesh, const EdgeData<double>& lengths, const CutGraph&
 
   // Every halfedge's direction angle is propagated through the face tree (turning by π minus
   // the interior angle at each corner) rather than re-measured from placed points, so rounding
-  // adds up instead of being amplified along the search; each cut vertex is placed once.
+  // adds up instead of being amplified along the search.
+  const CornerData<double> angle = corner_angles(mesh, lengths);
   std::vector<double> direction(static_cast<std::size_t>(mesh.nInteriorHalfedges()), 0.0);
   auto turn_around_face = [&](Halfedge h) {
     const Halfedge n = mesh.next(h), p = mesh.prev(h);
-    direction[n.idx] = std::remainder(direction[h.idx] + M_PI - corner_angle(mesh, lengths, n), 2 * M_PI);
-    direction[p.idx] = std::remainder(direction[n.idx] + M_PI - corner_angle(mesh, lengths, p), 2 * M_PI);
+    direction[n.idx] = std::remainder(direction[h.idx] + M_PI - angle[mesh.corner(n)], 2 * M_PI);
+    direction[p.idx] = std::remainder(direction[n.idx] + M_PI - angle[mesh.corner(p)], 2 * M_PI);
   };
-  std::vector<Eigen::Vector2d> position(static_cast<std::size_t>(cut_vertex.count), Eigen::Vector2d::Zero());
-  std::vector<char> placed(static_cast<std::size_t>(cut_vertex.count), 0);
-  auto id = [&](Halfedge h) { return cut_vertex.id[mesh.corner(h)]; };
-  // Places tail(prev(h)) from tail(h) along the reversed direction of prev(h).
-  auto place_third = [&](Halfedge h) {
-    const Halfedge p = mesh.prev(h);
-    if (placed[id(p)]) return;
-    position[id(p)] = position[id(h)] + lengths[mesh.edge(p)] * unit(direction[p.idx] + M_PI);
-    placed[id(p)] = 1;
-  };
-
-  const Halfedge r = mesh.halfedge(Face{search.order.front()});
+  const int root = search.order.front();
+  const Halfedge r = mesh.halfedge(Face{root});
   turn_around_face(r);
-  placed[id(r)] = 1;
-  position[id(mesh.next(r))] = Eigen::Vector2d(lengths[mesh.edge(r)], 0.0);
-  placed[id(mesh.next(r))] = 1;
-  place_third(r);
   for (std::size_t i = 1; i < search.order.size(); ++i) {
-    // Entered through t, whose twin's direction and both endpoints are known.
     const Halfedge t{search.entry[search.order[i]]};
     direction[t.idx] = std::remainder(direction[mesh.twin(t).idx] + M_PI, 2 * M_PI);
     turn_around_face(t);
-    place_third(t);
   }
+  // A metric flat up to a residual ε does not close up exactly: spread that over all faces,
+  // unless the misclosure is within the rounding bound of the propagation (a few ulp of 2π per
+  // step along the two search paths that meet at an edge).
+  const int depth = search.depth[search.order.back()];
+  const double rounding_bound = 8 * std::numeric_limits<double>::epsilon() * 2 * M_PI * (1 + depth);
+  const bool balance = max_direction_mismatch(mesh, cut, direction) > rounding_bound;
+  if (balance) balance_face_rotations(mesh, cut, root, direction);
+
+  // Each cut vertex is placed once, from the entry vertex of the first face reaching it.
+  std::vector<Eigen::Vector2d> position(static_cast<std::size_t>(cut_vertex.count), Eigen::Vector2d::Zero());
+  std::vector<char> placed(static_cast<std::size_t>(cut_vertex.count), 0);
+  auto id = [&](Halfedge h) { return cut_vertex.id[mesh.corner(h)]; };
+  auto place_head = [&](Halfedge h) {   // head(h) from tail(h) along h
+    const int head = id(mesh.next(h));
+    if (placed[head]) return;
+    position[head] = position[id(h)] + lengths[mesh.edge(h)] * unit(direction[h.idx]);
+    placed[head] = 1;
+  };
+  placed[id(r)] = 1;
+  place_head(r);
+  place_head(mesh.next(r));
+  for (std::size_t i = 1; i < search.order.size(); ++i) place_head(mesh.next(Halfedge{search.entry[search.order[i]]}));
+  if (balance) least_squares_positions(mesh, cut_vertex, lengths, direction, id(r), position);
 
   Layout out;
   out.uv = CornerData<Eigen::Vector2d>(static_cast<std::size_t>(mesh.nCorners()), Eigen::Vector2d::Zero());

@@ -4,12 +4,18 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "flat_meshes.h"
+#include "ricciquad/conformal/ricci_flow.h"
 #include "ricciquad/core/error.h"
+#include "ricciquad/io/read_mesh.h"
 #include "ricciquad/mesh/generators.h"
 #include "ricciquad/mesh/intrinsic_geometry.h"
+#include "ricciquad/mesh/topology.h"
+#include "ricciquad/mesh/validate.h"
+#include "test_support.h"
 
 namespace rq {
 namespace {
@@ -125,6 +131,103 @@ TEST(Layout, ConeFansAreIsometricAndNotInverted) {
   }
 }
 
+TEST(Layout, NearlyFlatMetricSpreadsItsClosureError) {
+  // An uncut disk whose centre has angle 2π(1 + δ): the fan cannot close up in the plane. Placed
+  // face by face, one seam would absorb a rotation of 2πδ times its distance from the centre in
+  // edge lengths (≈ 6e-8 here); spread out, no edge is off by more than about the defect itself.
+  const double delta = 1e-9;
+  const test::FlatMesh m = test::cone_fan(40, 10, 2 * M_PI * (1 + delta));
+  const Layout l = layout(m.mesh, m.lengths, no_cut(m.mesh));
+  EXPECT_LT(max_relative_length_error(m.mesh, m.lengths, l), 2 * M_PI * delta);
+  for (int f = 0; f < m.mesh.nFaces(); ++f) EXPECT_GT(signed_area(l, f), 0) << "face " << f;
+}
+
+TEST(Layout, PlanarSharedMeshesAreReproducedUpToARigidMotion) {
+  int planar = 0;
+  for (const std::string& name : test::shared_mesh_names()) {
+    if (name == "cow_nonmanifold.obj") continue;   // refused by validation
+    const ValidatedMesh valid = require_valid(read_mesh(test::shared_mesh(name)));
+    if (valid.V.col(2).cwiseAbs().maxCoeff() != 0.0) continue;   // only z = 0 meshes are flat as given
+    SCOPED_TRACE(name);
+    ++planar;
+    const Mesh mesh(static_cast<int>(valid.V.rows()), valid.F);
+    const EdgeData<double> lengths = edge_lengths(mesh, valid.V);
+    const Layout l = layout(mesh, lengths, cut_graph(mesh, lengths, {}));
+    std::vector<Eigen::Vector2d> plane, uv;
+    for (int c = 0; c < mesh.nCorners(); ++c) {
+      plane.push_back(valid.V.row(mesh.vertex(Corner{c}).idx).head<2>().transpose());
+      uv.push_back(l.uv[c]);
+    }
+    const RigidMotion motion = fit_rigid_motion(plane, uv);
+    double worst = 0, extent = 0;
+    for (std::size_t i = 0; i < plane.size(); ++i) {
+      worst = std::max(worst, (motion.apply(plane[i]) - uv[i]).norm());
+      extent = std::max(extent, uv[i].norm());
+    }
+    EXPECT_LT(worst, 1e-12 * extent);
+    EXPECT_LT(max_relative_angle_sum_error(mesh, lengths, l), 1e-11);
+    for (int f = 0; f < mesh.nFaces(); ++f) ASSERT_GT(signed_area(l, f), 0) << "face " << f;
+  }
+  EXPECT_GE(planar, 2);   // mouth.obj (an annulus: its cut joins the loops) and robot.obj
+}
+
+/// k vertices of `pool` far apart (farthest-point sampling by Euclidean distance).
+std::vector<int> far_apart(const Eigen::MatrixXd& V, const std::vector<int>& pool, int k) {
+  std::vector<int> chosen{pool.front()};
+  std::vector<double> distance(pool.size(), std::numeric_limits<double>::infinity());
+  while (static_cast<int>(chosen.size()) < k) {
+    std::size_t best = 0;
+    for (std::size_t i = 0; i < pool.size(); ++i) {
+      distance[i] = std::min(distance[i], (V.row(pool[i]) - V.row(chosen.back())).norm());
+      if (distance[i] > distance[best]) best = i;
+    }
+    chosen.push_back(pool[best]);
+  }
+  return chosen;
+}
+
+TEST(Layout, RicciFlatMetricsOfSharedMeshesLayOutFaithfully) {
+  // Cones valid for Gauss–Bonnet: 8 of valence 3 on a closed genus-0 surface, none on a torus,
+  // 4 boundary corners of valence 1 on a disk, 2 interior cones of valence 6 on head (χ = −1).
+  for (const char* name : {"kitten.off", "torus.obj", "fandisk.off", "spot.obj", "nefertiti.off", "head.off"}) {
+    SCOPED_TRACE(name);
+    const ValidatedMesh valid = require_valid(read_mesh(test::shared_mesh(name)));
+    const Mesh mesh(static_cast<int>(valid.V.rows()), valid.F);
+    const Topology t = topology(mesh, valid.V);
+    std::vector<int> interior, boundary, cones;
+    for (int v = 0; v < mesh.nVertices(); ++v) (mesh.isBoundary(Vertex{v}) ? boundary : interior).push_back(v);
+    VertexData<double> target(static_cast<std::size_t>(mesh.nVertices()));
+    VertexData<char> singular(static_cast<std::size_t>(mesh.nVertices()), 0);
+    for (int v = 0; v < mesh.nVertices(); ++v) target[v] = mesh.isBoundary(Vertex{v}) ? M_PI : 2 * M_PI;
+    if (t.boundary_loop_sizes.empty() && t.genus == 0) {
+      cones = far_apart(valid.V, interior, 8);
+      for (int c : cones) target[c] = 3 * M_PI / 2;
+    } else if (t.boundary_loop_sizes.size() == 1) {
+      for (int c : far_apart(valid.V, boundary, 4)) {
+        target[c] = M_PI / 2;
+        singular[c] = 1;
+      }
+    } else if (t.euler == -1) {
+      cones = far_apart(valid.V, interior, 2);
+      for (int c : cones) target[c] = 3 * M_PI;
+    }
+    for (int c : cones) singular[c] = 1;
+    const ConeMetric metric = ricci_flow(mesh, edge_lengths(mesh, valid.V), target);
+    const CutGraph cut = cut_graph(mesh, metric.lengths, cones);
+    const Layout l = layout(mesh, metric.lengths, cut, singular);
+    for (int f = 0; f < mesh.nFaces(); ++f) ASSERT_GT(signed_area(l, f), 0) << "face " << f;
+    CornerData<double> uv_angles(static_cast<std::size_t>(mesh.nCorners()));
+    for (int c = 0; c < mesh.nCorners(); ++c) {
+      const Eigen::Vector2d u = l.uv[mesh.next(Halfedge{c}).idx] - l.uv[c], v = l.uv[mesh.prev(Halfedge{c}).idx] - l.uv[c];
+      uv_angles[c] = std::atan2(u.x() * v.y() - u.y() * v.x(), u.dot(v));
+    }
+    const VertexData<double> sums = angle_sums(mesh, uv_angles);
+    for (int v = 0; v < mesh.nVertices(); ++v) ASSERT_NEAR(sums[v], target[v], 1e-9) << "vertex " << v;
+    // Cone rotations are quarter turns; only head's cut between its boundary loops may turn freely.
+    if (t.boundary_loop_sizes.empty()) EXPECT_LT(holonomy(mesh, cut, l, singular).max_rotation_error, 1e-9);
+  }
+}
+
 TEST(Layout, ClosedSurfaceIsAlignedToItsFirstCutSegment) {
   const test::FlatMesh m = test::flat_torus(6, 5, 1.0, 1.0, 0.3);
   const CutGraph cut = cut_graph(m.mesh, m.lengths, {});
@@ -135,6 +238,28 @@ TEST(Layout, ClosedSurfaceIsAlignedToItsFirstCutSegment) {
   const std::vector<Eigen::Vector2d> side = path_uv(m.mesh, l, segments.front().halfedges);
   EXPECT_LT(side.front().norm(), 1e-15);
   EXPECT_NEAR(chord_direction(side), 0.0, 1e-15);
+}
+
+TEST(Layout, SingleTriangleHasItsSideLengths) {
+  Eigen::MatrixXi F(1, 3);
+  F << 0, 1, 2;
+  const Mesh mesh(3, F);
+  EdgeData<double> lengths(3);
+  for (int h = 0; h < 3; ++h) lengths[mesh.edge(Halfedge{h})] = 3.0 + h;   // sides 3, 4, 5
+  const Layout l = layout(mesh, lengths, no_cut(mesh));
+  EXPECT_LT(max_relative_length_error(mesh, lengths, l), 1e-15);
+  EXPECT_NEAR(signed_area(l, 0), 6.0, 1e-14);
+}
+
+TEST(Layout, TriangleBreakingTheTriangleInequalityStaysFinite) {
+  Eigen::MatrixXi F(1, 3);
+  F << 0, 1, 2;
+  const Mesh mesh(3, F);
+  EdgeData<double> lengths(3);
+  for (int h = 0; h < 3; ++h) lengths[mesh.edge(Halfedge{h})] = h == 0 ? 3.0 : 1.0;
+  const Layout l = layout(mesh, lengths, no_cut(mesh));
+  for (const Eigen::Vector2d& p : l.uv.raw()) EXPECT_TRUE(p.allFinite());
+  EXPECT_NEAR(signed_area(l, 0), 0.0, 1e-15);   // the extended angles (π, 0, 0) flatten it
 }
 
 TEST(Layout, CutThatLeavesNoDiskIsRefused) {

@@ -1,0 +1,142 @@
+// The flatten pipeline: cones → (adaptively refined) Ricci flow → cut graph → layout → holonomy.
+#include "ricciquad/pipeline/flatten.h"
+
+#include <chrono>
+#include <filesystem>
+
+#include "ricciquad/conformal/adaptive_ricci_flow.h"
+#include "ricciquad/core/error.h"
+#include "ricciquad/cut/cut_graph.h"
+#include "ricciquad/io/write_mesh.h"
+#include "ricciquad/mesh/intrinsic_geometry.h"
+#include "ricciquad/pipeline/report.h"
+
+namespace rq {
+namespace {
+
+/// Records the wall time of consecutive stages.
+class StageClock {
+ public:
+  explicit StageClock(std::vector<std::pair<std::string, double>>& out) : out_(out) {}
+  void done(const std::string& stage) {
+    const auto now = std::chrono::steady_clock::now();
+    out_.emplace_back(stage, std::chrono::duration<double>(now - last_).count());
+    last_ = now;
+  }
+  double total() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+
+ private:
+  std::vector<std::pair<std::string, double>>& out_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_ = start_;
+};
+
+/// The resolved cones as an explicit spec (vertex indices, corners listed), to re-resolve them
+/// on a refined mesh whose original vertices kept their indices.
+ConeSpec explicit_spec(const ConeSet& cones) {
+  ConeSpec spec;
+  spec.corners = ConeSpec::Corners::List;
+  for (const Cone& c : cones.cones) {
+    ConeEntry entry;
+    entry.vertex = c.vertex;
+    entry.valence = c.valence;
+    (c.boundary ? spec.corner_list : spec.cones).push_back(entry);
+  }
+  return spec;
+}
+
+/// Cones and corners: where cut segments and boundary chains split (layout.h).
+VertexData<char> singular_flags(const Mesh& mesh, const ConeSet& cones) {
+  VertexData<char> singular(static_cast<std::size_t>(mesh.nVertices()), 0);
+  for (const Cone& c : cones.cones)
+    if (c.valence != (c.boundary ? 2 : 4)) singular[c.vertex] = 1;
+  return singular;
+}
+
+Eigen::MatrixXd corner_uv_matrix(const Mesh& mesh, const Layout& layout) {
+  Eigen::MatrixXd uv(mesh.nCorners(), 2);
+  for (int c = 0; c < mesh.nCorners(); ++c) {
+    const Eigen::Vector2d& p = layout.uv[Corner{c}];
+    if (!p.allFinite())
+      throw NumericalError("layout: corner " + std::to_string(c) + " of face " + std::to_string(c / 3) +
+                           " has a non-finite uv; the metric is degenerate there, refine the mesh near it");
+    uv.row(c) = p.transpose();
+  }
+  return uv;
+}
+
+}  // namespace
+
+FlattenResult flatten(const LoadedInput& input, const ConeSpec& spec, const FlattenOptions& options) {
+  if (options.layout != "ricci")
+    throw InputError("flatten: --layout " + options.layout +
+                     " is not available; use --layout ricci (a seamless layout comes with a later stage)");
+  const ProgressSink& progress = options.progress;
+  FlattenResult r;
+  r.warnings = input.warnings;
+  r.seconds.emplace_back("load", input.seconds);
+  StageClock clock(r.seconds);
+
+  if (progress) progress("cones: resolving the cone spec and checking Gauss-Bonnet");
+  Mesh mesh(static_cast<int>(input.V.rows()), input.F);
+  r.input = topology(mesh, input.V);
+  ConeSet cones = resolve_cones(spec, mesh, input.V);
+  require_gauss_bonnet(mesh, cones);
+  r.gauss_bonnet = gauss_bonnet(mesh, cones);
+  clock.done("cones");
+
+  if (progress) progress("conformal: Ricci flow on " + std::to_string(input.V.rows()) + " vertices");
+  std::vector<std::pair<int, double>> cone_targets;
+  for (const Cone& c : cones.cones) cone_targets.emplace_back(c.vertex, cones.target_angle[c.vertex]);
+  RicciFlowOptions flow;
+  flow.tolerance = options.flow_tolerance;
+  flow.progress = progress;
+  AdaptiveConeMetric adaptive = adaptive_ricci_flow(input.V, input.F, cone_targets, flow);
+  r.refinement_vertices = static_cast<int>(adaptive.mesh.V.rows() - input.V.rows());
+  r.refinement_rounds = adaptive.refinement_rounds;
+  if (adaptive.mesh.F.rows() != input.F.rows()) {
+    if (progress) progress("conformal: added " + std::to_string(r.refinement_vertices) + " vertices where the metric needed them");
+    mesh = Mesh(static_cast<int>(adaptive.mesh.V.rows()), adaptive.mesh.F);
+    cones = resolve_cones(explicit_spec(cones), mesh, adaptive.mesh.V);
+  }
+  r.V = std::move(adaptive.mesh.V);
+  r.F = mesh.faces();
+  r.metric = std::move(adaptive.metric);
+  r.flow_tolerance = flow.tolerance;
+  clock.done("conformal");
+
+  if (progress) progress("cut: cutting to a disk through " + std::to_string(cones.cones.size()) + " cones");
+  std::vector<int> interior_cones;   // boundary corners already lie on the cut surface's boundary
+  for (const Cone& c : cones.cones)
+    if (!c.boundary) interior_cones.push_back(c.vertex);
+  const CutGraph cut = cut_graph(mesh, r.metric.lengths, interior_cones);
+  clock.done("cut");
+
+  if (progress) progress("layout: laying out the cut surface");
+  const VertexData<char> singular = singular_flags(mesh, cones);
+  const Layout flat = layout(mesh, r.metric.lengths, cut, singular);
+  r.uv = corner_uv_matrix(mesh, flat);
+  r.layout = options.layout;
+  clock.done("layout");
+
+  r.holonomy = holonomy(mesh, cut, flat, singular);
+  clock.done("holonomy");
+
+  r.cones = std::move(cones);
+  r.total_seconds = input.seconds + clock.total();
+  return r;
+}
+
+void write_flatten_outputs(const FlattenResult& result, const std::string& obj_path, const std::string& report_path) {
+  const std::string report = flatten_report_json(result);   // refuses non-finite values before any write
+  write_obj_with_uv(obj_path, result.V, result.F, result.uv);
+  if (report_path.empty()) return;
+  try {
+    write_file_atomically(report_path, [&](std::ostream& out) { out << report << "\n"; });
+  } catch (...) {
+    std::error_code ignored;
+    std::filesystem::remove(obj_path, ignored);   // a failed run leaves no output behind
+    throw;
+  }
+}
+
+}  // namespace rq
