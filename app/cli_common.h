@@ -38,6 +38,7 @@ Command add_info_command(CLI::App& root);
 Command add_domain_command(CLI::App& root);
 Command add_refine_command(CLI::App& root);
 Command add_flatten_command(CLI::App& root);
+Command add_quad_command(CLI::App& root);
 Command add_demo_command(CLI::App& root);
 
 }  // namespace rq::cli

@@ -12,7 +12,8 @@ int main(int argc, char** argv) {
     root.require_subcommand(1);
     root.set_version_flag("--version", "ricciquad 0.1.0");
     const std::vector<Command> commands = {add_demo_command(root), add_info_command(root), add_domain_command(root),
-                                           add_refine_command(root), add_flatten_command(root)};
+                                           add_refine_command(root), add_flatten_command(root),
+                                           add_quad_command(root)};
     try {
       root.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -1,7 +1,6 @@
 // The flatten pipeline: cones → (adaptively refined) Ricci flow → cut graph → layout → holonomy.
 #include "ricciquad/pipeline/flatten.h"
 
-#include <chrono>
 #include <filesystem>
 
 #include "ricciquad/conformal/adaptive_ricci_flow.h"
@@ -10,25 +9,10 @@
 #include "ricciquad/io/write_mesh.h"
 #include "ricciquad/mesh/intrinsic_geometry.h"
 #include "ricciquad/pipeline/report.h"
+#include "stage_clock.h"
 
 namespace rq {
 namespace {
-
-/// Records the wall time of consecutive stages.
-class StageClock {
- public:
-  explicit StageClock(std::vector<std::pair<std::string, double>>& out) : out_(out) {}
-  void done(const std::string& stage) {
-    const auto now = std::chrono::steady_clock::now();
-    out_.emplace_back(stage, std::chrono::duration<double>(now - last_).count());
-    last_ = now;
-  }
-  double total() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
-
- private:
-  std::vector<std::pair<std::string, double>>& out_;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_ = start_;
-};
 
 /// The resolved cones as an explicit spec (vertex indices, corners listed), to re-resolve them
 /// on a refined mesh whose original vertices kept their indices.
@@ -107,7 +91,8 @@ FlattenResult flatten(const LoadedInput& input, const ConeSpec& spec, const Flat
   std::vector<int> interior_cones;   // boundary corners already lie on the cut surface's boundary
   for (const Cone& c : cones.cones)
     if (!c.boundary) interior_cones.push_back(c.vertex);
-  const CutGraph cut = cut_graph(mesh, r.metric.lengths, interior_cones);
+  r.cut = cut_graph(mesh, r.metric.lengths, interior_cones);
+  const CutGraph& cut = r.cut;
   clock.done("cut");
 
   if (progress) progress("layout: laying out the cut surface");
@@ -125,7 +110,8 @@ FlattenResult flatten(const LoadedInput& input, const ConeSpec& spec, const Flat
     SeamlessOptions deformation;
     deformation.progress = progress;
     r.seamless_metric = seamless_metric(mesh, r.metric.lengths, cones.target_angle, deformation);
-    const Layout seamless = layout(mesh, r.seamless_metric.lengths, cut, singular);
+    r.seamless_layout = layout(mesh, r.seamless_metric.lengths, cut, singular);
+    const Layout& seamless = r.seamless_layout;
     r.uv = corner_uv_matrix(mesh, seamless);
     r.holonomy_after = holonomy(mesh, cut, seamless, singular);
     r.distortion = conformal_distortion(mesh, r.V, seamless);

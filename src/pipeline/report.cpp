@@ -1,6 +1,7 @@
 // The flatten report as JSON (DESIGN.md §4 stable keys; keys are only ever added).
 #include "ricciquad/pipeline/report.h"
 
+#include <map>
 #include <sstream>
 
 #include "json_support.h"
@@ -40,12 +41,20 @@ nlohmann::json holonomy_json(const FlattenResult& r) {
   return out;
 }
 
-}  // namespace
-
-std::string flatten_report_json(const FlattenResult& r) {
+nlohmann::json seconds_json(const std::vector<std::pair<std::string, double>>& stages, double total) {
   nlohmann::json seconds = nlohmann::json::object();
-  for (const auto& [stage, s] : r.seconds) seconds[stage] = s;
-  seconds["total"] = r.total_seconds;
+  for (const auto& [stage, s] : stages) seconds[stage] = s;
+  seconds["total"] = total;
+  return seconds;
+}
+
+nlohmann::json histogram_json(const std::map<int, int>& histogram) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [valence, count] : histogram) out[std::to_string(valence)] = count;
+  return out;
+}
+
+nlohmann::json flatten_report(const FlattenResult& r) {
   const ConeMetric& m = r.metric;
   nlohmann::json report = {
       {"input", topology_json(r.input)},
@@ -60,7 +69,7 @@ std::string flatten_report_json(const FlattenResult& r) {
                      {"tolerance", r.flow_tolerance},
                      {"seconds", m.seconds}, {"residual_history", m.residual_history}}},
       {"holonomy", holonomy_json(r)},
-      {"seconds", seconds},
+      {"seconds", seconds_json(r.seconds, r.total_seconds)},
       {"warnings", r.warnings.messages}};
   if (r.seamless) {
     const SeamlessMetric& s = r.seamless_metric;
@@ -74,8 +83,83 @@ std::string flatten_report_json(const FlattenResult& r) {
     report["distortion"] = {{"mean", r.distortion.mean}, {"max", r.distortion.max},
                             {"degenerate", r.distortion.degenerate}, {"measure", "sigma1/sigma2"}};
   }
+  return report;
+}
+
+double stage_seconds(const QuadResult& r, const std::string& stage) {
+  for (const auto& [name, s] : r.seconds)
+    if (name == stage) return s;
+  return 0;
+}
+
+nlohmann::json quad_mesh_json(const QuadResult& r) {
+  const QuadQuality& q = r.quality;
+  std::map<int, int> interior, boundary;   // irregular valences (quads at the vertex) only
+  for (const auto& [edges, count] : q.interior_valence)
+    if (edges != 4) interior[edges] = count;
+  for (const auto& [edges, count] : q.boundary_valence)
+    if (edges != 3) boundary[edges - 1] = count;   // a boundary vertex with k quads has k + 1 edges
+  return {{"vertices", r.topology.vertices},
+          {"faces", r.topology.faces},
+          {"singularities", histogram_json(interior)},
+          {"boundary_singularities", histogram_json(boundary)},
+          {"min_scaled_jacobian", q.min_scaled_jacobian},
+          {"mean_scaled_jacobian", q.mean_scaled_jacobian},
+          {"inverted", q.inverted},
+          {"angle_deviation", {{"mean", q.mean_angle_deviation}, {"max", q.max_angle_deviation}, {"unit", "degrees"}}},
+          {"edge_ratio", {{"mean", q.mean_edge_ratio}, {"max", q.max_edge_ratio}}},
+          {"valence_interior", histogram_json(q.interior_valence)},
+          {"valence_boundary", histogram_json(q.boundary_valence)},
+          {"euler", r.topology.euler},
+          {"boundary_loops", r.topology.boundary_loops},
+          {"conforming", r.topology.conforming}};
+}
+
+}  // namespace
+
+std::string flatten_report_json(const FlattenResult& r) {
+  nlohmann::json report = flatten_report(r);
   require_finite_json(report, "report");
   return report.dump(2);
+}
+
+std::string quad_report_json(const QuadResult& r) {
+  nlohmann::json report = flatten_report(r.flat);
+  const Skeleton& s = r.skeleton;
+  report["skeleton"] = {{"patches", s.patches.size()}, {"arcs", s.arcs.size()}, {"nodes", s.nodes.size()},
+                        {"t_junctions", s.t_junctions}, {"critical_arcs", s.critical_arcs}, {"prongs", s.prongs}};
+  const Quantization& q = r.quantization;
+  report["quantization"] = {{"target_size", q.target_size},
+                            {"target_size_input_units", q.target_size / r.uv_per_input_unit},
+                            {"objective", q.objective},
+                            {"max_relative_error", q.max_relative_error},
+                            {"proven_optimal", q.proven_optimal},
+                            {"seconds", stage_seconds(r, "quantize")}};
+  report["quad_mesh"] = quad_mesh_json(r);
+  const Hausdorff& h = r.hausdorff;
+  report["hausdorff"] = {{"one_sided_to_input", h.a_to_b},
+                         {"one_sided_from_input", h.b_to_a},
+                         {"symmetric", h.symmetric},
+                         {"percent_of_diagonal", h.symmetric_percent},
+                         {"diagonal", h.diagonal_b}};
+  report["seconds"] = seconds_json(r.seconds, r.total_seconds);
+  require_finite_json(report, "report");
+  return report.dump(2);
+}
+
+std::string quad_summary_text(const QuadResult& r) {
+  std::ostringstream out;
+  out << "skeleton: " << r.skeleton.patches.size() << " patches, " << r.skeleton.arcs.size() << " arcs, "
+      << r.skeleton.t_junctions << " T-junctions, " << r.skeleton.critical_arcs << " critical arcs\n"
+      << "quantization: target size " << r.quantization.target_size / r.uv_per_input_unit
+      << " (input units), max relative error " << r.quantization.max_relative_error
+      << (r.quantization.proven_optimal ? ", proven optimal" : ", not proven optimal") << "\n"
+      << "quad mesh: " << r.quads.Q.rows() << " quads, " << r.topology.vertices << " vertices, "
+      << r.quads.singular_vertices.size() << " singular; scaled Jacobian min " << r.quality.min_scaled_jacobian
+      << " mean " << r.quality.mean_scaled_jacobian << "; Hausdorff " << r.hausdorff.symmetric_percent
+      << "% of the diagonal\n"
+      << "total " << r.total_seconds << " s\n";
+  return out.str();
 }
 
 std::string flatten_summary_text(const FlattenResult& r) {

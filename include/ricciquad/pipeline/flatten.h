@@ -8,6 +8,7 @@
 #include "ricciquad/cones/cone_spec.h"
 #include "ricciquad/conformal/ricci_flow.h"
 #include "ricciquad/core/diagnostics.h"
+#include "ricciquad/cut/cut_graph.h"
 #include "ricciquad/layout/layout.h"
 #include "ricciquad/mesh/topology.h"
 #include "ricciquad/pipeline/load_input.h"
@@ -37,9 +38,11 @@ struct FlattenResult {
   GaussBonnet gauss_bonnet;
   ConeMetric metric;
   double flow_tolerance = 0;      // the stop criterion the metric was computed with
+  CutGraph cut;                    // the cut the layouts were made on (kept for the quad pipeline)
   Holonomy holonomy;               // of the Ricci-flow layout ("before")
   bool seamless = false;           // uv is the seamless layout (then the three fields below are set)
   SeamlessMetric seamless_metric;
+  Layout seamless_layout;          // the seamless layout uv was made from
   Holonomy holonomy_after;         // of the seamless layout
   Distortion distortion;           // of the written uv against the input geometry
   std::vector<std::pair<std::string, double>> seconds;   // per stage, in pipeline order

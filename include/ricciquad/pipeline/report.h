@@ -3,6 +3,7 @@
 #include <string>
 
 #include "ricciquad/pipeline/flatten.h"
+#include "ricciquad/pipeline/quad.h"
 
 namespace rq {
 
@@ -12,5 +13,13 @@ std::string flatten_report_json(const FlattenResult& result);
 
 /// A few lines for the terminal: sizes, Ricci flow convergence, holonomy errors, time.
 std::string flatten_summary_text(const FlattenResult& result);
+
+/// JSON report of the quad pipeline: the flatten report's keys plus skeleton, quantization,
+/// quad_mesh and hausdorff, with seconds of every stage (DESIGN.md §4); throws NumericalError
+/// naming the key when a value is not finite.
+std::string quad_report_json(const QuadResult& result);
+
+/// A few lines for the terminal: skeleton, quantization, quad count and quality, time.
+std::string quad_summary_text(const QuadResult& result);
 
 }  // namespace rq

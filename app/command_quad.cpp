@@ -1,0 +1,53 @@
+// `ricciquad quad INPUT [--cones C.json] -o QUAD.obj [--size H | --faces N] [--report R.json]
+// [--skeleton S.obj]`: the conforming quad mesh (issue 5 §5).
+#include <iostream>
+#include <memory>
+
+#include "cli_common.h"
+#include "ricciquad/pipeline/quad.h"
+#include "ricciquad/pipeline/report.h"
+
+namespace rq::cli {
+
+Command add_quad_command(CLI::App& root) {
+  struct Options {
+    std::string input, cones, out, report, skeleton;
+    double size = 0;
+    int faces = 0;
+    bool quiet = false;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* app = root.add_subcommand(
+      "quad", "Generate a conforming quad mesh: flatten with the prescribed cones (seamless layout), trace the "
+              "separatrices into a skeleton of rectangles, give every arc an integer length (integer program) "
+              "and subdivide every patch into a grid of quads on the input surface.");
+  app->add_option("INPUT", opt->input, "Mesh file (.obj .off .ply .stl) or planar domain spec with its cones (.json)")
+      ->required();
+  app->add_option("--cones", opt->cones,
+                  "Cone spec (.json) for a mesh file; without it: no interior cones, corners \"auto\"");
+  app->add_option("-o,--output", opt->out, "Output quad mesh (.obj .off .ply), written atomically")->required();
+  CLI::Option* size = app->add_option("--size", opt->size, "Target quad edge length in input units")
+                          ->check(CLI::PositiveNumber);
+  CLI::Option* faces = app->add_option("--faces", opt->faces, "Approximate number of quads")
+                           ->check(CLI::PositiveNumber);
+  size->excludes(faces);
+  app->add_option("--report", opt->report, "JSON report (docs/formats.md), written atomically");
+  app->add_option("--skeleton", opt->skeleton, "Skeleton separatrices as OBJ polylines, written atomically");
+  add_quiet_flag(*app, opt->quiet);
+  return {app, [opt] {
+            QuadOptions options;
+            options.size = opt->size;
+            options.faces = opt->faces;
+            options.flatten.progress = stderr_progress("quad", opt->quiet);
+            const LoadedInput input = load_input(opt->input, options.flatten.progress);
+            print_warnings("quad", input.warnings.messages);   // before a later stage may fail
+            const QuadResult result = quad_pipeline(input, cone_spec_for(input, opt->cones), options);
+            write_quad_outputs(result, opt->out, opt->report, opt->skeleton);
+            std::cout << quad_summary_text(result) << "wrote " << opt->out
+                      << (opt->skeleton.empty() ? "" : ", " + opt->skeleton)
+                      << (opt->report.empty() ? "" : ", " + opt->report) << "\n";
+            return kOk;
+          }};
+}
+
+}  // namespace rq::cli

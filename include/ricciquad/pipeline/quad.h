@@ -1,0 +1,61 @@
+// The quad pipeline (issue 5; the paper's steps 2–6): flatten → skeleton → quantization →
+// extraction → metrics, refusing a quad mesh that is not conforming or has inverted quads.
+#pragma once
+#include <Eigen/Core>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "ricciquad/extract/extract_quads.h"
+#include "ricciquad/metrics/hausdorff.h"
+#include "ricciquad/metrics/quad_quality.h"
+#include "ricciquad/metrics/quad_topology.h"
+#include "ricciquad/pipeline/flatten.h"
+#include "ricciquad/quantize/quantize.h"
+#include "ricciquad/trace/skeleton.h"
+
+namespace rq {
+
+/// Choices of the quad pipeline; at most one of `size` and `faces` is set (> 0).
+struct QuadOptions {
+  double size = 0;   // --size: quad edge length in input units (0 = not given)
+  int faces = 0;     // --faces: approximate quad count (0 = not given)
+  FlattenOptions flatten;   // layout must be "seamless"; its progress sink reports every stage
+};
+
+/// Everything the quad pipeline computed.
+struct QuadResult {
+  FlattenResult flat;
+  Skeleton skeleton;
+  Quantization quantization;
+  double uv_per_input_unit = 1;   // sqrt(uv area / surface area): converts --size into uv units
+  QuadMesh quads;
+  QuadQuality quality;            // signed against the input surface normal at each quad
+  QuadTopology topology;
+  Hausdorff hausdorff;            // A = quad mesh, B = input surface
+  std::vector<std::pair<std::string, double>> seconds;   // flatten's stages, then the quad stages
+  double total_seconds = 0;
+};
+
+/// sqrt(uv area / surface area) of the per-corner uv (#F·3×2) of the triangles V, F: the scale
+/// of the flat metric, so a length h on the surface is about h·scale in uv.
+double uv_scale(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, const Eigen::MatrixXd& uv);
+
+/// Runs flatten (seamless), trace_skeleton, quantize_skeleton with the target size from
+/// `options` (size·uv_scale, target_size_for_faces, or default_target_size), extract_quads,
+/// quad_topology, quad_quality and hausdorff_distance to the input, then
+/// require_valid_quad_mesh. Throws InputError for bad options (both or a non-positive size or
+/// face count), NumericalError when the skeleton is not all rectangles or a stage fails.
+QuadResult quad_pipeline(const LoadedInput& input, const ConeSpec& cones, const QuadOptions& options = {});
+
+/// Throws NumericalError saying what is wrong unless the quad mesh is conforming and manifold,
+/// has the input's Euler characteristic and boundary-loop count and no inverted quad.
+void require_valid_quad_mesh(const QuadResult& result);
+
+/// Writes the quad mesh (by extension: .obj .off .ply) and, when the paths are not empty, the
+/// skeleton polylines (OBJ) and the JSON report; the report is checked for non-finite values
+/// first, every file is written atomically and a failure removes the files already written.
+void write_quad_outputs(const QuadResult& result, const std::string& quad_path, const std::string& report_path,
+                        const std::string& skeleton_path);
+
+}  // namespace rq

@@ -1,0 +1,148 @@
+// The quad pipeline: flatten → skeleton → quantization → extraction → metrics → checks.
+#include "ricciquad/pipeline/quad.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <filesystem>
+
+#include "ricciquad/core/error.h"
+#include "ricciquad/io/write_mesh.h"
+#include "ricciquad/metrics/triangle_tree.h"
+#include "ricciquad/pipeline/report.h"
+#include "stage_clock.h"
+
+namespace rq {
+namespace {
+
+void require_size_options(const QuadOptions& o) {
+  if (o.size != 0 && o.faces != 0)
+    throw InputError("quad: both a size and a face count were given; pass only one of --size and --faces");
+  if (!std::isfinite(o.size) || o.size < 0)
+    throw InputError("quad: --size must be a positive number (quad edge length in input units)");
+  if (o.faces < 0) throw InputError("quad: --faces must be a positive integer (approximate quad count)");
+  if (o.flatten.layout != "seamless")
+    throw InputError("quad: the quad pipeline needs the seamless layout, not \"" + o.flatten.layout + "\"");
+}
+
+/// Target quad edge length in uv units from the options (DESIGN.md §3.3 quantization).
+double target_size(const QuadOptions& o, const Skeleton& skeleton, double uv_per_unit, int input_faces) {
+  if (o.size > 0) return o.size * uv_per_unit;
+  if (o.faces > 0) return target_size_for_faces(skeleton, o.faces);
+  return default_target_size(skeleton, input_faces);
+}
+
+/// Per-quad unit normal of the input surface at the nearest input triangle to the quad's centroid.
+Eigen::MatrixXd surface_normals_at_quads(const QuadMesh& quads, const Eigen::MatrixXd& V, const Eigen::MatrixXi& F) {
+  const TriangleTree tree(V, F);
+  Eigen::MatrixXd normals(quads.Q.rows(), 3);
+  int hint = -1;
+  for (int q = 0; q < quads.Q.rows(); ++q) {
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (int j = 0; j < 4; ++j) centroid += quads.V.row(quads.Q(q, j)).transpose() / 4.0;
+    hint = tree.closest_point(centroid, hint).triangle;
+    const Eigen::Vector3d a = V.row(F(hint, 0)), b = V.row(F(hint, 1)), c = V.row(F(hint, 2));
+    normals.row(q) = (b - a).cross(c - a).normalized().transpose();
+  }
+  return normals;
+}
+
+}  // namespace
+
+double uv_scale(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, const Eigen::MatrixXd& uv) {
+  double surface = 0, flat = 0;
+  for (int f = 0; f < F.rows(); ++f) {
+    const Eigen::Vector3d a = V.row(F(f, 0)), b = V.row(F(f, 1)), c = V.row(F(f, 2));
+    surface += 0.5 * (b - a).cross(c - a).norm();
+    const Eigen::Vector2d p = uv.row(3 * f), q = uv.row(3 * f + 1), r = uv.row(3 * f + 2);
+    const Eigen::Vector2d e1 = q - p, e2 = r - p;
+    flat += 0.5 * std::abs(e1.x() * e2.y() - e1.y() * e2.x());
+  }
+  if (!(surface > 0) || !(flat > 0) || !std::isfinite(flat))
+    throw NumericalError("quad: the surface or its uv map has no area; cannot relate --size to the uv map");
+  return std::sqrt(flat / surface);
+}
+
+QuadResult quad_pipeline(const LoadedInput& input, const ConeSpec& cones, const QuadOptions& options) {
+  require_size_options(options);
+  const ProgressSink& progress = options.flatten.progress;
+  QuadResult r;
+  r.flat = flatten(input, cones, options.flatten);
+  r.seconds = r.flat.seconds;
+  StageClock clock(r.seconds);
+  const Mesh mesh(static_cast<int>(r.flat.V.rows()), r.flat.F);
+
+  if (progress) progress("skeleton: tracing the separatrices of " + std::to_string(r.flat.cones.cones.size()) + " cones");
+  r.skeleton = trace_skeleton(mesh, r.flat.seamless_layout, r.flat.cut, r.flat.cones.valence);
+  if (!r.skeleton.all_rectangles) {
+    int others = 0;
+    for (const SkeletonPatch& p : r.skeleton.patches) others += p.rectangle ? 0 : 1;
+    throw NumericalError("skeleton: " + std::to_string(others) + " of " + std::to_string(r.skeleton.patches.size()) +
+                         " patches are not rectangles (or nodes - arcs + patches != Euler characteristic); "
+                         "the seamless map is not accurate enough to quantize, refine the mesh or move the cones");
+  }
+  clock.done("skeleton");
+
+  r.uv_per_input_unit = uv_scale(r.flat.V, r.flat.F, r.flat.uv);
+  const double h = target_size(options, r.skeleton, r.uv_per_input_unit, static_cast<int>(input.F.rows()));
+  if (progress) progress("quantize: integer lengths of " + std::to_string(r.skeleton.arcs.size()) + " arcs");
+  r.quantization = quantize_skeleton(r.skeleton, h);
+  clock.done("quantize");
+
+  if (progress) progress("extract: quad grids of " + std::to_string(r.skeleton.patches.size()) + " patches");
+  r.quads = extract_quads(mesh, r.flat.V, r.flat.seamless_layout, r.skeleton, r.quantization);
+  clock.done("extract");
+
+  if (progress) progress("metrics: topology, quality and Hausdorff distance of " + std::to_string(r.quads.Q.rows()) + " quads");
+  r.topology = quad_topology(r.quads.V, r.quads.Q);
+  r.quality = quad_quality(r.quads.V, r.quads.Q, surface_normals_at_quads(r.quads, input.V, input.F));
+  r.hausdorff = hausdorff_distance(r.quads.V, r.quads.Q, input.V, input.F);
+  clock.done("metrics");
+
+  r.total_seconds = r.flat.total_seconds + clock.total();
+  require_valid_quad_mesh(r);
+  return r;
+}
+
+void require_valid_quad_mesh(const QuadResult& r) {
+  const QuadTopology& t = r.topology;
+  const std::string what = "quad: refusing to write the quad mesh: ";
+  if (!t.manifold)
+    throw NumericalError(what + "it is not manifold (" + std::to_string(t.degenerate_quads) + " degenerate quads, " +
+                         std::to_string(t.non_manifold_edges) + " non-manifold edges, " +
+                         std::to_string(t.inconsistent_edges) + " inconsistently oriented edges, " +
+                         std::to_string(t.non_manifold_vertices) + " pinched vertices)");
+  if (!t.conforming)
+    throw NumericalError(what + "it is not conforming (" + std::to_string(t.duplicated_vertices) +
+                         " duplicated vertices, " + std::to_string(t.t_junctions) + " T-junctions)");
+  const int loops = static_cast<int>(r.flat.input.boundary_loop_sizes.size());
+  if (t.euler != r.flat.input.euler || t.boundary_loops != loops)
+    throw NumericalError(what + "its Euler characteristic " + std::to_string(t.euler) + " and " +
+                         std::to_string(t.boundary_loops) + " boundary loops differ from the input's " +
+                         std::to_string(r.flat.input.euler) + " and " + std::to_string(loops));
+  if (r.quality.inverted > 0)
+    throw NumericalError(what + std::to_string(r.quality.inverted) + " of " + std::to_string(r.quads.Q.rows()) +
+                         " quads are inverted (scaled Jacobian <= 0, minimum " +
+                         std::to_string(r.quality.min_scaled_jacobian) + ")");
+}
+
+void write_quad_outputs(const QuadResult& result, const std::string& quad_path, const std::string& report_path,
+                        const std::string& skeleton_path) {
+  const std::string report = quad_report_json(result);   // refuses non-finite values before any write
+  std::vector<std::string> written;
+  try {
+    write_mesh(quad_path, result.quads.V, result.quads.Q);
+    written.push_back(quad_path);
+    if (!skeleton_path.empty()) {
+      write_polylines_obj(skeleton_path, skeleton_polylines(result.skeleton, result.flat.V));
+      written.push_back(skeleton_path);
+    }
+    if (!report_path.empty())
+      write_file_atomically(report_path, [&](std::ostream& out) { out << report << "\n"; });
+  } catch (...) {
+    std::error_code ignored;
+    for (const std::string& path : written) std::filesystem::remove(path, ignored);   // a failed run leaves no file
+    throw;
+  }
+}
+
+}  // namespace rq
