@@ -9,14 +9,7 @@
 namespace rq {
 namespace {
 
-std::string error_of(const std::string& text) {
-  try {
-    parse_cone_spec(text, "c.json");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string error_of(const std::string& text) { return test::input_error_message([&] { parse_cone_spec(text, "c.json"); }); }
 
 TEST(ConeSpecParse, ReadsVerticesPositionsAndCornerRules) {
   const ConeSpec s = parse_cone_spec(

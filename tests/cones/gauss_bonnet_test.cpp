@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_support.h"
+
 #include "ricciquad/core/error.h"
 #include "ricciquad/mesh/generators.h"
 
@@ -24,14 +26,7 @@ std::string cube_corner_cones(int count) {
   return s + "]}";
 }
 
-std::string error_of(const Case& c, const ConeSet& s) {
-  try {
-    require_gauss_bonnet(c.mesh, s);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string error_of(const Case& c, const ConeSet& s) { return test::input_error_message([&] { require_gauss_bonnet(c.mesh, s); }); }
 
 TEST(GaussBonnet, RectangleWithFourAutomaticCornersHolds) {
   const Case c(grid_rectangle(5, 3, 5.0, 3.0));

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_support.h"
+
 #include <cmath>
 
 #include "ricciquad/core/error.h"
@@ -16,14 +18,7 @@ struct Grid {
   Mesh mesh{static_cast<int>(a.V.rows()), a.F};
 };
 
-std::string error_of(const std::string& spec, const Grid& g) {
-  try {
-    resolve_cones(parse_cone_spec(spec, "c"), g.mesh, g.a.V);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string error_of(const std::string& spec, const Grid& g) { return test::input_error_message([&] { resolve_cones(parse_cone_spec(spec, "c"), g.mesh, g.a.V); }); }
 
 TEST(ResolveCones, SnapsPositionsAndSetsTargets) {
   const Grid g;

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_support.h"
+
 #include <cmath>
 #include <string>
 
@@ -24,14 +26,7 @@ TriangleArrays two_tori() {
   return out;
 }
 
-std::string message_of(const Mesh& m, const EdgeData<double>& l, const VertexData<double>& t) {
-  try {
-    checked_gauge_vertices(m, l, t);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string message_of(const Mesh& m, const EdgeData<double>& l, const VertexData<double>& t) { return test::input_error_message([&] { checked_gauge_vertices(m, l, t); }); }
 
 TEST(FlowInput, OneGaugeVertexPerComponent) {
   const TriangleArrays g = two_tori();

@@ -15,14 +15,7 @@ const std::string kOuter = R"("outer": {"polygon": [[0, 0], [4, 0], [4, 2], [0, 
 const std::string kTwoCircles =
     R"("holes": [{"circle": {"center": [1, 1], "radius": 0.4}}, {"circle": {"center": [3, 1], "radius": 0.4}}])";
 
-std::string error_of(const std::string& text) {
-  try {
-    parse_domain_spec(text, "d.json");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string error_of(const std::string& text) { return test::input_error_message([&] { parse_domain_spec(text, "d.json"); }); }
 
 TEST(DomainSpec, ReadsOuterHolesSizeAndCones) {
   const DomainSpec s = parse_domain_spec(

@@ -3,19 +3,14 @@
 
 #include <gtest/gtest.h>
 
+#include "test_support.h"
+
 #include "ricciquad/core/error.h"
 
 namespace rq {
 namespace {
 
-std::string header_error(const std::string& text) {
-  try {
-    parse_ply_header(text, "bad.ply");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string header_error(const std::string& text) { return test::input_error_message([&] { parse_ply_header(text, "bad.ply"); }); }
 
 TEST(PlyHeader, ParsesElementsPropertiesAndBodyOffset) {
   const std::string text =

@@ -35,14 +35,7 @@ std::map<std::string, std::string> manifest_column(const std::string& name) {
   return values;
 }
 
-std::string read_error(const std::string& path) {
-  try {
-    read_mesh(path);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string read_error(const std::string& path) { return test::input_error_message([&] { read_mesh(path); }); }
 
 TEST(ReadMesh, EverySharedMeshHasTheManifestCounts) {
   const auto vertices = manifest_column("V");

@@ -1,6 +1,8 @@
 // OBJ reader on in-memory files: every face-corner form, relative indices, ignored records, errors.
 #include <gtest/gtest.h>
 
+#include "test_support.h"
+
 #include <cmath>
 #include <string>
 
@@ -11,14 +13,7 @@ namespace rq {
 namespace {
 
 /// The InputError message read_obj gives for `text`, or "" when it reads fine.
-std::string obj_error(const std::string& text) {
-  try {
-    read_obj(text, "bad.obj");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string obj_error(const std::string& text) { return test::input_error_message([&] { read_obj(text, "bad.obj"); }); }
 
 TEST(ReadObj, ReadsEveryCornerFormAndKeepsPolygons) {
   const PolygonSoup soup = read_obj(

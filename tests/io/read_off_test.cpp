@@ -1,6 +1,8 @@
 // OFF reader on in-memory files: header variants, comments, polygons, colors, count mismatches.
 #include <gtest/gtest.h>
 
+#include "test_support.h"
+
 #include <string>
 
 #include "ricciquad/core/error.h"
@@ -9,14 +11,7 @@
 namespace rq {
 namespace {
 
-std::string off_error(const std::string& text) {
-  try {
-    read_off(text, "bad.off");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string off_error(const std::string& text) { return test::input_error_message([&] { read_off(text, "bad.off"); }); }
 
 const char* kSquare =
     "OFF\n"

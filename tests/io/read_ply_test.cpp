@@ -1,6 +1,8 @@
 // PLY reader: ascii and binary bodies written here, mixed property types, skipped elements, errors.
 #include <gtest/gtest.h>
 
+#include "test_support.h"
+
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -12,14 +14,7 @@
 namespace rq {
 namespace {
 
-std::string ply_error(const std::string& bytes) {
-  try {
-    read_ply(bytes, "bad.ply");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string ply_error(const std::string& bytes) { return test::input_error_message([&] { read_ply(bytes, "bad.ply"); }); }
 
 /// Appends binary values in a chosen byte order (independent of ByteReader).
 struct BinaryWriter {

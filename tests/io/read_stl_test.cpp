@@ -1,6 +1,8 @@
 // STL reader: binary (also when its header begins with "solid") and ASCII files written here.
 #include <gtest/gtest.h>
 
+#include "test_support.h"
+
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -11,14 +13,7 @@
 namespace rq {
 namespace {
 
-std::string stl_error(const std::string& bytes) {
-  try {
-    read_stl(bytes, "bad.stl");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string stl_error(const std::string& bytes) { return test::input_error_message([&] { read_stl(bytes, "bad.stl"); }); }
 
 void put_le32(std::string& out, std::uint32_t v) {
   for (int i = 0; i < 4; ++i) out += static_cast<char>((v >> (8 * i)) & 0xff);

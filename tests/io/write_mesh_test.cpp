@@ -56,14 +56,7 @@ void expect_same_faces(const Eigen::MatrixXi& F, const PolygonSoup& soup) {
   }
 }
 
-std::string write_error(const std::string& path, const Eigen::MatrixXd& V, const Eigen::MatrixXi& F) {
-  try {
-    write_mesh(path, V, F);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string write_error(const std::string& path, const Eigen::MatrixXd& V, const Eigen::MatrixXi& F) { return test::input_error_message([&] { write_mesh(path, V, F); }); }
 
 TEST(WriteMesh, RoundTripsAreBitExactForTrianglesAndQuads) {
   const std::string dir = test::temp_dir();

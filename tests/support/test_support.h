@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "ricciquad/core/error.h"
+
 namespace rq::test {
 
 /// Path of a mesh in ../shared/data/meshes.
@@ -25,5 +27,16 @@ struct CliResult {
 };
 /// Runs build/ricciquad with `args` (shell-quoted here), capturing stdout and stderr.
 CliResult run_cli(const std::vector<std::string>& args);
+
+/// The message of the InputError that `action` throws, or "" when it throws none.
+template <class Action>
+std::string input_error_message(Action&& action) {
+  try {
+    action();
+  } catch (const rq::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
 
 }  // namespace rq::test
