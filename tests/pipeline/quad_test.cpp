@@ -144,9 +144,7 @@ TEST_P(QuadEightExample, IsAValidQuadMeshWithThePrescribedSingularities) {
   expect_valid_quad_mesh(input, cone_spec_for(input, test::example(GetParam())));
 }
 
-INSTANTIATE_TEST_SUITE_P(Paper, QuadEightExample, testing::Values("eight-4.cones.json"));
-// Known failure, disabled so the suite terminates: eight-8 does not finish within 90 s.
-INSTANTIATE_TEST_SUITE_P(DISABLED_Paper, QuadEightExample, testing::Values("eight-8.cones.json"));
+INSTANTIATE_TEST_SUITE_P(Paper, QuadEightExample, testing::Values("eight-4.cones.json", "eight-8.cones.json"));
 
 TEST(QuadPipeline, FaceCountLandsWithinTwentyPercent) {
   const LoadedInput input = square_with_two_cones(0.05);
