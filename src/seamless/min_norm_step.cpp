@@ -1,17 +1,19 @@
 // Angle-change norm on edge log-lengths and the KKT solve for constrained minimal-norm steps.
 #include "ricciquad/seamless/min_norm_step.h"
 
-#include <Eigen/SparseCholesky>
-#include <vector>
+#include <Eigen/CholmodSupport>
+#include <Eigen/Dense>
+#include <string>
 
 #include "ricciquad/core/error.h"
 
 namespace rq {
 namespace {
 
-// δ of the quasi-definite KKT matrix and the refinement steps that remove its effect.
-constexpr double kRegularization = 1e-10;
-constexpr int kRefinements = 3;
+// δ of the quasi-definite KKT matrix K_δ = [M Jᵀ; J −δI] and the cap on the refinement steps that
+// remove its effect (each shrinks the error by about δ/(δ + σ_min(J·M⁻¹·Jᵀ))).
+constexpr double kRegularization = 1e-9;
+constexpr int kMaxRefinements = 12;
 
 }  // namespace
 
@@ -22,58 +24,77 @@ Eigen::SparseMatrix<double> angle_change_norm(const Eigen::SparseMatrix<double>&
   return Eigen::SparseMatrix<double>(D.transpose()) * w.asDiagonal() * D + identity_weight * identity;
 }
 
-// K = [M Jᵀ; J 0] is solved through the quasi-definite K_δ = [M Jᵀ; J −δI], which has an LDLᵀ
-// factorization for any ordering (Vanderbei 1995), plus iterative refinement against K.
+// K_δ·(d, μ) = (r₁, r₂) gives μ = (J·d − r₂)/δ and (M + JᵀJ/δ)·d = r₁ + Jᵀr₂/δ. With J = [J_s; L]
+// (L the dense rows), P = M + J_sᵀJ_s/δ is factorized sparsely and (P + LᵀL/δ)⁻¹ =
+// P⁻¹ − W·(δI + L·W)⁻¹·L·P⁻¹ with W = P⁻¹Lᵀ. Refinement iterates against K = [M Jᵀ; J 0].
 struct MinNormSolver::Impl {
-  Eigen::SparseMatrix<double> kkt, regularized;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
-  Eigen::Index n = 0, m = 0;
+  Eigen::SparseMatrix<double> M, J, L;
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> cholesky;
+  Eigen::MatrixXd W;                          // P⁻¹·Lᵀ
+  Eigen::PartialPivLU<Eigen::MatrixXd> small;  // δI + L·W
+  Eigen::Index n = 0, m = 0, dense = 0;
   bool analyzed = false;
+
+  Eigen::VectorXd solve_regularized(const Eigen::VectorXd& r1, const Eigen::VectorXd& r2, Eigen::VectorXd& mu) const {
+    const Eigen::VectorXd b = r1 + J.transpose() * (r2 / kRegularization);
+    Eigen::VectorXd d = cholesky.solve(b);
+    if (dense > 0) d -= W * small.solve(L * d);
+    mu = (J * d - r2) / kRegularization;
+    return d;
+  }
 };
 
 MinNormSolver::MinNormSolver() : impl_(std::make_unique<Impl>()) {}
 MinNormSolver::~MinNormSolver() = default;
 
-void MinNormSolver::factorize(const Eigen::SparseMatrix<double>& M, const Eigen::SparseMatrix<double>& J) {
+void MinNormSolver::factorize(const Eigen::SparseMatrix<double>& M, const Eigen::SparseMatrix<double>& J,
+                              int dense_rows) {
   Impl& s = *impl_;
   const Eigen::Index n = M.rows(), m = J.rows();
-  std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(static_cast<std::size_t>(M.nonZeros() + 2 * J.nonZeros() + m));
-  for (int k = 0; k < M.outerSize(); ++k)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(M, k); it; ++it)
-      entries.emplace_back(static_cast<int>(it.row()), static_cast<int>(it.col()), it.value());
-  for (int k = 0; k < J.outerSize(); ++k)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(J, k); it; ++it) {
-      entries.emplace_back(static_cast<int>(n + it.row()), static_cast<int>(it.col()), it.value());
-      entries.emplace_back(static_cast<int>(it.col()), static_cast<int>(n + it.row()), it.value());
-    }
-  s.kkt.resize(n + m, n + m);
-  s.kkt.setFromTriplets(entries.begin(), entries.end());
-  for (Eigen::Index i = n; i < n + m; ++i) entries.emplace_back(static_cast<int>(i), static_cast<int>(i), -kRegularization);
-  s.regularized.resize(n + m, n + m);
-  s.regularized.setFromTriplets(entries.begin(), entries.end());
-  if (!s.analyzed || s.n != n || s.m != m) {
-    s.ldlt.analyzePattern(s.regularized);
+  if (dense_rows < 0 || dense_rows > m)
+    throw InputError("seamless: " + std::to_string(dense_rows) + " dense rows requested of a constraint Jacobian with " +
+                     std::to_string(m) + " rows; pass a count between 0 and the row count");
+  s.M = M;
+  s.J = J;
+  const Eigen::Index sparse_rows = m - dense_rows;
+  const Eigen::SparseMatrix<double> Js = J.topRows(sparse_rows);
+  s.L = J.bottomRows(dense_rows);
+  const Eigen::SparseMatrix<double> P = M + Eigen::SparseMatrix<double>(Js.transpose()) * Js / kRegularization;
+  if (!s.analyzed || s.n != n || s.m != m || s.dense != dense_rows) {
+    s.cholesky.analyzePattern(P);
     s.analyzed = true;
     s.n = n;
     s.m = m;
+    s.dense = dense_rows;
   }
-  s.ldlt.factorize(s.regularized);
-  if (s.ldlt.info() != Eigen::Success)
+  s.cholesky.factorize(P);
+  if (s.cholesky.info() != Eigen::Success)
     throw NumericalError("seamless: the Newton step's KKT system could not be factorized (the constraint Jacobian lost rank)");
+  if (dense_rows == 0) return;
+  s.W = s.cholesky.solve(Eigen::MatrixXd(s.L.transpose()));
+  Eigen::MatrixXd small = s.L * s.W;
+  small.diagonal().array() += kRegularization;
+  s.small.compute(small);
 }
 
 Eigen::VectorXd MinNormSolver::solve(const Eigen::VectorXd& g, const Eigen::VectorXd& F) const {
   const Impl& s = *impl_;
-  Eigen::VectorXd rhs(s.n + s.m);
-  rhs.head(s.n) = -g;
-  rhs.tail(s.m) = -F;
-  Eigen::VectorXd x = s.ldlt.solve(rhs);
-  for (int i = 0; i < kRefinements; ++i) x += s.ldlt.solve(rhs - s.kkt * x);
-  const double residual = (rhs - s.kkt * x).norm();
-  if (!x.allFinite() || !(residual <= 1e-9 * (1 + rhs.norm())))
+  const Eigen::VectorXd r1 = -g, r2 = -F;
+  const double scale = 1 + std::sqrt(r1.squaredNorm() + r2.squaredNorm());
+  Eigen::VectorXd mu;
+  Eigen::VectorXd d = s.solve_regularized(r1, r2, mu);
+  double residual = 0;
+  for (int i = 0;; ++i) {
+    const Eigen::VectorXd e1 = r1 - s.M * d - s.J.transpose() * mu, e2 = r2 - s.J * d;
+    residual = std::sqrt(e1.squaredNorm() + e2.squaredNorm());
+    if (!(residual > 1e-12 * scale) || i == kMaxRefinements) break;
+    Eigen::VectorXd dmu;
+    d += s.solve_regularized(e1, e2, dmu);
+    mu += dmu;
+  }
+  if (!d.allFinite() || !(residual <= 1e-9 * scale))
     throw NumericalError("seamless: the Newton step's KKT system is singular (the constraint Jacobian lost rank)");
-  return x.head(s.n);
+  return d;
 }
 
 }  // namespace rq

@@ -193,7 +193,7 @@ SeamlessMetric seamless_metric(const Mesh& mesh, const EdgeData<double>& ricci_l
     const bool fresh = fresh_jacobian_needed;
     if (fresh)
       solver.factorize(angle_change_norm(D, (barrier.curvature.array() + 1.0).matrix(), kStepNormIdentityWeight),
-                       k.C * D);
+                       k.C * D, static_cast<int>(loops.size()));
     const Eigen::VectorXd g = max_abs(F) > kBarrierResidual ? Eigen::VectorXd(D.transpose() * barrier.gradient)
                                                             : Eigen::VectorXd::Zero(mesh.nEdges());
     const Eigen::VectorXd step = solver.solve(g, F);

@@ -17,6 +17,10 @@ Eigen::SparseMatrix<double> angle_change_norm(const Eigen::SparseMatrix<double>&
 /// Constrained minimal-norm steps argmin ½dᵀMd + gᵀd subject to J·d = −F, from the KKT system
 /// [M Jᵀ; J 0]; with M = I and g = 0 the step is −Jᵀ(JJᵀ)⁻¹F (Capouellez–Zorin 2024). The
 /// ordering and symbolic factorization are computed once, for the first pattern factorized.
+/// The multipliers are eliminated by the penalty form M + JᵀJ/δ of the quasi-definite K_δ (SPD,
+/// so CHOLMOD's supernodal Cholesky applies) and iterative refinement against K; the last
+/// `dense_rows` rows of J (holonomy loops, touching hundreds of edges) are kept out of that
+/// sparse matrix and added back by the Sherman–Morrison–Woodbury formula.
 class MinNormSolver {
  public:
   MinNormSolver();
@@ -24,8 +28,8 @@ class MinNormSolver {
   MinNormSolver(const MinNormSolver&) = delete;
   MinNormSolver& operator=(const MinNormSolver&) = delete;
   /// Factorizes the KKT matrix of M (#E×#E, SPD) and J (#rows×#E); every call must use the
-  /// same sparsity patterns. Throws NumericalError when it is singular (J lost rank).
-  void factorize(const Eigen::SparseMatrix<double>& M, const Eigen::SparseMatrix<double>& J);
+  /// same sparsity patterns and `dense_rows`. Throws NumericalError when it is singular (J lost rank).
+  void factorize(const Eigen::SparseMatrix<double>& M, const Eigen::SparseMatrix<double>& J, int dense_rows = 0);
   /// The step for gradient g (#E) and residual F (#rows) with the last factorization; throws
   /// NumericalError when the solve is inaccurate (a singular system).
   Eigen::VectorXd solve(const Eigen::VectorXd& g, const Eigen::VectorXd& F) const;
