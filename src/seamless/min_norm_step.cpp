@@ -3,6 +3,7 @@
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/Dense>
+#include <limits>
 #include <string>
 
 #include "ricciquad/core/error.h"
@@ -11,9 +12,12 @@ namespace rq {
 namespace {
 
 // δ of the quasi-definite KKT matrix K_δ = [M Jᵀ; J −δI] and the cap on the refinement steps that
-// remove its effect (each shrinks the error by about δ/(δ + σ_min(J·M⁻¹·Jᵀ))).
-constexpr double kRegularization = 1e-9;
+// remove its effect (each shrinks the error by about δ/(δ + σ_min(J·M⁻¹·Jᵀ)) until rounding, which
+// grows as 1/δ, stops it: 1e-8 balances the two).
+constexpr double kRegularization = 1e-8;
 constexpr int kMaxRefinements = 12;
+// Refinement stops at this relative KKT residual or once a step no longer halves the residual.
+constexpr double kRefinedResidual = 1e-12;
 
 }  // namespace
 
@@ -61,6 +65,10 @@ void MinNormSolver::factorize(const Eigen::SparseMatrix<double>& M, const Eigen:
   s.L = J.bottomRows(dense_rows);
   const Eigen::SparseMatrix<double> P = M + Eigen::SparseMatrix<double>(Js.transpose()) * Js / kRegularization;
   if (!s.analyzed || s.n != n || s.m != m || s.dense != dense_rows) {
+    // Nested dissection (METIS) fills P (2-ring pattern) about a third less than AMD; trying
+    // both, CHOLMOD's default, costs more time than the fill saves.
+    s.cholesky.cholmod().nmethods = 1;
+    s.cholesky.cholmod().method[0].ordering = CHOLMOD_METIS;
     s.cholesky.analyzePattern(P);
     s.analyzed = true;
     s.n = n;
@@ -83,11 +91,12 @@ Eigen::VectorXd MinNormSolver::solve(const Eigen::VectorXd& g, const Eigen::Vect
   const double scale = 1 + std::sqrt(r1.squaredNorm() + r2.squaredNorm());
   Eigen::VectorXd mu;
   Eigen::VectorXd d = s.solve_regularized(r1, r2, mu);
-  double residual = 0;
+  double residual = std::numeric_limits<double>::infinity();
   for (int i = 0;; ++i) {
     const Eigen::VectorXd e1 = r1 - s.M * d - s.J.transpose() * mu, e2 = r2 - s.J * d;
+    const double previous = residual;
     residual = std::sqrt(e1.squaredNorm() + e2.squaredNorm());
-    if (!(residual > 1e-12 * scale) || i == kMaxRefinements) break;
+    if (!(residual > kRefinedResidual * scale) || !(residual < 0.5 * previous) || i == kMaxRefinements) break;
     Eigen::VectorXd dmu;
     d += s.solve_regularized(e1, e2, dmu);
     mu += dmu;
