@@ -33,6 +33,11 @@ constexpr double kStepNormIdentityWeight = 1e-2;
 constexpr double kBarrierAngle = M_PI / 18;
 // Below this max |constraint| (radians) the barrier only shapes the step norm.
 constexpr double kBarrierResidual = 1e-6;
+// Newton is declared hopeless after this many consecutive fresh steps damped to at most
+// kStalledStep (the linearization no longer predicts the constraints: a quadratically convergent
+// Newton takes full steps once it is close, so repeated collapse means it is not getting close).
+constexpr int kMaxStalledSteps = 4;
+constexpr double kStalledStep = 1.0 / 16;
 
 /// The constraints as a linear map of the corner angles: F(λ) = C·θ(λ) − target.
 struct Constraints {
@@ -145,7 +150,9 @@ std::string failure_message(const Constraints& k, const Eigen::VectorXd& F, int 
   s << "seamless: the holonomy condition (angle sums at their targets, handle loops and boundary alignments "
        "rounded to multiples of π/2) cannot be met with this cone set on this triangulation: "
     << why << " after " << iterations << " iterations; worst is " << worst_constraint(k, F) << ", off by "
-    << max_abs(F) << " rad; add or move cones, or refine the mesh (refine_around_cones / loop_subdivision)";
+    << max_abs(F) << " rad; use more cones of smaller angle (e.g. on the genus-2 eight four of valence 6 or eight "
+       "of valence 5, examples/eight-4 or eight-8 instead of one of valence 12), move them, or refine the mesh "
+       "(refine_around_cones / loop_subdivision)";
   return s.str();
 }
 
@@ -181,6 +188,7 @@ SeamlessMetric seamless_metric(const Mesh& mesh, const EdgeData<double>& ricci_l
   // a slow or damped step, or a failed chord step, triggers a fresh Jacobian.
   MinNormSolver solver;
   bool fresh_jacobian_needed = true;
+  int stalled_steps = 0;
   while (max_abs(F) > options.tolerance) {
     if (result.iterations >= options.max_iterations)
       throw NumericalError(failure_message(k, F, result.iterations, "Newton did not converge"));
@@ -191,12 +199,19 @@ SeamlessMetric seamless_metric(const Mesh& mesh, const EdgeData<double>& ricci_l
     // is dropped so the Newton iteration converges quadratically).
     const AngleBarrier barrier = small_angle_barrier(angles, kBarrierAngle);
     const bool fresh = fresh_jacobian_needed;
-    if (fresh)
-      solver.factorize(angle_change_norm(D, (barrier.curvature.array() + 1.0).matrix(), kStepNormIdentityWeight),
-                       k.C * D, static_cast<int>(loops.size()));
     const Eigen::VectorXd g = max_abs(F) > kBarrierResidual ? Eigen::VectorXd(D.transpose() * barrier.gradient)
                                                             : Eigen::VectorXd::Zero(mesh.nEdges());
-    const Eigen::VectorXd step = solver.solve(g, F);
+    Eigen::VectorXd step;
+    try {
+      if (fresh)
+        solver.factorize(angle_change_norm(D, (barrier.curvature.array() + 1.0).matrix(), kStepNormIdentityWeight),
+                         k.C * D, static_cast<int>(loops.size()));
+      step = solver.solve(g, F);
+    } catch (const NumericalError&) {
+      throw NumericalError(failure_message(k, F, result.iterations,
+                                           "the constraint Jacobian lost rank (the linearized holonomy "
+                                           "constraints have no solution)"));
+    }
     if (!step.allFinite())
       throw NumericalError(failure_message(k, F, result.iterations, "the Newton step is not finite"));
 
@@ -236,6 +251,11 @@ SeamlessMetric seamless_metric(const Mesh& mesh, const EdgeData<double>& ricci_l
     }
     ++result.iterations;
     result.residual_history.push_back(max_abs(F));
+    stalled_steps = fresh && t <= kStalledStep ? stalled_steps + 1 : 0;
+    if (stalled_steps >= kMaxStalledSteps)
+      throw NumericalError(failure_message(k, F, result.iterations,
+                                           "Newton's step collapsed to at most 1/16 for " +
+                                               std::to_string(kMaxStalledSteps) + " fresh steps in a row"));
     if (options.progress) {
       std::ostringstream s;
       s << "seamless: iteration " << result.iterations << (fresh ? "" : " (chord)") << ", max constraint error "
