@@ -33,11 +33,6 @@ constexpr double kStepNormIdentityWeight = 1e-2;
 constexpr double kBarrierAngle = M_PI / 18;
 // Below this max |constraint| (radians) the barrier only shapes the step norm.
 constexpr double kBarrierResidual = 1e-6;
-// Newton is declared hopeless after this many consecutive fresh steps damped to at most
-// kStalledStep (the linearization no longer predicts the constraints: a quadratically convergent
-// Newton takes full steps once it is close, so repeated collapse means it is not getting close).
-constexpr int kMaxStalledSteps = 4;
-constexpr double kStalledStep = 1.0 / 16;
 
 /// The constraints as a linear map of the corner angles: F(λ) = C·θ(λ) − target.
 struct Constraints {
@@ -188,7 +183,6 @@ SeamlessMetric seamless_metric(const Mesh& mesh, const EdgeData<double>& ricci_l
   // a slow or damped step, or a failed chord step, triggers a fresh Jacobian.
   MinNormSolver solver;
   bool fresh_jacobian_needed = true;
-  int stalled_steps = 0;
   while (max_abs(F) > options.tolerance) {
     if (result.iterations >= options.max_iterations)
       throw NumericalError(failure_message(k, F, result.iterations, "Newton did not converge"));
@@ -251,11 +245,6 @@ SeamlessMetric seamless_metric(const Mesh& mesh, const EdgeData<double>& ricci_l
     }
     ++result.iterations;
     result.residual_history.push_back(max_abs(F));
-    stalled_steps = fresh && t <= kStalledStep ? stalled_steps + 1 : 0;
-    if (stalled_steps >= kMaxStalledSteps)
-      throw NumericalError(failure_message(k, F, result.iterations,
-                                           "Newton's step collapsed to at most 1/16 for " +
-                                               std::to_string(kMaxStalledSteps) + " fresh steps in a row"));
     if (options.progress) {
       std::ostringstream s;
       s << "seamless: iteration " << result.iterations << (fresh ? "" : " (chord)") << ", max constraint error "
