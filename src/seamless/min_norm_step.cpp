@@ -16,7 +16,7 @@ namespace {
 // grows as 1/δ, stops it: 1e-8 balances the two).
 constexpr double kRegularization = 1e-8;
 constexpr int kMaxRefinements = 12;
-// Refinement stops at this relative KKT residual or once a step no longer halves the residual.
+// Refinement stops at this relative KKT residual or once a step no longer reduces the residual.
 constexpr double kRefinedResidual = 1e-12;
 
 }  // namespace
@@ -96,7 +96,7 @@ Eigen::VectorXd MinNormSolver::solve(const Eigen::VectorXd& g, const Eigen::Vect
     const Eigen::VectorXd e1 = r1 - s.M * d - s.J.transpose() * mu, e2 = r2 - s.J * d;
     const double previous = residual;
     residual = std::sqrt(e1.squaredNorm() + e2.squaredNorm());
-    if (!(residual > kRefinedResidual * scale) || !(residual < 0.5 * previous) || i == kMaxRefinements) break;
+    if (!(residual > kRefinedResidual * scale) || !(residual < previous) || i == kMaxRefinements) break;
     Eigen::VectorXd dmu;
     d += s.solve_regularized(e1, e2, dmu);
     mu += dmu;
