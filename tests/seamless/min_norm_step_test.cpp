@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 
+#include "ricciquad/core/error.h"
 #include "ricciquad/mesh/generators.h"
 #include "ricciquad/mesh/intrinsic_geometry.h"
 #include "ricciquad/seamless/angle_jacobian.h"
@@ -80,6 +81,25 @@ TEST(MinNormStep, RefactorizingWithNewValuesReusesThePattern) {
   const Eigen::VectorXd d = solver.solve(Eigen::VectorXd::Zero(20), F);
   EXPECT_LT((3.0 * J * d + F).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_LT((d - min_norm_step(I, Eigen::VectorXd::Zero(20), J, F) / 3.0).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(MinNormStep, DenseRowsByWoodburyGiveTheSameStep) {
+  // Trailing rows touching every unknown (like holonomy loops) eliminated separately must not
+  // change the step.
+  const TriangleArrays g = grid_rectangle(5, 5, 1.0, 1.0);
+  const Mesh mesh(static_cast<int>(g.V.rows()), g.F);
+  const Eigen::SparseMatrix<double> D = corner_angle_jacobian(mesh, edge_lengths(mesh, g.V));
+  const Eigen::SparseMatrix<double> M = angle_change_norm(D, Eigen::VectorXd::Ones(mesh.nCorners()), 1e-2);
+  Eigen::MatrixXd Jd = Eigen::MatrixXd(random_sparse(12, mesh.nEdges(), 3));
+  Jd.bottomRows(2) = Eigen::MatrixXd::Random(2, mesh.nEdges());
+  const Eigen::SparseMatrix<double> J = Jd.sparseView();
+  const Eigen::VectorXd F = Eigen::VectorXd::LinSpaced(12, -0.3, 0.4), grad = Eigen::VectorXd::LinSpaced(mesh.nEdges(), 1, -1);
+  MinNormSolver split;
+  split.factorize(M, J, 2);
+  const Eigen::VectorXd d = split.solve(grad, F);
+  EXPECT_LT((d - min_norm_step(M, grad, J, F)).cwiseAbs().maxCoeff(), 1e-10);
+  EXPECT_LT((J * d + F).cwiseAbs().maxCoeff(), 1e-10);
+  EXPECT_THROW(split.factorize(M, J, 13), InputError);
 }
 
 TEST(MinNormStep, DependentConstraintsAreRefused) {
