@@ -145,7 +145,9 @@ std::string failure_message(const Constraints& k, const Eigen::VectorXd& F, int 
   s << "seamless: the holonomy condition (angle sums at their targets, handle loops and boundary alignments "
        "rounded to multiples of π/2) cannot be met with this cone set on this triangulation: "
     << why << " after " << iterations << " iterations; worst is " << worst_constraint(k, F) << ", off by "
-    << max_abs(F) << " rad; add or move cones, or refine the mesh (refine_around_cones / loop_subdivision)";
+    << max_abs(F) << " rad; use more cones of smaller angle (e.g. on the genus-2 eight four of valence 6 or eight "
+       "of valence 5, examples/eight-4 or eight-8 instead of one of valence 12), move them, or refine the mesh "
+       "(refine_around_cones / loop_subdivision)";
   return s.str();
 }
 
@@ -191,12 +193,19 @@ SeamlessMetric seamless_metric(const Mesh& mesh, const EdgeData<double>& ricci_l
     // is dropped so the Newton iteration converges quadratically).
     const AngleBarrier barrier = small_angle_barrier(angles, kBarrierAngle);
     const bool fresh = fresh_jacobian_needed;
-    if (fresh)
-      solver.factorize(angle_change_norm(D, (barrier.curvature.array() + 1.0).matrix(), kStepNormIdentityWeight),
-                       k.C * D);
     const Eigen::VectorXd g = max_abs(F) > kBarrierResidual ? Eigen::VectorXd(D.transpose() * barrier.gradient)
                                                             : Eigen::VectorXd::Zero(mesh.nEdges());
-    const Eigen::VectorXd step = solver.solve(g, F);
+    Eigen::VectorXd step;
+    try {
+      if (fresh)
+        solver.factorize(angle_change_norm(D, (barrier.curvature.array() + 1.0).matrix(), kStepNormIdentityWeight),
+                         k.C * D, static_cast<int>(loops.size()));
+      step = solver.solve(g, F);
+    } catch (const NumericalError&) {
+      throw NumericalError(failure_message(k, F, result.iterations,
+                                           "the constraint Jacobian lost rank (the linearized holonomy "
+                                           "constraints have no solution)"));
+    }
     if (!step.allFinite())
       throw NumericalError(failure_message(k, F, result.iterations, "the Newton step is not finite"));
 
