@@ -2,6 +2,7 @@
 #include <glpk.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -13,6 +14,17 @@
 
 namespace rq {
 namespace {
+
+/// Wall-clock guard for glp_intopt: GLPK's own tm_lim is not checked in every phase, so the
+/// branch-and-cut callback stops the search once the deadline has passed.
+struct SearchDeadline {
+  std::chrono::steady_clock::time_point end;
+};
+
+void stop_after_deadline(glp_tree* tree, void* info) {
+  if (std::chrono::steady_clock::now() > static_cast<const SearchDeadline*>(info)->end) glp_ios_terminate(tree);
+}
+
 
 /// Owns a GLPK problem object.
 struct ProblemDeleter {
@@ -84,13 +96,23 @@ Quantization quantize_skeleton(const Skeleton& skeleton, double target_size, con
 
   glp_iocp parm;
   glp_init_iocp(&parm);
-  parm.presolve = GLP_ON;
+  parm.presolve = GLP_OFF;   // GLPK's MIP presolver looped on 40-arc skeletons: solve the relaxation first
+  glp_smcp simplex;
+  glp_init_smcp(&simplex);
+  simplex.msg_lev = GLP_MSG_OFF;
+  if (glp_simplex(lp.get(), &simplex) != 0 || glp_get_status(lp.get()) != GLP_OPT)
+    throw NumericalError("quantize: the LP relaxation of the arc-length problem has no optimum (" +
+                         std::to_string(skeleton.patches.size()) + " patches)");
   parm.msg_lev = GLP_MSG_OFF;
   parm.mir_cuts = GLP_ON;    // mixed-integer rounding and Gomory cuts tighten the L1 relaxation
-  parm.gmi_cuts = GLP_ON;
-  parm.fp_heur = GLP_ON;     // feasibility pump: an early incumbent for the gap test
+  parm.gmi_cuts = GLP_OFF;   // Gomory cut generation ignores tm_lim and ran for minutes on 100-patch skeletons
+  parm.fp_heur = GLP_OFF;
   parm.mip_gap = options.relative_gap;
   parm.tm_lim = static_cast<int>(std::min(options.time_limit_seconds * 1000, 2.0e9));
+  SearchDeadline deadline{std::chrono::steady_clock::now() +
+                          std::chrono::milliseconds(static_cast<long long>(parm.tm_lim))};
+  parm.cb_func = stop_after_deadline;
+  parm.cb_info = &deadline;
   const int code = glp_intopt(lp.get(), &parm);
   const int status = glp_mip_status(lp.get());
   if (code == GLP_ENOPFS || code == GLP_ENODFS || status == GLP_NOFEAS)
