@@ -53,17 +53,7 @@ LaplacianPattern laplacian_pattern(const Mesh& mesh, const std::vector<int>& pin
 }
 
 CornerData<double> corner_cotans(const Mesh& mesh, const EdgeData<double>& lengths) {
-  CornerData<double> cot(static_cast<std::size_t>(mesh.nCorners()));
-  for (int f = 0; f < mesh.nFaces(); ++f) {
-    const Halfedge h0 = mesh.halfedge(Face{f});
-    const Halfedge h1 = mesh.next(h0), h2 = mesh.next(h1);
-    const double l0 = lengths[mesh.edge(h0)], l1 = lengths[mesh.edge(h1)], l2 = lengths[mesh.edge(h2)];
-    // As in corner_angles: the corner at tail(h0) is opposite h1, and so on.
-    cot[mesh.corner(h0)] = triangle_cotan(l1, l2, l0);
-    cot[mesh.corner(h1)] = triangle_cotan(l2, l0, l1);
-    cot[mesh.corner(h2)] = triangle_cotan(l0, l1, l2);
-  }
-  return cot;
+  return corner_values(mesh, lengths, triangle_cotan);
 }
 
 void assemble_cotan_laplacian(const Mesh& mesh, const LaplacianPattern& pattern, const CornerData<double>& cotans,

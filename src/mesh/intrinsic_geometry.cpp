@@ -30,18 +30,23 @@ double triangle_cotan(double a, double b, double c) {
   return (b * b + c * c - a * a) / area4;
 }
 
-CornerData<double> corner_angles(const Mesh& mesh, const EdgeData<double>& lengths) {
-  CornerData<double> angles(static_cast<std::size_t>(mesh.nCorners()));
+CornerData<double> corner_values(const Mesh& mesh, const EdgeData<double>& lengths,
+                                 double (*formula)(double opposite, double b, double c)) {
+  CornerData<double> values(static_cast<std::size_t>(mesh.nCorners()));
   for (int f = 0; f < mesh.nFaces(); ++f) {
     const Halfedge h0 = mesh.halfedge(Face{f});
     const Halfedge h1 = mesh.next(h0), h2 = mesh.next(h1);
     const double l0 = lengths[mesh.edge(h0)], l1 = lengths[mesh.edge(h1)], l2 = lengths[mesh.edge(h2)];
     // The corner at tail(h0) is opposite h1, at tail(h1) opposite h2, at tail(h2) opposite h0.
-    angles[mesh.corner(h0)] = triangle_angle(l1, l2, l0);
-    angles[mesh.corner(h1)] = triangle_angle(l2, l0, l1);
-    angles[mesh.corner(h2)] = triangle_angle(l0, l1, l2);
+    values[mesh.corner(h0)] = formula(l1, l2, l0);
+    values[mesh.corner(h1)] = formula(l2, l0, l1);
+    values[mesh.corner(h2)] = formula(l0, l1, l2);
   }
-  return angles;
+  return values;
+}
+
+CornerData<double> corner_angles(const Mesh& mesh, const EdgeData<double>& lengths) {
+  return corner_values(mesh, lengths, triangle_angle);
 }
 
 VertexData<double> angle_sums(const Mesh& mesh, const CornerData<double>& angles) {

@@ -17,6 +17,10 @@ double triangle_angle(double a, double b, double c);
 /// Cotangent of the angle opposite a; 0 for a degenerate triangle (extended energy, BPS 2015).
 double triangle_cotan(double a, double b, double c);
 
+/// `formula(opposite side, other side, other side)` evaluated at every corner from per-edge lengths.
+CornerData<double> corner_values(const Mesh& mesh, const EdgeData<double>& lengths,
+                                 double (*formula)(double opposite, double b, double c));
+
 /// Interior angle at every corner from per-edge lengths.
 CornerData<double> corner_angles(const Mesh& mesh, const EdgeData<double>& lengths);
 
