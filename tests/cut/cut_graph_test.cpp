@@ -193,17 +193,7 @@ std::vector<int> far_apart_interior_vertices(const Mesh& mesh, const Eigen::Matr
   std::vector<int> pool;
   for (int v = 0; v < mesh.nVertices(); ++v)
     if (!mesh.isBoundary(Vertex{v})) pool.push_back(v);
-  std::vector<int> chosen{pool.front()};
-  std::vector<double> distance(pool.size(), std::numeric_limits<double>::infinity());
-  while (static_cast<int>(chosen.size()) < k) {
-    std::size_t best = 0;
-    for (std::size_t i = 0; i < pool.size(); ++i) {
-      distance[i] = std::min(distance[i], (V.row(pool[i]) - V.row(chosen.back())).norm());
-      if (distance[i] > distance[best]) best = i;
-    }
-    chosen.push_back(pool[best]);
-  }
-  return chosen;
+  return test::farthest_point_sample(V, pool, k);
 }
 
 TEST(CutGraph, EverySharedMeshIsCutIntoADiskThroughFarApartCones) {

@@ -171,21 +171,6 @@ TEST(Layout, PlanarSharedMeshesAreReproducedUpToARigidMotion) {
   EXPECT_GE(planar, 2);   // mouth.obj (an annulus: its cut joins the loops) and robot.obj
 }
 
-/// k vertices of `pool` far apart (farthest-point sampling by Euclidean distance).
-std::vector<int> far_apart(const Eigen::MatrixXd& V, const std::vector<int>& pool, int k) {
-  std::vector<int> chosen{pool.front()};
-  std::vector<double> distance(pool.size(), std::numeric_limits<double>::infinity());
-  while (static_cast<int>(chosen.size()) < k) {
-    std::size_t best = 0;
-    for (std::size_t i = 0; i < pool.size(); ++i) {
-      distance[i] = std::min(distance[i], (V.row(pool[i]) - V.row(chosen.back())).norm());
-      if (distance[i] > distance[best]) best = i;
-    }
-    chosen.push_back(pool[best]);
-  }
-  return chosen;
-}
-
 TEST(Layout, RicciFlatMetricsOfSharedMeshesLayOutFaithfully) {
   // Cones valid for Gauss–Bonnet: 8 of valence 3 on a closed genus-0 surface, none on a torus,
   // 4 boundary corners of valence 1 on a disk, 2 interior cones of valence 6 on head (χ = −1).
@@ -200,15 +185,15 @@ TEST(Layout, RicciFlatMetricsOfSharedMeshesLayOutFaithfully) {
     VertexData<char> singular(static_cast<std::size_t>(mesh.nVertices()), 0);
     for (int v = 0; v < mesh.nVertices(); ++v) target[v] = mesh.isBoundary(Vertex{v}) ? M_PI : 2 * M_PI;
     if (t.boundary_loop_sizes.empty() && t.genus == 0) {
-      cones = far_apart(valid.V, interior, 8);
+      cones = test::farthest_point_sample(valid.V, interior, 8);
       for (int c : cones) target[c] = 3 * M_PI / 2;
     } else if (t.boundary_loop_sizes.size() == 1) {
-      for (int c : far_apart(valid.V, boundary, 4)) {
+      for (int c : test::farthest_point_sample(valid.V, boundary, 4)) {
         target[c] = M_PI / 2;
         singular[c] = 1;
       }
     } else if (t.euler == -1) {
-      cones = far_apart(valid.V, interior, 2);
+      cones = test::farthest_point_sample(valid.V, interior, 2);
       for (int c : cones) target[c] = 3 * M_PI;
     }
     for (int c : cones) singular[c] = 1;

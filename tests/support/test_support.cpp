@@ -3,7 +3,9 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <atomic>
+#include <limits>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -68,6 +70,20 @@ CliResult run_cli(const std::vector<std::string>& args) {
   r.err = read_text(dir + "/err");
   std::filesystem::remove_all(dir);
   return r;
+}
+
+std::vector<int> farthest_point_sample(const Eigen::MatrixXd& V, const std::vector<int>& pool, int k) {
+  std::vector<int> chosen{pool.front()};
+  std::vector<double> distance(pool.size(), std::numeric_limits<double>::infinity());
+  while (static_cast<int>(chosen.size()) < k) {
+    std::size_t best = 0;
+    for (std::size_t i = 0; i < pool.size(); ++i) {
+      distance[i] = std::min(distance[i], (V.row(pool[i]) - V.row(chosen.back())).norm());
+      if (distance[i] > distance[best]) best = i;
+    }
+    chosen.push_back(pool[best]);
+  }
+  return chosen;
 }
 
 }  // namespace rq::test

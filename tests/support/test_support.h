@@ -1,5 +1,6 @@
 // Shared helpers for the GoogleTest suites: data paths, temp folders, running the CLI.
 #pragma once
+#include <Eigen/Core>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,10 @@ struct CliResult {
 };
 /// Runs build/ricciquad with `args` (shell-quoted here), capturing stdout and stderr.
 CliResult run_cli(const std::vector<std::string>& args);
+
+/// k indices of `pool` far apart: farthest-point sampling by Euclidean distance between rows of
+/// V, starting at pool.front() (cone placement for property tests).
+std::vector<int> farthest_point_sample(const Eigen::MatrixXd& V, const std::vector<int>& pool, int k);
 
 /// The message of the InputError that `action` throws, or "" when it throws none.
 template <class Action>
