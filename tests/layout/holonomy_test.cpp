@@ -13,6 +13,14 @@
 namespace rq {
 namespace {
 
+/// The 8 corners of cube_surface(n, false): its cone vertices (angle 3π/2).
+std::vector<int> cube_corners(const TriangleArrays& cube) {
+  std::vector<int> corners;
+  for (int v = 0; v < cube.V.rows(); ++v)
+    if (cube.V.row(v).cwiseAbs().minCoeff() == 1.0) corners.push_back(v);
+  return corners;
+}
+
 /// Largest distance between a segment side's uv mapped by the segment's motion and the other side.
 double max_side_mismatch(const Mesh& mesh, const Layout& l, const CutSegment& s) {
   const RigidMotion motion{s.rotation, s.translation};
@@ -64,13 +72,9 @@ TEST(Holonomy, CubeHasQuarterTurnRotations) {
   const TriangleArrays cube = cube_surface(6, false);
   const Mesh mesh(static_cast<int>(cube.V.rows()), cube.F);
   const EdgeData<double> lengths = edge_lengths(mesh, cube.V);
-  std::vector<int> cones;
+  const std::vector<int> cones = cube_corners(cube);
   VertexData<char> singular(static_cast<std::size_t>(mesh.nVertices()), 0);
-  for (int v = 0; v < cube.V.rows(); ++v)
-    if (cube.V.row(v).cwiseAbs().minCoeff() == 1.0) {
-      cones.push_back(v);
-      singular[v] = 1;
-    }
+  for (int v : cones) singular[v] = 1;
   const CutGraph cut = cut_graph(mesh, lengths, cones);
   const Layout l = layout(mesh, lengths, cut, singular);
   const Holonomy h = holonomy(mesh, cut, l, singular);
@@ -122,9 +126,7 @@ TEST(Holonomy, EdgeTransitionMatchesItsSegmentAndIsTrivialOffTheCut) {
   const TriangleArrays cube = cube_surface(3, false);
   const Mesh mesh(static_cast<int>(cube.V.rows()), cube.F);
   const EdgeData<double> lengths = edge_lengths(mesh, cube.V);
-  std::vector<int> cones;
-  for (int v = 0; v < cube.V.rows(); ++v)
-    if (cube.V.row(v).cwiseAbs().minCoeff() == 1.0) cones.push_back(v);
+  const std::vector<int> cones = cube_corners(cube);
   const CutGraph cut = cut_graph(mesh, lengths, cones);
   const VertexData<char> singular = singular_vertices(mesh, lengths);
   const Layout l = layout(mesh, lengths, cut, singular);
