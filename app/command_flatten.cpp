@@ -1,10 +1,13 @@
-// `ricciquad flatten INPUT [--cones C.json] -o OUT.obj [--report R.json]`: the flat cone metric (issue 3 §4).
+// `ricciquad flatten INPUT [--cones C.json] -o OUT.obj [--report R.json] [--svg S] [--png P] [--draw L]`:
+// the flat cone metric (issue 3 §4) and its pictures (issue 6).
 #include <iostream>
 #include <memory>
 
 #include "cli_common.h"
+#include "picture_options.h"
 #include "ricciquad/pipeline/flatten.h"
 #include "ricciquad/pipeline/report.h"
+#include "ricciquad/pipeline/scene_of.h"
 
 namespace rq::cli {
 
@@ -12,6 +15,7 @@ Command add_flatten_command(CLI::App& root) {
   struct Options {
     std::string input, cones, out, report, layout = "seamless";
     bool quiet = false;
+    PictureOptions pictures;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* app = root.add_subcommand(
@@ -29,6 +33,7 @@ Command add_flatten_command(CLI::App& root) {
                   "deformation) or ricci (the pure Ricci-flow layout)")
       ->check(CLI::IsMember({"seamless", "ricci"}))
       ->capture_default_str();
+  add_picture_options(*app, opt->pictures, "checkerboard,cones");
   add_quiet_flag(*app, opt->quiet);
   return {app, [opt] {
             FlattenOptions options;
@@ -36,10 +41,13 @@ Command add_flatten_command(CLI::App& root) {
             options.progress = stderr_progress("flatten", opt->quiet);
             const LoadedInput input = load_input(opt->input, options.progress);
             print_warnings("flatten", input.warnings.messages);   // before a later stage may fail
+            const PictureRequest pictures = checked_picture_request(opt->pictures, input.V);
             const FlattenResult result = flatten(input, cone_spec_for(input, opt->cones), options);
             write_flatten_outputs(result, opt->out, opt->report);
+            write_pictures_after([&] { return scene_of(result); }, pictures, {opt->out, opt->report});
             std::cout << flatten_summary_text(result) << "wrote " << opt->out
-                      << (opt->report.empty() ? "" : " and " + opt->report) << "\n";
+                      << (opt->report.empty() ? "" : " and " + opt->report) << "\n"
+                      << pictures_written_text(pictures);
             return kOk;
           }};
 }

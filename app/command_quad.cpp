@@ -1,11 +1,14 @@
 // `ricciquad quad INPUT [--cones C.json] -o QUAD.obj [--size H | --faces N] [--report R.json]
-// [--skeleton S.obj]`: the conforming quad mesh (issue 5 §5).
+// [--skeleton S.obj] [--svg S] [--png P] [--draw L]`: the conforming quad mesh (issue 5 §5) and its
+// pictures (issue 6).
 #include <iostream>
 #include <memory>
 
 #include "cli_common.h"
+#include "picture_options.h"
 #include "ricciquad/pipeline/quad.h"
 #include "ricciquad/pipeline/report.h"
+#include "ricciquad/pipeline/scene_of.h"
 
 namespace rq::cli {
 
@@ -15,6 +18,7 @@ Command add_quad_command(CLI::App& root) {
     double size = 0;
     int faces = 0;
     bool quiet = false;
+    PictureOptions pictures;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* app = root.add_subcommand(
@@ -33,6 +37,7 @@ Command add_quad_command(CLI::App& root) {
   size->excludes(faces);
   app->add_option("--report", opt->report, "JSON report (docs/formats.md), written atomically");
   app->add_option("--skeleton", opt->skeleton, "Skeleton separatrices as OBJ polylines, written atomically");
+  add_picture_options(*app, opt->pictures, "quads,skeleton,cones");
   add_quiet_flag(*app, opt->quiet);
   return {app, [opt] {
             QuadOptions options;
@@ -41,11 +46,14 @@ Command add_quad_command(CLI::App& root) {
             options.flatten.progress = stderr_progress("quad", opt->quiet);
             const LoadedInput input = load_input(opt->input, options.flatten.progress);
             print_warnings("quad", input.warnings.messages);   // before a later stage may fail
+            const PictureRequest pictures = checked_picture_request(opt->pictures, input.V);
             const QuadResult result = quad_pipeline(input, cone_spec_for(input, opt->cones), options);
             write_quad_outputs(result, opt->out, opt->report, opt->skeleton);
+            write_pictures_after([&] { return scene_of(result); }, pictures, {opt->out, opt->report, opt->skeleton});
             std::cout << quad_summary_text(result) << "wrote " << opt->out
                       << (opt->skeleton.empty() ? "" : ", " + opt->skeleton)
-                      << (opt->report.empty() ? "" : ", " + opt->report) << "\n";
+                      << (opt->report.empty() ? "" : ", " + opt->report) << "\n"
+                      << pictures_written_text(pictures);
             return kOk;
           }};
 }
