@@ -56,7 +56,7 @@ SceneLayers parse_layers(const std::string& list) {
   for (std::string raw; std::getline(words, raw, ',');) {
     const std::string word = trimmed(raw);
     if (word.empty())
-      throw InputError("--draw: an empty layer name in \"" + list + "\"; name layers among " + valid_words() +
+      throw InputError("an empty picture layer name in \"" + list + "\"; name layers among " + valid_words() +
                        ", separated by commas");
     bool known = false;
     for (const auto& [name, layer] : kLayerWords)
@@ -65,11 +65,11 @@ SceneLayers parse_layers(const std::string& list) {
         known = true;
       }
     if (!known)
-      throw InputError("--draw: unknown layer \"" + word + "\" in \"" + list + "\"; the layers are " + valid_words() +
+      throw InputError("unknown picture layer \"" + word + "\" in \"" + list + "\"; the layers are " + valid_words() +
                        ", separated by commas");
     any = true;
   }
-  if (!any) throw InputError("--draw: the list is empty; name layers among " + valid_words());
+  if (!any) throw InputError("the list of picture layers is empty; name layers among " + valid_words());
   return layers;
 }
 
