@@ -2,6 +2,7 @@
 #include "ricciquad/extract/extract_quads.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "ricciquad/core/error.h"
@@ -27,29 +28,44 @@ struct SideGrid {
   std::vector<double> along;
 };
 
-/// The frame of a patch: origin at the start of side 0, x along its first non-degenerate piece.
+/// The axis direction (±u or ±v) nearest to d.
+Eigen::Vector2d snapped_to_axis(const Eigen::Vector2d& d) {
+  if (std::abs(d.x()) >= std::abs(d.y())) return Eigen::Vector2d(d.x() >= 0 ? 1 : -1, 0);
+  return Eigen::Vector2d(0, d.y() >= 0 ? 1 : -1);
+}
+
+/// The frame of a patch: origin at the start of side 0, x along side 0's first arc, seeded in
+/// the face of that arc's longest piece that crosses a face's interior (away from the arc's
+/// ends, where a node merged by merge_near_nodes sits off the arc's line, and off mesh edges,
+/// whose face may lie on the other side).
 PatchFrame patch_frame(const Mesh& mesh, const CornerData<Eigen::Vector2d>& uv, const Skeleton& skeleton,
                        const PatchSides& sides, int patch) {
   const SideDart first = sides[0].front();
   std::vector<SurfacePoint> points = skeleton.arcs[static_cast<std::size_t>(first.arc)].points;
   if (!first.forward) std::reverse(points.begin(), points.end());
-  double before = 0;   // uv length of degenerate pieces skipped at the start
-  for (const ArcPiece& piece : arc_pieces(mesh, uv, points, first.arc)) {
+  const std::vector<ArcPiece> pieces = arc_pieces(mesh, uv, points, first.arc);
+  int best = -1;
+  bool best_inside = false;
+  double before = 0, best_before = 0;   // uv length of the arc before each piece
+  for (int i = 0; i < static_cast<int>(pieces.size()); ++i) {
+    const ArcPiece& piece = pieces[static_cast<std::size_t>(i)];
+    const bool inside = ((piece.from + piece.to) / 2).minCoeff() > 0;
+    if (piece.length > 0 && (best < 0 || (inside && !best_inside) ||
+                             (inside == best_inside && piece.length > pieces[static_cast<std::size_t>(best)].length)))
+      best = i, best_inside = inside, best_before = before;
     before += piece.length;
-    if (!(piece.length > 1e-12 * skeleton.arcs[static_cast<std::size_t>(first.arc)].uv_length)) continue;
-    before -= piece.length;
-    PatchFrame frame;
-    frame.seed_face = piece.face;
-    const Eigen::Vector2d from = chart_uv(uv, piece.face, piece.from), to = chart_uv(uv, piece.face, piece.to);
-    const Eigen::Vector2d d = (to - from).normalized();
-    // Side 0 starts at the corner, `before` back along the line of this piece.
-    frame.origin = from - d * before;
-    frame.x_axis = d;
-    frame.width = (side_uv_length(skeleton, sides[0]) + side_uv_length(skeleton, sides[2])) / 2;
-    frame.height = (side_uv_length(skeleton, sides[1]) + side_uv_length(skeleton, sides[3])) / 2;
-    return frame;
   }
-  throw NumericalError("extract: the first arc of patch " + std::to_string(patch) + " has zero uv length");
+  if (best < 0) throw NumericalError("extract: the first arc of patch " + std::to_string(patch) + " has zero uv length");
+  const ArcPiece& piece = pieces[static_cast<std::size_t>(best)];
+  PatchFrame frame;
+  frame.seed_face = piece.face;
+  const Eigen::Vector2d from = chart_uv(uv, piece.face, piece.from), to = chart_uv(uv, piece.face, piece.to);
+  // Separatrices run along the axes of every chart: the direction is snapped to its axis.
+  frame.x_axis = snapped_to_axis(to - from);
+  frame.origin = from - frame.x_axis * best_before;   // side 0 starts best_before back along the line
+  frame.width = (side_uv_length(skeleton, sides[0]) + side_uv_length(skeleton, sides[2])) / 2;
+  frame.height = (side_uv_length(skeleton, sides[1]) + side_uv_length(skeleton, sides[3])) / 2;
+  return frame;
 }
 
 }  // namespace

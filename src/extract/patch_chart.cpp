@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
-#include <unordered_set>
+#include <unordered_map>
 
 namespace rq {
 namespace {
@@ -53,10 +53,25 @@ PatchChart develop_patch(const Mesh& mesh, const CornerData<Eigen::Vector2d>& uv
     const Eigen::Vector2d d = p - frame.origin;
     return Eigen::Vector2d(d.dot(frame.x_axis), d.dot(y_axis));
   };
-  std::unordered_set<int> seen{frame.seed_face};
+  // A face may be developed more than once: a patch whose opposite sides are one arc (a
+  // cylinder cut open) holds the faces along that arc at both sides of its rectangle, a
+  // side's length apart. Placements closer than that are one (the development drifts by the
+  // flatness tolerance of the metric).
+  const double same_place = 0.25 * std::min(frame.width, frame.height);
+  std::unordered_map<int, std::vector<Eigen::Vector2d>> placed_at;
+  auto centroid = [](const std::array<Eigen::Vector2d, 3>& t) { return Eigen::Vector2d((t[0] + t[1] + t[2]) / 3); };
+  auto place = [&](int f, const std::array<Eigen::Vector2d, 3>& t) {
+    std::vector<Eigen::Vector2d>& list = placed_at[f];
+    const Eigen::Vector2d c = centroid(t);
+    for (const Eigen::Vector2d& q : list)
+      if ((q - c).norm() <= same_place) return false;
+    list.push_back(c);
+    return true;
+  };
   std::deque<std::pair<int, std::array<Eigen::Vector2d, 3>>> queue;
   std::array<Eigen::Vector2d, 3> seed;
   for (int k = 0; k < 3; ++k) seed[static_cast<std::size_t>(k)] = to_frame(uv[3 * frame.seed_face + k]);
+  place(frame.seed_face, seed);
   queue.push_back({frame.seed_face, seed});
   bool first = true;
   while (!queue.empty()) {
@@ -70,7 +85,6 @@ PatchChart develop_patch(const Mesh& mesh, const CornerData<Eigen::Vector2d>& uv
       const Halfedge twin = mesh.twin(Halfedge{3 * f + k});
       if (mesh.isBoundary(twin)) continue;
       const int g = mesh.face(twin).idx;
-      if (!seen.insert(g).second) continue;
       // twin runs head→tail of h: its tail sits at tri[k+1], its head at tri[k].
       const int kt = twin.idx - 3 * g;
       const Eigen::Vector2d a = uv[twin.idx], b = uv[3 * g + (kt + 1) % 3];
@@ -81,7 +95,7 @@ PatchChart develop_patch(const Mesh& mesh, const CornerData<Eigen::Vector2d>& uv
       for (int j = 0; j < 3; ++j) placed[static_cast<std::size_t>(j)] = A + turn * (uv[3 * g + j] - a);
       placed[static_cast<std::size_t>(kt)] = A;
       placed[static_cast<std::size_t>((kt + 1) % 3)] = B;
-      queue.push_back({g, placed});
+      if (place(g, placed)) queue.push_back({g, placed});
     }
   }
   chart.cells = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(chart.faces.size()) / 2)));

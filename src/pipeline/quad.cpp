@@ -72,7 +72,9 @@ QuadResult quad_pipeline(const LoadedInput& input, const ConeSpec& cones, const 
   const Mesh mesh(static_cast<int>(r.flat.V.rows()), r.flat.F);
 
   if (progress) progress("skeleton: tracing the separatrices of " + std::to_string(r.flat.cones.cones.size()) + " cones");
-  r.skeleton = trace_skeleton(mesh, r.flat.seamless_layout, r.flat.cut, r.flat.cones.valence);
+  TraceOptions trace;
+  trace.boundary_features = boundary_features(mesh, r.flat.V, r.flat.cones.valence);
+  r.skeleton = trace_skeleton(mesh, r.flat.seamless_layout, r.flat.cut, r.flat.cones.valence, trace);
   if (!r.skeleton.all_rectangles) {
     int others = 0;
     for (const SkeletonPatch& p : r.skeleton.patches) others += p.rectangle ? 0 : 1;

@@ -32,7 +32,7 @@ class GraphBuilder {
  public:
   GraphBuilder(const TraceInput& in, const MotorcycleGraph& g, Skeleton& s) : in_(in), g_(g), s_(s) {}
 
-  void build() {
+  void build(const std::vector<int>& features) {
     const int n = static_cast<int>(g_.paths.size());
     end_node_.assign(static_cast<std::size_t>(n), -1);
     end_angle_.assign(static_cast<std::size_t>(n), 0.0);
@@ -40,6 +40,11 @@ class GraphBuilder {
     for (int v = 0; v < in_.mesh.nVertices(); ++v)
       if (in_.singular(v))
         vertex_node(v, in_.mesh.isBoundary(Vertex{v}) ? NodeKind::Corner : NodeKind::Cone, in_.valence[v]);
+    for (int v : features) {
+      if (v < 0 || v >= in_.mesh.nVertices() || !in_.mesh.isBoundary(Vertex{v}))
+        throw InputError("trace: boundary feature " + std::to_string(v) + " is not a boundary vertex of the mesh");
+      if (!in_.singular(v)) vertex_node(v, NodeKind::Feature);
+    }
     std::vector<int> order(static_cast<std::size_t>(n));
     for (int p = 0; p < n; ++p) order[static_cast<std::size_t>(p)] = p;
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return stop(a).time < stop(b).time; });
@@ -274,8 +279,9 @@ class GraphBuilder {
 
 }  // namespace
 
-void skeleton_graph(const TraceInput& input, const MotorcycleGraph& graph, Skeleton& skeleton) {
-  GraphBuilder(input, graph, skeleton).build();
+void skeleton_graph(const TraceInput& input, const MotorcycleGraph& graph, const std::vector<int>& boundary_features,
+                    Skeleton& skeleton) {
+  GraphBuilder(input, graph, skeleton).build(boundary_features);
 }
 
 }  // namespace rq

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "ricciquad/core/error.h"
+#include "ricciquad/trace/merge_near_nodes.h"
 #include "ricciquad/trace/motorcycle_graph.h"
 #include "ricciquad/trace/prong_starts.h"
 #include "ricciquad/trace/skeleton.h"
@@ -41,6 +42,7 @@ std::string node_kind_name(NodeKind kind) {
     case NodeKind::Crossing: return "crossing";
     case NodeKind::BoundaryHit: return "boundary_hit";
     case NodeKind::LoopPoint: return "loop_point";
+    case NodeKind::Feature: return "feature";
   }
   return "unknown";
 }
@@ -57,7 +59,13 @@ Skeleton trace_skeleton(const Mesh& mesh, const Layout& seamless_uv, const CutGr
 
   Skeleton skeleton;
   skeleton.prongs = static_cast<int>(starts.size());
-  skeleton_graph(in, graph, skeleton);
+  skeleton_graph(in, graph, options.boundary_features, skeleton);
+  if (options.merge_fraction > 0) {
+    const NodeMerges merges =
+        merge_near_nodes(skeleton, options.merge_fraction * median_uv_edge_length(mesh, seamless_uv.uv));
+    skeleton.merged_nodes = merges.contracted_arcs;
+    skeleton.duplicate_arcs = merges.duplicate_arcs;
+  }
   for (SkeletonNode& node : skeleton.nodes)
     if (node.kind == NodeKind::TJunction && node.degree >= 4) node.kind = NodeKind::Crossing;
   for (const SkeletonNode& node : skeleton.nodes) skeleton.t_junctions += node.kind == NodeKind::TJunction;
@@ -83,6 +91,16 @@ Skeleton trace_skeleton(const Mesh& mesh, const Layout& seamless_uv, const CutGr
                             std::to_string(skeleton.patches[i].arcs.size()) + " sides; it is not a rectangle");
     }
   return skeleton;
+}
+
+double median_uv_edge_length(const Mesh& mesh, const CornerData<Eigen::Vector2d>& uv) {
+  std::vector<double> lengths;
+  lengths.reserve(static_cast<std::size_t>(mesh.nCorners()));
+  for (int h = 0; h < mesh.nCorners(); ++h) lengths.push_back((uv[mesh.next(Halfedge{h}).idx] - uv[h]).norm());
+  if (lengths.empty()) return 0;
+  auto middle = lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2);
+  std::nth_element(lengths.begin(), middle, lengths.end());
+  return *middle;
 }
 
 std::vector<Eigen::MatrixXd> skeleton_polylines(const Skeleton& skeleton, const Eigen::MatrixXd& V) {

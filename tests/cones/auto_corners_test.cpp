@@ -97,3 +97,20 @@ TEST(AutoCorners, ReflexCornerOfAnLShapeHasValenceThree) {
 
 }  // namespace
 }  // namespace rq
+
+namespace rq {
+namespace {
+
+TEST(BoundaryFeatures, RectangleCornersLeftStraightAreFeatures) {
+  const TriangleArrays g = grid_rectangle(6, 3, 3.0, 1.5);
+  const Mesh m(static_cast<int>(g.V.rows()), g.F);
+  VertexData<int> valence(m.nVertices(), 4);
+  for (int v = 0; v < m.nVertices(); ++v)
+    if (m.isBoundary(Vertex{v})) valence[v] = 2;   // "corners": "none"
+  EXPECT_EQ(boundary_features(m, g.V, valence), (std::vector<int>{0, 6, 21, 27}));
+  for (int v : {0, 6, 21, 27}) valence[v] = 1;      // prescribed as corners: nothing is bent
+  EXPECT_TRUE(boundary_features(m, g.V, valence).empty());
+}
+
+}  // namespace
+}  // namespace rq

@@ -130,10 +130,7 @@ TEST_P(QuadDomainExample, IsAValidQuadMeshWithThePrescribedSingularities) {
   expect_valid_quad_mesh(input, input.cones);
 }
 
-// Known failures, disabled so the suite terminates (run with --gtest_also_run_disabled_tests):
-// rect-holes-1: quantize finds no integer lengths (NumericalError); rect-holes-2 and -4:
-// glp_intopt does not return (its time limit is not honoured); rect-holes-12: 130 inverted quads.
-INSTANTIATE_TEST_SUITE_P(DISABLED_Paper, QuadDomainExample,
+INSTANTIATE_TEST_SUITE_P(Paper, QuadDomainExample,
                          testing::Values("rect-holes-1.json", "rect-holes-2.json", "rect-holes-4.json",
                                          "rect-holes-12.json"));
 

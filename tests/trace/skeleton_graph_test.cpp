@@ -13,7 +13,7 @@ Skeleton graph_of(const test::SeamlessCase& c) {
   const TraceInput in{c.mesh, c.uv.uv, c.cut, c.valence};
   const MotorcycleGraph g = motorcycle_graph(in, prong_starts(in), 1000000);
   Skeleton s;
-  skeleton_graph(in, g, s);
+  skeleton_graph(in, g, {}, s);
   return s;
 }
 

@@ -23,7 +23,17 @@ namespace {
 
 using test::SeamlessCase;
 
-Skeleton trace(const SeamlessCase& c) { return trace_skeleton(c.mesh, c.uv, c.cut, c.valence); }
+Skeleton trace(const SeamlessCase& c, double merge_fraction = TraceOptions().merge_fraction) {
+  TraceOptions options;
+  options.merge_fraction = merge_fraction;
+  return trace_skeleton(c.mesh, c.uv, c.cut, c.valence, options);
+}
+
+/// How far merge_near_nodes may have changed a patch side: each merged node moved by at most
+/// the merge distance.
+double merge_slack(const Skeleton& s, const SeamlessCase& c) {
+  return 2 * s.merged_nodes * TraceOptions().merge_fraction * median_uv_edge_length(c.mesh, c.uv.uv);
+}
 
 int count_kind(const Skeleton& s, NodeKind kind) {
   int n = 0;
@@ -33,9 +43,9 @@ int count_kind(const Skeleton& s, NodeKind kind) {
 
 /// Properties every skeleton must have: arcs between valid nodes, polylines that start and end
 /// at their nodes, every patch a rectangle whose opposite sides have equal uv length (up to
-/// `side_tolerance`, relative; the maps are exactly seamless unless a test perturbs them),
-/// Euler characteristic of the graph = the surface's.
-void expect_valid(const Skeleton& s, const SeamlessCase& c, double side_tolerance = 1e-9) {
+/// `side_tolerance`, relative, plus `merged_slack` in uv units; the maps are exactly seamless
+/// unless a test perturbs them), Euler characteristic of the graph = the surface's.
+void expect_valid(const Skeleton& s, const SeamlessCase& c, double side_tolerance = 1e-9, double merged_slack = 0) {
   for (const std::string& w : s.warnings.messages) ADD_FAILURE() << w;
   EXPECT_TRUE(s.all_rectangles);
   for (const SkeletonPatch& p : s.patches) {
@@ -64,8 +74,8 @@ void expect_valid(const Skeleton& s, const SeamlessCase& c, double side_toleranc
     for (int k = 0; k < 4; ++k)
       for (int i : p.sides[static_cast<std::size_t>(k)])
         side[k] += s.arcs[static_cast<std::size_t>(p.arcs[static_cast<std::size_t>(i)])].uv_length;
-    EXPECT_NEAR(side[0], side[2], side_tolerance * (1 + side[0]));
-    EXPECT_NEAR(side[1], side[3], side_tolerance * (1 + side[1]));
+    EXPECT_NEAR(side[0], side[2], side_tolerance * (1 + side[0]) + merged_slack);
+    EXPECT_NEAR(side[1], side[3], side_tolerance * (1 + side[1]) + merged_slack);
   }
   const int euler = c.mesh.nVertices() - c.mesh.nEdges() + c.mesh.nFaces();
   EXPECT_EQ(static_cast<int>(s.nodes.size()) - static_cast<int>(s.arcs.size()) + static_cast<int>(s.patches.size()),
@@ -325,8 +335,12 @@ TEST(TraceSkeleton, PaperRectangleWithHolesExamplesGiveRectangularSkeletons) {
     SeamlessCase c;
     const Skeleton s = pipeline_skeleton(spec, c);
     EXPECT_EQ(s.prongs, prongs);
-    EXPECT_GT(s.t_junctions, 0);
-    expect_valid(s, c, 1e-8);   // the seamless constraints hold to ~1e-12 rad
+    // The paper: "the red curves are geodesics through the singularity, they are perpendicular
+    // to the boundaries, or form geodesic loops" — loops the exact tracer misses by round-off.
+    EXPECT_GT(s.critical_arcs, 0);
+    EXPECT_GT(s.merged_nodes, 0);
+    expect_valid(s, c, 1e-8, merge_slack(s, c));
+    expect_valid(trace(c, 0), c, 1e-8);   // exact tracing: the seamless constraints hold to ~1e-12 rad
   }
 }
 
@@ -354,7 +368,8 @@ TEST(TraceSkeleton, GenusTwoEightWithPaperConesGivesRectangularSkeletons) {
     c.valence = cones.valence;
     const Skeleton s = trace(c);
     EXPECT_EQ(s.prongs, prongs);
-    expect_valid(s, c, 1e-8);
+    expect_valid(s, c, 1e-8, merge_slack(s, c));
+    expect_valid(trace(c, 0), c, 1e-8);
   }
 }
 

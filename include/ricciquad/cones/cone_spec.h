@@ -53,6 +53,12 @@ struct ConeSet {
 /// `corners` to decide. V is #V×3. Sorted by vertex.
 std::vector<Cone> auto_corners(const Mesh& mesh, const Eigen::MatrixXd& V);
 
+/// Boundary vertices whose interior angle in V (#V×3) differs from their target valence·π/2 by
+/// more than π/8: where the flat metric straightens (or bends) the input's boundary, so a quad
+/// vertex must sit there to keep the shape (e.g. the corners of a rectangle with "corners":
+/// "none", Chen et al. 2017 §5.1). Sorted.
+std::vector<int> boundary_features(const Mesh& mesh, const Eigen::MatrixXd& V, const VertexData<int>& valence);
+
 /// Snaps positions to the nearest vertex, applies the corner rule ("auto": boundary vertices
 /// whose angle rounds to k·π/2 with k ≠ 2) and checks: vertex index in range, position not far
 /// from the surface, no two cones on one vertex, no interior cone on a boundary vertex,

@@ -31,7 +31,8 @@ struct PatchChart {
 
 /// Develops the faces meeting the rectangle shrunk by `inset` (breadth-first from the seed face,
 /// each neighbour placed rigidly on the shared edge, never expanding past a face outside the
-/// shrunk rectangle, so the walk cannot wrap around a cone into another sheet). A tiny inset
+/// shrunk rectangle, so the walk cannot wrap around a cone into another sheet; a face is placed
+/// again wherever the walk reaches it at another position, as along a glued pair of sides). A tiny inset
 /// (round-off level) suffices: faces beyond the patch's sides only touch the rectangle.
 PatchChart develop_patch(const Mesh& mesh, const CornerData<Eigen::Vector2d>& uv, const PatchFrame& frame,
                          double inset);

@@ -17,6 +17,13 @@ namespace rq {
 struct TraceOptions {
   /// Cap on the face crossings of all prongs together; 0 picks 8·#F + 4096 per prong.
   long max_face_crossings = 0;
+  /// Arcs shorter than this fraction of the median uv edge length are contracted and the
+  /// separatrices they duplicate merged (merge_near_nodes): the map cannot place a node more
+  /// precisely than its triangles. 0 keeps the exactly traced graph.
+  double merge_fraction = 0.1;
+  /// Boundary vertices that get a node (so a quad vertex) although they are not corners: where
+  /// the input's boundary bends but the metric's is straight (boundary_features()).
+  std::vector<int> boundary_features;
 };
 
 /// What a skeleton node is.
@@ -27,6 +34,7 @@ enum class NodeKind {
   Crossing,      // prongs stopped on a trail from both sides (4 arcs meet)
   BoundaryHit,   // a prong stopped at the boundary
   LoopPoint,     // a boundary loop without any other node gets one, so its arc has ends
+  Feature,       // a straight boundary vertex kept as a node (TraceOptions::boundary_features)
 };
 
 /// A node of the skeleton graph.
@@ -74,6 +82,8 @@ struct Skeleton {
   int prongs = 0;
   int t_junctions = 0;
   int critical_arcs = 0;
+  int merged_nodes = 0;      // nodes merged into a nearby node (TraceOptions::merge_fraction)
+  int duplicate_arcs = 0;    // traced arcs dropped because they ran along another one
   bool all_rectangles = false;   // every patch a rectangle and nodes − arcs + patches == χ
   Warnings warnings;
 };
@@ -87,6 +97,10 @@ struct Skeleton {
 /// the map is not seamless at a vertex or a prong does not stop within the face-crossing cap.
 Skeleton trace_skeleton(const Mesh& mesh, const Layout& seamless_uv, const CutGraph& cut,
                         const VertexData<int>& valence, const TraceOptions& options = {});
+
+/// Median uv length of the mesh's halfedges in the per-corner map `uv`: the resolution of the
+/// map, which scales TraceOptions::merge_fraction.
+double median_uv_edge_length(const Mesh& mesh, const CornerData<Eigen::Vector2d>& uv);
 
 /// One #points×3 polyline per skeleton arc on the surface with #V×3 positions V (`--skeleton`).
 std::vector<Eigen::MatrixXd> skeleton_polylines(const Skeleton& skeleton, const Eigen::MatrixXd& V);

@@ -7,9 +7,11 @@ namespace rq {
 
 /// Fills skeleton.nodes and skeleton.arcs: a node at every singular vertex, at every point
 /// where a prong stopped on a trail (T-junction) or at the boundary; trails split at the
-/// nodes lying on them, head-on pairs joined into one cone-to-cone arc, and every boundary
-/// loop split at its nodes into boundary arcs. Every arc end carries its direction in the
+/// nodes lying on them, head-on pairs joined into one cone-to-cone arc, a Feature node at each
+/// listed boundary vertex that is not singular, and every boundary loop split at its nodes
+/// into boundary arcs. Every arc end carries its direction in the
 /// node's frame (fan angle at a vertex, chart angle elsewhere) for the patch traversal.
-void skeleton_graph(const TraceInput& input, const MotorcycleGraph& graph, Skeleton& skeleton);
+void skeleton_graph(const TraceInput& input, const MotorcycleGraph& graph, const std::vector<int>& boundary_features,
+                    Skeleton& skeleton);
 
 }  // namespace rq

@@ -1,0 +1,25 @@
+// Near-coincident skeleton nodes merged (issue 5 §1): a discrete seamless map meets the
+// critical trajectories that symmetry or trivial holonomy force (a separatrix from a cone back
+// to a cone, two prongs on one line) only up to round-off and discretisation error, so exact
+// tracing leaves T-junctions a hair's breadth from a cone and pairs of parallel arcs that are
+// one separatrix. Merging them restores the skeleton the smooth map has.
+#pragma once
+#include "ricciquad/trace/skeleton.h"
+
+namespace rq {
+
+/// What merge_near_nodes changed.
+struct NodeMerges {
+  int contracted_arcs = 0;   // arcs shorter than the distance whose end nodes became one
+  int duplicate_arcs = 0;    // arcs that ran along another arc between the same node directions
+};
+
+/// Contracts every skeleton arc shorter than `distance` (uv units) whose ends are not both
+/// cones/corners and lie both inside or both on the boundary: the kept node (a cone or corner,
+/// else a boundary feature, if there is one) takes the other node's arcs, their directions carried into its frame by the
+/// straight contracted arc. Then removes every arc that joins the same two node directions as
+/// another arc (both are the same separatrix; a cone-to-cone one becomes Critical), and
+/// renumbers the nodes. Arc lengths, polylines and node degrees are kept consistent.
+NodeMerges merge_near_nodes(Skeleton& skeleton, double distance);
+
+}  // namespace rq
