@@ -22,7 +22,24 @@ find_library(GLPK_LIBRARY glpk REQUIRED)
 
 # The core library: every algorithm lives here (DESIGN.md §2); one folder per stage.
 file(GLOB_RECURSE RICCIQUAD_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
-add_library(ricciquad_core ${RICCIQUAD_SOURCES})
+
+# The 3D HTML view's script: web/src bundled with three.js by esbuild, compiled into the library
+# as a string constant (issue 6), so the binary carries the viewer. scripts/setup installs web/node_modules.
+find_program(NODE_EXECUTABLE node)
+if(NOT NODE_EXECUTABLE)
+  message(FATAL_ERROR "Node.js not found: it bundles the 3D viewer in web/. Install Debian's nodejs and npm (scripts/setup does).")
+endif()
+set(RQ_VIEWER_BUNDLE ${CMAKE_BINARY_DIR}/web/viewer.js)
+set(RQ_VIEWER_CPP ${CMAKE_BINARY_DIR}/generated/html_viewer_script.cpp)
+file(GLOB RQ_VIEWER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/web/src/*.js)
+add_custom_command(OUTPUT ${RQ_VIEWER_BUNDLE} ${RQ_VIEWER_CPP}
+  COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/web/build.mjs ${RQ_VIEWER_BUNDLE}
+  COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/web/embed.mjs ${RQ_VIEWER_BUNDLE} ${RQ_VIEWER_CPP}
+  DEPENDS ${RQ_VIEWER_SOURCES} ${CMAKE_SOURCE_DIR}/web/build.mjs ${CMAKE_SOURCE_DIR}/web/embed.mjs
+          ${CMAKE_SOURCE_DIR}/web/package-lock.json
+  COMMENT "Bundling the 3D viewer (web/) into the library")
+
+add_library(ricciquad_core ${RICCIQUAD_SOURCES} ${RQ_VIEWER_CPP})
 target_include_directories(ricciquad_core PUBLIC ${CMAKE_SOURCE_DIR}/include
                                           PRIVATE ${CHOLMOD_INCLUDE_DIR} ${GMSH_INCLUDE_DIR})
 target_link_libraries(ricciquad_core PUBLIC Eigen3::Eigen

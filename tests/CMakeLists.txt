@@ -23,3 +23,13 @@ foreach(dir ${RQ_TEST_DIRS})
     endif()
   endif()
 endforeach()
+
+# Browser test of the 3D HTML view (issue 6): rq_browser_pages writes a page and its PNG, node
+# loads them in headless Chromium (playwright-core from web/node_modules, Debian's chromium);
+# exit code 77 (skipped) when chromium is not installed.
+add_executable(rq_browser_pages ${CMAKE_CURRENT_SOURCE_DIR}/browser/write_pages.cpp)
+target_link_libraries(rq_browser_pages PRIVATE ricciquad_core)
+add_test(NAME browser_html_view
+         COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/html_view.test.mjs
+                 $<TARGET_FILE:rq_browser_pages> ${CMAKE_SOURCE_DIR}/examples)
+set_tests_properties(browser_html_view PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)

@@ -1,0 +1,30 @@
+// Writes what the browser test (html_view.test.mjs) loads: the 3D view of the quad pipeline on
+// the paper's double torus with 4 cones (every layer), and its PNG from render_html_png.
+//   rq_browser_pages OUT_DIR EXAMPLES_DIR
+#include <iostream>
+#include <string>
+
+#include "ricciquad/core/error.h"
+#include "ricciquad/pipeline/quad.h"
+#include "ricciquad/pipeline/scene_of.h"
+#include "ricciquad/render/html_view.h"
+
+int main(int argc, char** argv) {
+  if (argc != 3) {
+    std::cerr << "usage: rq_browser_pages OUT_DIR EXAMPLES_DIR\n";
+    return 2;
+  }
+  const std::string out = argv[1], examples = argv[2];
+  try {
+    const rq::LoadedInput input = rq::load_input(examples + "/eight.obj");
+    rq::QuadOptions options;
+    options.faces = 800;
+    const rq::QuadResult result = rq::quad_pipeline(input, rq::read_cone_spec(examples + "/eight-4.cones.json"), options);
+    rq::write_html_view(rq::scene_of(result), rq::SceneLayers{}, out + "/eight-4.html");
+    rq::render_html_png(out + "/eight-4.html", out + "/eight-4.png", 640, 480);
+  } catch (const rq::Error& e) {
+    std::cerr << "rq_browser_pages: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
