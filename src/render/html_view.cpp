@@ -20,6 +20,7 @@ html, body { margin: 0; height: 100%; overflow: hidden; background: #fff; font: 
 canvas { display: block; }
 #panel { position: absolute; top: 8px; left: 8px; padding: 6px 10px; background: rgba(255, 255, 255, 0.85);
          border: 1px solid #bbb; border-radius: 4px; user-select: none; }
+#panel:empty { display: none; }
 #panel label { display: block; cursor: pointer; line-height: 1.6; }
 #panel .legend { margin-top: 4px; }
 #panel .swatch { display: inline-block; width: 10px; height: 10px; border-radius: 50%; margin: 0 3px 0 6px; }

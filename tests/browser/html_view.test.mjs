@@ -1,5 +1,5 @@
-// Browser test of the 3D HTML view (issue 6): the page html_view writes for the quad pipeline on
-// the paper's double torus loads in headless Chromium (Debian's, through playwright-core; never a
+// Browser test of the 3D HTML view (issue 6): the pages html_view writes for the quad pipeline on
+// the paper's double torus (and on a planar square) load in headless Chromium (Debian's, through playwright-core; never a
 // downloaded browser) without a console error or a network request, sets viewerReady, draws a
 // non-empty picture, and every layer checkbox changes it; render_html_png's PNG is not blank.
 //   node tests/browser/html_view.test.mjs PATH/TO/rq_browser_pages EXAMPLES_DIR
@@ -125,6 +125,20 @@ test('toggling each layer changes the picture and toggling it back restores it',
     assert.equal(restored.differing, 0, `toggling ${name} back left ${restored.differing} pixels changed`);
   }
   assert.deepEqual(problems, []);
+});
+
+test('the planar square page loads without a problem and shows the square face-on', async () => {
+  const square = await browser.newPage({ viewport: VIEWPORT });
+  const squareProblems = [];
+  square.on('console', (message) => { if (message.type() === 'error') squareProblems.push(message.text()); });
+  square.on('pageerror', (error) => squareProblems.push(error.message));
+  await square.goto(pathToFileURL(path.join(folder, 'square.html')).href);
+  await square.waitForFunction(() => window.viewerReady === true, null, { timeout: 120000 });
+  const stats = await pixelStats(await square.screenshot({ type: 'png', style: HIDE_PANEL }));
+  await square.close();
+  assert.deepEqual(squareProblems, []);
+  // Face-on, the square spans the window's height less the 10% margin: (600/1.1)² of 800×600 ≈ 62%.
+  assert.ok(stats.coloured > 0.55 * stats.pixels, `only ${stats.coloured} of ${stats.pixels} pixels are drawn`);
 });
 
 test('render_html_png wrote a 640×480 picture of the surface, not a blank page', async () => {

@@ -2,7 +2,7 @@
 import * as THREE from 'three';
 
 /// Points `camera` at the centre of box {min, max} from the nearest distance at which all eight
-/// corners are inside the view (5% margin); a flat box (planar domain) is seen from +z, a solid
+/// corners are inside the view (10% margin); a flat box (planar domain) is seen from +z, a solid
 /// one from an oblique direction. Returns the box's diagonal.
 export function frameBox(camera, controls, box) {
   const min = new THREE.Vector3().fromArray(box.min), max = new THREE.Vector3().fromArray(box.max);
@@ -20,7 +20,7 @@ export function frameBox(camera, controls, box) {
     const toward = corner.dot(back);
     distance = Math.max(distance, toward + Math.abs(corner.dot(right)) / tanX, toward + Math.abs(corner.dot(up)) / tanY);
   }
-  distance *= 1.05;
+  distance *= 1.1;
   camera.position.copy(centre).addScaledVector(back, distance);
   camera.up.set(0, 1, 0);
   camera.near = distance / 100;

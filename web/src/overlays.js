@@ -77,27 +77,36 @@ export function quadLayer(quads, offset, chordFraction) {
   return new THREE.LineSegments(geometry, new THREE.LineBasicMaterial({ color: '#202020' }));
 }
 
-/// A small cross at every face centroid: the face's direction and its quarter turn about the
-/// face normal (the cross field the seamless map induces); arms half the local edge length.
-export function crossFieldLayer(surface, directions) {
+/// Crosses of the cross field the seamless map induces: the face's direction and its quarter
+/// turn about the face normal, at about `count` faces spread evenly over the surface (the first
+/// face whose centroid falls in each cell of a grid of spacing h = sqrt(area / count)), arms h/3.
+export function crossFieldLayer(surface, directions, count) {
   const { vertices, faces } = surface;
-  const positions = [];
-  const a = new THREE.Vector3(), b = new THREE.Vector3(), c = new THREE.Vector3();
-  const centre = new THREE.Vector3(), normal = new THREE.Vector3(), u = new THREE.Vector3(), w = new THREE.Vector3();
+  const a = new THREE.Vector3(), b = new THREE.Vector3(), c = new THREE.Vector3(), w = new THREE.Vector3();
+  const centres = [], normals = [];
+  let area = 0;
   for (let f = 0; f < faces.length / 3; ++f) {
-    u.fromArray(directions, 3 * f);
-    if (u.lengthSq() === 0) continue;   // a degenerate chart has no direction
     a.fromArray(vertices, 3 * faces[3 * f]);
     b.fromArray(vertices, 3 * faces[3 * f + 1]);
     c.fromArray(vertices, 3 * faces[3 * f + 2]);
-    centre.copy(a).add(b).add(c).divideScalar(3);
-    normal.subVectors(b, a).cross(w.subVectors(c, a));
-    const arm = 0.25 * Math.sqrt(normal.length());
-    normal.normalize();
-    w.crossVectors(normal, u).multiplyScalar(arm);
+    centres.push(a.clone().add(b).add(c).divideScalar(3));
+    const normal = b.clone().sub(a).cross(w.subVectors(c, a));
+    area += normal.length() / 2;
+    normals.push(normal.normalize());
+  }
+  const h = Math.sqrt(area / count), arm = h / 3;
+  const taken = new Set(), positions = [], u = new THREE.Vector3();
+  for (let f = 0; f < centres.length; ++f) {
+    u.fromArray(directions, 3 * f);
+    if (u.lengthSq() === 0) continue;   // a degenerate chart has no direction
+    const cell = centres[f].toArray().map((x) => Math.floor(x / h)).join(',');
+    if (taken.has(cell)) continue;
+    taken.add(cell);
+    w.crossVectors(normals[f], u).multiplyScalar(arm);
     u.multiplyScalar(arm);
-    positions.push(centre.x - u.x, centre.y - u.y, centre.z - u.z, centre.x + u.x, centre.y + u.y, centre.z + u.z,
-                   centre.x - w.x, centre.y - w.y, centre.z - w.z, centre.x + w.x, centre.y + w.y, centre.z + w.z);
+    const m = centres[f];
+    positions.push(m.x - u.x, m.y - u.y, m.z - u.z, m.x + u.x, m.y + u.y, m.z + u.z,
+                   m.x - w.x, m.y - w.y, m.z - w.z, m.x + w.x, m.y + w.y, m.z + w.z);
   }
   const geometry = new THREE.BufferGeometry();
   geometry.setAttribute('position', new THREE.Float32BufferAttribute(positions, 3));

@@ -26,7 +26,7 @@ function buildLayers(data, world, surface, diagonal) {
     surface.showCheckerboard(on);
     layers.push({ name: 'checkerboard', label: 'checkerboard', visible: on, show: surface.showCheckerboard });
   }
-  if (data.cross_field) addObject('cross_field', 'cross field', crossFieldLayer(data.surface, data.cross_field));
+  if (data.cross_field) addObject('cross_field', 'cross field', crossFieldLayer(data.surface, data.cross_field, 1500));
   if (data.cones && data.cones.length) addObject('cones', 'cones', coneLayer(data.cones, diagonal));
   if (data.skeleton && data.skeleton.length) addObject('skeleton', 'skeleton', skeletonLayer(data.skeleton, 2.5));
   if (data.quads) addObject('quads', 'quad mesh', quadLayer(data.quads, 1e-3 * diagonal, 0.05));
