@@ -1,4 +1,4 @@
-// `ricciquad demo`: triangulate the default domain, report its info, flatten it.
+// `ricciquad demo`: triangulate the default domain, report its info, make its quad mesh.
 #include "ricciquad/pipeline/demo.h"
 
 #include <filesystem>
@@ -19,6 +19,8 @@ DemoMesh demo_mesh(const std::string& dir, const ProgressSink& progress) {
   demo.spec_path = base.string() + ".json";
   demo.mesh_path = base.string() + ".obj";
   demo.flat_path = base.string() + ".flat.obj";
+  demo.quad_path = base.string() + ".quad.obj";
+  demo.skeleton_path = base.string() + ".skeleton.obj";
   demo.report_path = base.string() + ".report.json";
   write_file_atomically(demo.spec_path, [](std::ostream& out) { out << default_domain_json(); });
   if (progress) progress("domain: triangulating the rectangle with two holes");
@@ -28,12 +30,13 @@ DemoMesh demo_mesh(const std::string& dir, const ProgressSink& progress) {
   return demo;
 }
 
-FlattenResult demo_flatten(const DemoMesh& demo, const ProgressSink& progress) {
-  FlattenOptions options;
-  options.progress = progress;
-  FlattenResult flat = flatten(demo.input, demo.input.cones, options);
-  write_flatten_outputs(flat, demo.flat_path, demo.report_path);
-  return flat;
+QuadResult demo_quad(const DemoMesh& demo, const ProgressSink& progress) {
+  QuadOptions options;
+  options.flatten.progress = progress;
+  QuadResult result = quad_pipeline(demo.input, demo.input.cones, options);
+  write_quad_outputs(result, demo.quad_path, demo.report_path, demo.skeleton_path);
+  write_obj_with_uv(demo.flat_path, result.flat.V, result.flat.F, result.flat.uv);
+  return result;
 }
 
 }  // namespace rq

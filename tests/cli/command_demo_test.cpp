@@ -10,11 +10,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-TEST(CommandDemo, WritesSpecMeshFlatMeshAndReport) {
+TEST(CommandDemo, WritesSpecMeshFlatMeshQuadMeshSkeletonAndReport) {
   const std::string dir = temp_dir() + "/nested/demo";   // created by the demo
   const CliResult r = run_cli({"demo", "--out", dir});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* name : {"rect-holes-4.json", "rect-holes-4.obj", "rect-holes-4.flat.obj", "rect-holes-4.report.json"})
+  for (const char* name : {"rect-holes-4.json", "rect-holes-4.obj", "rect-holes-4.flat.obj", "rect-holes-4.quad.obj",
+                           "rect-holes-4.skeleton.obj", "rect-holes-4.report.json"})
     EXPECT_TRUE(fs::is_regular_file(dir + "/" + name)) << name;
   EXPECT_TRUE(mentions(r.out, "euler characteristic -1")) << r.out;
   EXPECT_TRUE(mentions(r.out, "boundary loops 3")) << r.out;
@@ -30,6 +31,13 @@ TEST(CommandDemo, WritesSpecMeshFlatMeshAndReport) {
   EXPECT_EQ(report["cones"].size(), 4u);
   EXPECT_TRUE(report["gauss_bonnet"]["ok"].get<bool>());
   EXPECT_FALSE(mentions(read_text(dir + "/rect-holes-4.flat.obj"), "nan"));
+  const std::string quads = read_text(dir + "/rect-holes-4.quad.obj");
+  EXPECT_FALSE(mentions(quads, "nan"));
+  const int faces = count_lines_starting(quads, "f ");
+  EXPECT_EQ(faces, report["quad_mesh"]["faces"].get<int>());
+  EXPECT_TRUE(mentions(r.out, std::to_string(faces) + " quads")) << r.out;
+  EXPECT_EQ(report["quad_mesh"]["singularities"]["5"].get<int>(), 4);
+  EXPECT_EQ(report["quad_mesh"]["inverted"].get<int>(), 0);
 }
 
 TEST(CommandDemo, DefaultFolderIsInTheWorkingDirectory) {

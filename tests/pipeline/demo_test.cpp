@@ -23,7 +23,8 @@ TEST(Demo, MeshStepWritesSpecAndMeshOfThePapersSize) {
   EXPECT_GT(demo.input.V.rows(), 9000);
   EXPECT_LT(demo.input.V.rows(), 12000);
   EXPECT_EQ(demo.input.cones.cones.size(), 4u);
-  EXPECT_FALSE(std::filesystem::exists(demo.flat_path));   // written by demo_flatten only
+  for (const std::string& later : {demo.flat_path, demo.quad_path, demo.skeleton_path, demo.report_path})
+    EXPECT_FALSE(std::filesystem::exists(later)) << later << " is written by demo_quad only";
 }
 
 TEST(Demo, FolderThatCannotBeCreatedIsAnInputError) {

@@ -6,12 +6,13 @@
 #include "ricciquad/pipeline/flatten.h"
 #include "ricciquad/pipeline/load_input.h"
 #include "ricciquad/pipeline/mesh_info.h"
+#include "ricciquad/pipeline/quad.h"
 
 namespace rq {
 
 /// The default domain, triangulated, and where the demo writes its files.
 struct DemoMesh {
-  std::string spec_path, mesh_path, flat_path, report_path;
+  std::string spec_path, mesh_path, flat_path, quad_path, skeleton_path, report_path;
   LoadedInput input;
   MeshInfo info;
 };
@@ -20,7 +21,8 @@ struct DemoMesh {
 /// triangulation (OBJ) there. Throws InputError when `dir` cannot be created or written.
 DemoMesh demo_mesh(const std::string& dir, const ProgressSink& progress = {});
 
-/// Flattens the demo mesh with its cones and writes the uv mesh and the report next to it.
-FlattenResult demo_flatten(const DemoMesh& demo, const ProgressSink& progress = {});
+/// Runs the quad pipeline (quad_pipeline, default size) on the demo mesh with its cones and
+/// writes the flattened uv mesh, the quad mesh, the skeleton and the quad report next to it.
+QuadResult demo_quad(const DemoMesh& demo, const ProgressSink& progress = {});
 
 }  // namespace rq
