@@ -4,7 +4,6 @@
 #include <cairo-svg.h>
 #include <cairo.h>
 
-#include <cmath>
 #include <memory>
 #include <ostream>
 

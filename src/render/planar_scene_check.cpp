@@ -84,11 +84,9 @@ void require_planar_scene(const Scene& scene) {
   require_indices(scene.F, scene.V.rows(), "triangle");
   require_shape(scene.uv, 3 * scene.F.rows(), 2, "uv");
   require_shape(scene.cross_field, scene.F.rows(), 3, "cross field");
-  if (scene.quad_Q.size() > 0) {
-    if (scene.quad_Q.cols() != 4 || scene.quad_V.cols() != 3)
-      throw InputError("picture: the quad mesh must be #QV×3 positions and #Q×4 indices");
-    require_indices(scene.quad_Q, scene.quad_V.rows(), "quad");
-  }
+  if ((scene.quad_V.size() > 0 && scene.quad_V.cols() != 3) || (scene.quad_Q.size() > 0 && scene.quad_Q.cols() != 4))
+    throw InputError("picture: the quad mesh must be #QV×3 positions and #Q×4 indices");
+  require_indices(scene.quad_Q, scene.quad_V.rows(), "quad");
   for (std::size_t i = 0; i < scene.skeleton.size(); ++i) {
     if (scene.skeleton[i].size() > 0 && scene.skeleton[i].cols() != 3)
       throw InputError("picture: skeleton polyline " + std::to_string(i) + " must be #points×3");

@@ -92,6 +92,10 @@ TEST(RequirePlanarScene, MismatchedOrBrokenLayersAreNamed) {
   EXPECT_NE(input_error_message([&] { require_planar_scene(scene); }).find("quad 0"), std::string::npos);
 
   scene = unit_square_scene();
+  scene.quad_V = Eigen::MatrixXd::Zero(4, 2);   // positions without z
+  EXPECT_NE(input_error_message([&] { require_planar_scene(scene); }).find("quad mesh"), std::string::npos);
+
+  scene = unit_square_scene();
   scene.cross_field = Eigen::MatrixXd::Zero(2, 3);
   scene.cross_field(1, 0) = std::numeric_limits<double>::infinity();
   EXPECT_NE(input_error_message([&] { require_planar_scene(scene); }).find("cross field"), std::string::npos);
