@@ -13,7 +13,12 @@ void add_picture_options(CLI::App& app, PictureOptions& options, const std::stri
   app.add_option("--svg", options.request.svg,
                  "Planar picture as SVG (planar inputs only: all z equal), written atomically after the other "
                  "outputs");
-  app.add_option("--png", options.request.png, "Planar picture as PNG, as --svg");
+  app.add_option("--png", options.request.png,
+                 "Picture as PNG: drawn like --svg for planar inputs, a headless-Chromium screenshot of the 3D "
+                 "view (--html) for surfaces");
+  app.add_option("--html", options.request.html,
+                 "3D view as one self-contained HTML page (three.js inline, orbit controls, a toggle per layer), "
+                 "written atomically");
   app.add_option("--png-width", options.request.png_width, "Width of the --png picture in pixels")
       ->check(CLI::Range(kMinPngWidth, kMaxPngSide))
       ->capture_default_str();
@@ -54,9 +59,10 @@ void write_pictures_after(const std::function<Scene()>& scene_of_result, const P
 }
 
 std::string pictures_written_text(const PictureRequest& request) {
-  if (!wants_pictures(request)) return "";
-  if (request.svg.empty() || request.png.empty()) return "drew " + request.svg + request.png + "\n";
-  return "drew " + request.svg + ", " + request.png + "\n";
+  std::string files;
+  for (const std::string& path : {request.svg, request.png, request.html})
+    if (!path.empty()) files += (files.empty() ? "" : ", ") + path;
+  return files.empty() ? "" : "drew " + files + "\n";
 }
 
 }  // namespace rq::cli

@@ -7,6 +7,8 @@
 #include "ricciquad/core/error.h"
 #include "ricciquad/io/write_mesh.h"
 #include "ricciquad/pipeline/default_domain.h"
+#include "ricciquad/pipeline/pictures.h"
+#include "ricciquad/pipeline/scene_of.h"
 
 namespace rq {
 
@@ -22,6 +24,9 @@ DemoMesh demo_mesh(const std::string& dir, const ProgressSink& progress) {
   demo.quad_path = base.string() + ".quad.obj";
   demo.skeleton_path = base.string() + ".skeleton.obj";
   demo.report_path = base.string() + ".report.json";
+  demo.svg_path = base.string() + ".svg";
+  demo.png_path = base.string() + ".png";
+  demo.html_path = base.string() + ".html";
   write_file_atomically(demo.spec_path, [](std::ostream& out) { out << default_domain_json(); });
   if (progress) progress("domain: triangulating the rectangle with two holes");
   demo.input = load_domain(default_domain_spec(), progress);
@@ -36,6 +41,13 @@ QuadResult demo_quad(const DemoMesh& demo, const ProgressSink& progress) {
   QuadResult result = quad_pipeline(demo.input, demo.input.cones, options);
   write_quad_outputs(result, demo.quad_path, demo.report_path, demo.skeleton_path);
   write_obj_with_uv(demo.flat_path, result.flat.V, result.flat.F, result.flat.uv);
+  if (progress) progress("pictures: " + demo.svg_path + ", " + demo.png_path + ", " + demo.html_path);
+  PictureRequest pictures;
+  pictures.svg = demo.svg_path;
+  pictures.png = demo.png_path;
+  pictures.html = demo.html_path;
+  pictures.layers.checkerboard = false;   // the quads show the map
+  write_pictures(scene_of(result), pictures);
   return result;
 }
 

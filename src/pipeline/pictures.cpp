@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ricciquad/core/error.h"
+#include "ricciquad/render/html_view.h"
 #include "ricciquad/render/planar_picture.h"
 #include "ricciquad/render/planar_scene_check.h"
 
@@ -46,7 +47,9 @@ void require_folder(const std::string& path, const std::string& option) {
 
 }  // namespace
 
-bool wants_pictures(const PictureRequest& request) { return !request.svg.empty() || !request.png.empty(); }
+bool wants_pictures(const PictureRequest& request) {
+  return !request.svg.empty() || !request.png.empty() || !request.html.empty();
+}
 
 SceneLayers parse_layers(const std::string& list) {
   SceneLayers layers;
@@ -75,9 +78,13 @@ SceneLayers parse_layers(const std::string& list) {
 
 void require_picture_request(const PictureRequest& request, const Eigen::MatrixXd& input_V) {
   if (!wants_pictures(request)) return;
-  require_planar(input_V);
+  if (!request.svg.empty()) require_planar(input_V);
+  if (!request.png.empty() && !is_planar(input_V) && find_chromium().empty())
+    throw InputError("--png of a surface is a screenshot of the 3D view by headless Chromium, which is not "
+                     "installed (apt install chromium); --html writes the 3D view without it");
   require_folder(request.svg, "--svg");
   require_folder(request.png, "--png");
+  require_folder(request.html, "--html");
 }
 
 void write_pictures(const Scene& scene, const PictureRequest& request) {
@@ -87,7 +94,25 @@ void write_pictures(const Scene& scene, const PictureRequest& request) {
       write_planar_svg(scene, request.layers, request.svg);
       written.push_back(request.svg);
     }
-    if (!request.png.empty()) write_planar_png(scene, request.layers, request.png, request.png_width);
+    if (!request.html.empty()) {
+      write_html_view(scene, request.layers, request.html);
+      written.push_back(request.html);
+    }
+    if (!request.png.empty() && is_planar(scene.V)) {
+      write_planar_png(scene, request.layers, request.png, request.png_width);
+    } else if (!request.png.empty()) {
+      const std::string page = request.html.empty() ? request.png + ".view.html" : request.html;
+      if (request.html.empty()) write_html_view(scene, request.layers, page);
+      try {
+        render_html_png(page, request.png, request.png_width, request.png_width * 3 / 4);
+      } catch (...) {
+        std::error_code ignored;
+        if (request.html.empty()) std::filesystem::remove(page, ignored);
+        throw;
+      }
+      std::error_code ignored;
+      if (request.html.empty()) std::filesystem::remove(page, ignored);
+    }
   } catch (...) {
     std::error_code ignored;
     for (const std::string& path : written) std::filesystem::remove(path, ignored);   // no partial set of pictures

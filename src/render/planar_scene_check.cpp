@@ -63,6 +63,12 @@ std::string message_number(double value) {
   return text.str();
 }
 
+bool is_planar(const Eigen::MatrixXd& points) {
+  if (points.rows() == 0) return true;
+  const double diagonal = (points.colwise().maxCoeff() - points.colwise().minCoeff()).norm();
+  return points.col(2).maxCoeff() - points.col(2).minCoeff() <= 1e-9 * diagonal;
+}
+
 void require_planar(const Eigen::MatrixXd& points) {
   if (points.rows() == 0) return;
   if (points.cols() != 3)
@@ -70,10 +76,10 @@ void require_planar(const Eigen::MatrixXd& points) {
   require_finite_rows(points, "vertex");
   const double diagonal = (points.colwise().maxCoeff() - points.colwise().minCoeff()).norm();
   const double z_range = points.col(2).maxCoeff() - points.col(2).minCoeff();
-  if (z_range > 1e-9 * diagonal)
+  if (!is_planar(points))
     throw InputError("picture: the input is not planar (z varies by " + message_number(z_range) +
                      " over a bounding-box diagonal of " + message_number(diagonal) +
-                     "); --svg and --png draw planar inputs in their xy plane, surfaces get --html");
+                     "); --svg draws planar inputs in their xy plane, surfaces get --html (and --png through Chromium)");
 }
 
 void require_planar_scene(const Scene& scene) {

@@ -15,7 +15,8 @@ TEST(CommandDemo, WritesSpecMeshFlatMeshQuadMeshSkeletonAndReport) {
   const CliResult r = run_cli({"demo", "--out", dir});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* name : {"rect-holes-4.json", "rect-holes-4.obj", "rect-holes-4.flat.obj", "rect-holes-4.quad.obj",
-                           "rect-holes-4.skeleton.obj", "rect-holes-4.report.json"})
+                           "rect-holes-4.skeleton.obj", "rect-holes-4.report.json", "rect-holes-4.svg",
+                           "rect-holes-4.png", "rect-holes-4.html"})
     EXPECT_TRUE(fs::is_regular_file(dir + "/" + name)) << name;
   EXPECT_TRUE(mentions(r.out, "euler characteristic -1")) << r.out;
   EXPECT_TRUE(mentions(r.out, "boundary loops 3")) << r.out;
@@ -38,6 +39,9 @@ TEST(CommandDemo, WritesSpecMeshFlatMeshQuadMeshSkeletonAndReport) {
   EXPECT_TRUE(mentions(r.out, std::to_string(faces) + " quads")) << r.out;
   EXPECT_EQ(report["quad_mesh"]["singularities"]["5"].get<int>(), 4);
   EXPECT_EQ(report["quad_mesh"]["inverted"].get<int>(), 0);
+  EXPECT_TRUE(mentions(r.out, "drew " + dir + "/rect-holes-4.svg")) << r.out;
+  EXPECT_TRUE(mentions(read_text(dir + "/rect-holes-4.svg"), "<svg"));
+  EXPECT_TRUE(mentions(read_text(dir + "/rect-holes-4.html"), "id=\"scene\""));
 }
 
 TEST(CommandDemo, DefaultFolderIsInTheWorkingDirectory) {

@@ -6,6 +6,7 @@
 
 #include "../render/picture_checks.h"
 #include "cli_fixtures.h"
+#include "ricciquad/render/html_view.h"
 
 namespace rq::test {
 namespace {
@@ -117,6 +118,22 @@ TEST(PictureOptions, ASurfaceIsRefusedBeforeThePipelineRuns) {
   EXPECT_TRUE(mentions(r.err, "--html")) << r.err;
   EXPECT_FALSE(mentions(r.err, "conformal")) << "refused before the Ricci flow: " << r.err;
   EXPECT_TRUE(folder_is_empty(out));
+}
+
+TEST(PictureOptions, ASurfaceGetsAnHtmlViewAndAChromiumPng) {
+  if (find_chromium().empty()) GTEST_SKIP() << "Debian's chromium is not installed (scripts/setup installs it)";
+  const std::string out = temp_dir();
+  const CliResult r = run_cli({"flatten", shared_mesh("torus.obj"), "-o", out + "/torus.obj", "--html",
+                               out + "/torus.html", "--png", out + "/torus.png", "--png-width", "400", "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(mentions(r.out, "drew " + out + "/torus.png, " + out + "/torus.html")) << r.out;
+  EXPECT_TRUE(mentions(read_text(out + "/torus.html"), "id=\"scene\""));
+  const std::optional<PngSize> size = png_size(out + "/torus.png");
+  ASSERT_TRUE(size.has_value());
+  EXPECT_EQ(size->width, 400);
+  EXPECT_EQ(size->height, 300);
+  for (const auto& entry : fs::directory_iterator(out))   // the page the screenshot was taken of is gone
+    EXPECT_FALSE(mentions(entry.path().string(), ".view.html")) << entry.path();
 }
 
 TEST(PictureOptions, ABadDrawWordIsAUsageErrorNamingTheValidOnes) {

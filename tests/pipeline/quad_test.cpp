@@ -153,6 +153,14 @@ TEST(QuadPipeline, FaceCountLandsWithinTwentyPercent) {
   }
 }
 
+TEST(QuadPipeline, FaceCountLandsWithinTwentyPercentOnAPaperExample) {
+  const LoadedInput input = load_input(test::example("rect-holes-4.json"));
+  QuadOptions options;
+  options.faces = 3000;
+  const QuadResult r = expect_valid_quad_mesh(input, input.cones, options);
+  EXPECT_NEAR(static_cast<double>(r.quads.Q.rows()), 3000.0, 600.0);
+}
+
 TEST(QuadPipeline, HalvingTheSizeRoughlyQuadruplesTheFaceCount) {
   const LoadedInput input = square_with_two_cones(0.05);
   QuadOptions coarse, fine;

@@ -13,6 +13,7 @@ namespace rq {
 /// The default domain, triangulated, and where the demo writes its files.
 struct DemoMesh {
   std::string spec_path, mesh_path, flat_path, quad_path, skeleton_path, report_path;
+  std::string svg_path, png_path, html_path;   // pictures of the quad result
   LoadedInput input;
   MeshInfo info;
 };
@@ -22,7 +23,8 @@ struct DemoMesh {
 DemoMesh demo_mesh(const std::string& dir, const ProgressSink& progress = {});
 
 /// Runs the quad pipeline (quad_pipeline, default size) on the demo mesh with its cones and
-/// writes the flattened uv mesh, the quad mesh, the skeleton and the quad report next to it.
+/// writes the flattened uv mesh, the quad mesh, the skeleton, the quad report and the pictures
+/// (SVG and PNG of the quads, skeleton and cones; the 3D HTML view with every layer) next to it.
 QuadResult demo_quad(const DemoMesh& demo, const ProgressSink& progress = {});
 
 }  // namespace rq

@@ -9,7 +9,7 @@ namespace rq {
 
 /// The pictures a command writes: empty paths are not written.
 struct PictureRequest {
-  std::string svg, png;
+  std::string svg, png, html;
   SceneLayers layers;
   int png_width = 1600;
 };
@@ -22,13 +22,15 @@ bool wants_pictures(const PictureRequest& request);
 /// is none of these, and the valid ones.
 SceneLayers parse_layers(const std::string& list);
 
-/// Checks a request before the pipeline runs, so a long run is not wasted: when a picture is
-/// asked for, the input's #V×3 points must be planar (require_planar) and each picture's folder
-/// must exist. Throws InputError saying what to change.
+/// Checks a request before the pipeline runs, so a long run is not wasted: an SVG needs planar
+/// input points #V×3 (require_planar), a PNG of a surface needs Chromium (find_chromium), and
+/// each picture's folder must exist. Throws InputError saying what to change.
 void require_picture_request(const PictureRequest& request, const Eigen::MatrixXd& input_V);
 
-/// Writes the requested pictures of a planar scene (write_planar_svg, write_planar_png), each
-/// atomically; when one fails, the ones already written are removed.
+/// Writes the requested pictures, each atomically: the SVG and, for a planar scene, the PNG with
+/// cairo (write_planar_svg, write_planar_png); the 3D page (write_html_view) and, for a surface,
+/// the PNG as Chromium's screenshot of that page (render_html_png, width × ¾ width; a temporary
+/// page when no --html is asked for). When one fails, the ones already written are removed.
 void write_pictures(const Scene& scene, const PictureRequest& request);
 
 }  // namespace rq

@@ -7,6 +7,9 @@
 
 namespace rq {
 
+/// Whether the #n×3 points are planar: all z equal within 1e-9 of their bounding-box diagonal.
+bool is_planar(const Eigen::MatrixXd& points);
+
 /// Throws InputError unless the #n×3 points are finite and planar: all z equal within 1e-9 of
 /// their bounding-box diagonal (--svg/--png draw planar inputs; surfaces get --html).
 void require_planar(const Eigen::MatrixXd& points);
