@@ -12,7 +12,7 @@
 #include "ricciquad/seamless/angle_barrier.h"
 #include "ricciquad/seamless/angle_jacobian.h"
 #include "ricciquad/seamless/holonomy_loops.h"
-#include "ricciquad/seamless/min_norm_step.h"
+#include "ricciquad/seamless/vertex_space_step.h"
 
 namespace rq {
 namespace {
@@ -27,7 +27,7 @@ constexpr int kMaxHalvings = 40;
 constexpr int kMaxChordHalvings = 3;
 // Chord steps continue while each step shrinks max |constraint| at least by this factor.
 constexpr double kChordReduction = 0.25;
-// Weight of |d|² against the angle change |D·d|² in the step norm (min_norm_step.h).
+// Weight of |d|² against the angle change |D·d|² in the step norm (vertex_space_step.h).
 constexpr double kStepNormIdentityWeight = 1e-2;
 // Corner angles below this are pushed open by a barrier (angle_barrier.h), 10°.
 constexpr double kBarrierAngle = M_PI / 18;
@@ -151,18 +151,11 @@ std::string failure_message(const Constraints& k, const Eigen::VectorXd& F, int 
   return s.str();
 }
 
-}  // namespace
-
-double nearest_quarter_turn(double angle) { return M_PI_2 * std::round(angle / M_PI_2); }
-
-SeamlessMetric seamless_metric(const Mesh& mesh, const EdgeData<double>& ricci_lengths,
-                               const VertexData<double>& target_angles, const SeamlessOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  check_inputs(mesh, ricci_lengths, target_angles);
-  const std::vector<HolonomyLoop> loops = holonomy_loops(mesh);
+/// Newton's method from the Ricci-flow lengths (see seamless_metric).
+SeamlessMetric newton(const Mesh& mesh, const EdgeData<double>& ricci_lengths, const VertexData<double>& target_angles,
+                      const SeamlessOptions& options, const std::vector<HolonomyLoop>& loops, const Constraints& k) {
+  VertexSpaceSolver solver;
   CornerData<double> angles = corner_angles(mesh, ricci_lengths);
-  const Constraints k = build_constraints(mesh, target_angles, loops, angles);
-
   SeamlessMetric result;
   for (const HolonomyLoop& loop : loops) ++(loop.kind == HolonomyLoop::Kind::Handle ? result.handle_loops : result.boundary_paths);
   EdgeData<double> lengths = ricci_lengths;
@@ -181,7 +174,6 @@ SeamlessMetric seamless_metric(const Mesh& mesh, const EdgeData<double>& ricci_l
 
   // Newton steps re-use the last factorization (chord steps) while they keep converging fast;
   // a slow or damped step, or a failed chord step, triggers a fresh Jacobian.
-  MinNormSolver solver;
   bool fresh_jacobian_needed = true;
   while (max_abs(F) > options.tolerance) {
     if (result.iterations >= options.max_iterations)
@@ -198,7 +190,7 @@ SeamlessMetric seamless_metric(const Mesh& mesh, const EdgeData<double>& ricci_l
     Eigen::VectorXd step;
     try {
       if (fresh)
-        solver.factorize(angle_change_norm(D, (barrier.curvature.array() + 1.0).matrix(), kStepNormIdentityWeight),
+        solver.factorize(diagonal_angle_change_norm(D, (barrier.curvature.array() + 1.0).matrix(), kStepNormIdentityWeight),
                          k.C * D, static_cast<int>(loops.size()));
       step = solver.solve(g, F);
     } catch (const NumericalError&) {
@@ -264,6 +256,21 @@ SeamlessMetric seamless_metric(const Mesh& mesh, const EdgeData<double>& ricci_l
                            std::to_string(last_error) + " rad although every other constraint holds");
     result.max_constraint_error = std::max(result.max_constraint_error, last_error);
   }
+  return result;
+}
+
+
+}  // namespace
+
+double nearest_quarter_turn(double angle) { return M_PI_2 * std::round(angle / M_PI_2); }
+
+SeamlessMetric seamless_metric(const Mesh& mesh, const EdgeData<double>& ricci_lengths,
+                               const VertexData<double>& target_angles, const SeamlessOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  check_inputs(mesh, ricci_lengths, target_angles);
+  const std::vector<HolonomyLoop> loops = holonomy_loops(mesh);
+  const Constraints k = build_constraints(mesh, target_angles, loops, corner_angles(mesh, ricci_lengths));
+  SeamlessMetric result = newton(mesh, ricci_lengths, target_angles, options, loops, k);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

@@ -1,6 +1,7 @@
 // Axis directions, chart rotations and vertex fans of a seamless map.
 #include "ricciquad/trace/uv_fan.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -94,6 +95,9 @@ double fan_angle(const CornerData<Eigen::Vector2d>& uv, const Mesh& mesh, const 
   return fan.offset[static_cast<std::size_t>(i)] + std::atan2(cross(e1, dir), e1.dot(dir));
 }
 
+/// How far (radians) a direction may miss every wedge and still be taken as along an edge.
+constexpr double kEdgeDirectionSlack = 1e-9;
+
 FanDirection locate_fan_direction(const Mesh& mesh, const CornerData<Eigen::Vector2d>& uv, const VertexFan& fan,
                                   double theta) {
   const double slack = kQuarter / 4;   // only preselects corners; membership is exact below
@@ -111,6 +115,22 @@ FanDirection locate_fan_direction(const Mesh& mesh, const CornerData<Eigen::Vect
       if (axis_in_wedge(e1, e2, q)) return {static_cast<int>(i), c, q};
     }
   }
+  // A direction along an edge between two charts (a cut edge) can fall just outside both wedges
+  // by the rounding of the transition; it belongs to the corner whose wedge it misses least.
+  int nearest = -1, nearest_axis = 0;
+  double nearest_miss = kEdgeDirectionSlack;
+  for (int s = 0; s < shifts; ++s) {
+    const double t = theta + shift_by[s];
+    for (std::size_t i = 0; i < fan.corners.size(); ++i) {
+      const double miss = std::max({fan.offset[i] - t, t - fan.offset[i] - fan.angle[i], 0.0});
+      if (miss >= nearest_miss) continue;
+      const Eigen::Vector2d e1 = uv[mesh.next(fan.corners[i]).idx] - uv[fan.corners[i].idx];
+      nearest = static_cast<int>(i);
+      nearest_miss = miss;
+      nearest_axis = wrap4(std::lround((std::atan2(e1.y(), e1.x()) + (t - fan.offset[i])) / kQuarter));
+    }
+  }
+  if (nearest >= 0) return {nearest, fan.corners[static_cast<std::size_t>(nearest)], nearest_axis};
   throw NumericalError("trace: no face around vertex " + std::to_string(fan.vertex) +
                        " holds the separatrix direction at angle " + std::to_string(theta) +
                        " (fan angle " + std::to_string(fan.total) + "); the map is not seamless there");

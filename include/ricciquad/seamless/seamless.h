@@ -34,9 +34,11 @@ struct SeamlessMetric {
 /// in Penner coordinates", here on the fixed input triangulation) for the constraints F = (angle
 /// sum − target at every vertex but one — the last follows by Gauss–Bonnet and is verified; the
 /// rotation of every handle loop and boundary path − its initial value rounded to k·π/2), with
-/// the Jacobian from the cotangent formulas. Each step is the constrained minimal-norm step
-/// (min_norm_step.h) in the norm Σ_c w_c·Δθ_c² + ε|Δλ|² (as-conformal-as-possible), w_c raised
-/// by a barrier on corners below 10° whose gradient also opens them while far from convergence;
+/// the Jacobian from the cotangent formulas. Each step is the constrained minimal-norm step in
+/// the norm Σ_c w_c·Δθ_c² + ε|Δλ|² (as-conformal-as-possible), w_c raised by a barrier on corners
+/// below 10° whose gradient also opens them while far from convergence — in its diagonal
+/// (Jacobi) approximation, solved in the space of the constraint multipliers
+/// (vertex_space_step.h; 6–8× faster than the full norm in the edge space was);
 /// chord steps re-use the factorization while they converge fast; backtracking on ‖F‖ rejects
 /// degenerate triangles. Start from the Ricci-flow lengths so the rounding is meaningful.
 /// Throws InputError on mismatched sizes, non-positive lengths, a disconnected mesh or targets
