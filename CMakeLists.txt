@@ -19,6 +19,7 @@ find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
 find_library(GMSH_LIBRARY gmsh REQUIRED)
 find_library(GLPK_LIBRARY glpk REQUIRED)
+find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
@@ -45,7 +46,7 @@ add_library(ricciquad_core ${RICCIQUAD_SOURCES} ${RQ_VIEWER_CPP})
 target_include_directories(ricciquad_core PUBLIC ${CMAKE_SOURCE_DIR}/include
                                           PRIVATE ${CHOLMOD_INCLUDE_DIR} ${GMSH_INCLUDE_DIR})
 target_link_libraries(ricciquad_core PUBLIC Eigen3::Eigen PkgConfig::CAIRO   # cairo public: tests decode PNGs
-                                     PRIVATE nlohmann_json::nlohmann_json ${CHOLMOD_LIBRARY} ${GMSH_LIBRARY} ${GLPK_LIBRARY})
+                                     PRIVATE nlohmann_json::nlohmann_json Threads::Threads ${CHOLMOD_LIBRARY} ${GMSH_LIBRARY} ${GLPK_LIBRARY})
 target_compile_options(ricciquad_core PRIVATE -Wall -Wextra)
 set_target_properties(ricciquad_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

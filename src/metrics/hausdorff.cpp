@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <future>
 #include <vector>
 
 #include "ricciquad/core/error.h"
@@ -78,8 +79,11 @@ Hausdorff hausdorff_distance(const Eigen::MatrixXd& VA, const Eigen::MatrixXi& F
     throw InputError("Hausdorff distance, mesh B: every vertex coincides (zero bounding-box diagonal); "
                      "pass a mesh with extent");
   const Eigen::MatrixXi TA = triangles_of_faces(FA), TB = triangles_of_faces(FB);
+  // The two one-sided distances are independent: the second runs on another thread.
+  std::future<double> b_to_a =
+      std::async(std::launch::async, [&] { return largest_distance(VB, TB, TriangleTree(VA, TA)); });
   h.a_to_b = largest_distance(VA, TA, TriangleTree(VB, TB));
-  h.b_to_a = largest_distance(VB, TB, TriangleTree(VA, TA));
+  h.b_to_a = b_to_a.get();
   h.symmetric = std::max(h.a_to_b, h.b_to_a);
   h.a_to_b_percent = 100.0 * h.a_to_b / h.diagonal_b;
   h.b_to_a_percent = 100.0 * h.b_to_a / h.diagonal_b;
