@@ -128,7 +128,8 @@ std::string quad_report_json(const QuadResult& r) {
   const Skeleton& s = r.skeleton;
   report["skeleton"] = {{"patches", s.patches.size()}, {"arcs", s.arcs.size()}, {"nodes", s.nodes.size()},
                         {"t_junctions", s.t_junctions}, {"critical_arcs", s.critical_arcs}, {"prongs", s.prongs},
-                        {"merged_nodes", s.merged_nodes}, {"duplicate_arcs", s.duplicate_arcs}};
+                        {"merged_nodes", s.merged_nodes}, {"duplicate_arcs", s.duplicate_arcs},
+                        {"seeds", s.seeds}};
   const Quantization& q = r.quantization;
   report["quantization"] = {{"target_size", q.target_size},
                             {"target_size_input_units", q.target_size / r.uv_per_input_unit},

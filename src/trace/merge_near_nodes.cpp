@@ -14,13 +14,16 @@ constexpr double kSameDirection = 1e-6;   // radians: node directions are exact 
 
 bool singular(const SkeletonNode& n) { return n.kind == NodeKind::Cone || n.kind == NodeKind::Corner; }
 
+/// Nodes that are prong origins at a vertex: cones, corners and seeds.
+bool prong_origin(const SkeletonNode& n) { return singular(n) || n.kind == NodeKind::Seed; }
+
 bool on_boundary(const SkeletonNode& n) {
   return n.kind == NodeKind::Corner || n.kind == NodeKind::BoundaryHit || n.kind == NodeKind::LoopPoint ||
-         n.kind == NodeKind::Feature;
+         n.kind == NodeKind::Feature || (n.kind == NodeKind::Seed && n.total_angle < 1.5 * M_PI);
 }
 
 /// Which end of a contracted arc stays: cones and corners, then boundary features, then any.
-int keep_priority(const SkeletonNode& n) { return singular(n) ? 2 : n.kind == NodeKind::Feature ? 1 : 0; }
+int keep_priority(const SkeletonNode& n) { return prong_origin(n) ? 2 : n.kind == NodeKind::Feature ? 1 : 0; }
 
 /// x reduced into (−π, π].
 double symmetric_angle(double x) {
@@ -92,7 +95,7 @@ class Merger {
     const SkeletonArc& e = arc(a);
     if (e.from == e.to) return false;
     const SkeletonNode &p = node(e.from), &q = node(e.to);
-    return !(singular(p) && singular(q)) && on_boundary(p) == on_boundary(q);
+    return !(prong_origin(p) && prong_origin(q)) && on_boundary(p) == on_boundary(q);
   }
 
   /// Merges the end nodes of arc a into one: the one of higher keep_priority, else `from`.

@@ -224,7 +224,7 @@ class ProngTracer {
 }  // namespace
 
 bool TraceInput::singular(int v) const {
-  return valence[v] != (mesh.isBoundary(Vertex{v}) ? 2 : 4);
+  return valence[v] != (mesh.isBoundary(Vertex{v}) ? 2 : 4) || (!seed.empty() && seed[static_cast<std::size_t>(v)]);
 }
 
 ProngPath trace_prong(const TraceInput& input, const ProngStart& start, double horizon, long& budget) {

@@ -39,7 +39,7 @@ class GraphBuilder {
     splits_.assign(static_cast<std::size_t>(n), {});
     for (int v = 0; v < in_.mesh.nVertices(); ++v)
       if (in_.singular(v))
-        vertex_node(v, in_.mesh.isBoundary(Vertex{v}) ? NodeKind::Corner : NodeKind::Cone, in_.valence[v]);
+        vertex_node(v, node_kind_of_singular(v), in_.valence[v]);
     for (int v : features) {
       if (v < 0 || v >= in_.mesh.nVertices() || !in_.mesh.isBoundary(Vertex{v}))
         throw InputError("trace: boundary feature " + std::to_string(v) + " is not a boundary vertex of the mesh");
@@ -62,6 +62,12 @@ class GraphBuilder {
 
  private:
   const ProngStop& stop(int p) const { return g_.stops[static_cast<std::size_t>(p)]; }
+
+  NodeKind node_kind_of_singular(int v) const {
+    const bool boundary = in_.mesh.isBoundary(Vertex{v});
+    if (in_.valence[v] == (boundary ? 2 : 4)) return NodeKind::Seed;
+    return boundary ? NodeKind::Corner : NodeKind::Cone;
+  }
   const ProngPath& path(int p) const { return g_.paths[static_cast<std::size_t>(p)]; }
 
   int add_node(NodeKind kind, const SurfacePoint& point, int valence, double total) {

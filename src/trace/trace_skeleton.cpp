@@ -43,14 +43,16 @@ std::string node_kind_name(NodeKind kind) {
     case NodeKind::BoundaryHit: return "boundary_hit";
     case NodeKind::LoopPoint: return "loop_point";
     case NodeKind::Feature: return "feature";
+    case NodeKind::Seed: return "seed";
   }
   return "unknown";
 }
 
-Skeleton trace_skeleton(const Mesh& mesh, const Layout& seamless_uv, const CutGraph& cut,
-                        const VertexData<int>& valence, const TraceOptions& options) {
-  require_sizes(mesh, seamless_uv, cut, valence);
-  const TraceInput in{mesh, seamless_uv.uv, cut, valence};
+namespace {
+
+/// Traces the prongs of `in` and builds the skeleton's nodes, arcs and patches.
+Skeleton trace_once(const TraceInput& in, const Layout& seamless_uv, const TraceOptions& options) {
+  const Mesh& mesh = in.mesh;
   const std::vector<ProngStart> starts = prong_starts(in);
   const long budget = options.max_face_crossings > 0
                           ? options.max_face_crossings
@@ -69,6 +71,7 @@ Skeleton trace_skeleton(const Mesh& mesh, const Layout& seamless_uv, const CutGr
   for (SkeletonNode& node : skeleton.nodes)
     if (node.kind == NodeKind::TJunction && node.degree >= 4) node.kind = NodeKind::Crossing;
   for (const SkeletonNode& node : skeleton.nodes) skeleton.t_junctions += node.kind == NodeKind::TJunction;
+  for (const SkeletonNode& node : skeleton.nodes) skeleton.seeds += node.kind == NodeKind::Seed;
   for (const SkeletonArc& arc : skeleton.arcs) skeleton.critical_arcs += arc.kind == ArcKind::Critical;
   skeleton_patches(skeleton);
 
@@ -91,6 +94,31 @@ Skeleton trace_skeleton(const Mesh& mesh, const Layout& seamless_uv, const CutGr
                             std::to_string(skeleton.patches[i].arcs.size()) + " sides; it is not a rectangle");
     }
   return skeleton;
+}
+
+/// Seeds for a skeleton that does not cut the surface into disks: the vertex of every
+/// boundary loop no separatrix reaches (its LoopPoint), and vertex 0 of a surface without any
+/// node at all (a torus without cones). Empty when there is nothing to seed.
+std::vector<char> seeds_for(const Mesh& mesh, const Skeleton& skeleton) {
+  std::vector<char> seed(static_cast<std::size_t>(mesh.nVertices()), 0);
+  bool any = false;
+  for (const SkeletonNode& node : skeleton.nodes)
+    if (node.kind == NodeKind::LoopPoint && node.point.vertex >= 0) seed[static_cast<std::size_t>(node.point.vertex)] = 1, any = true;
+  if (skeleton.nodes.empty() && mesh.nVertices() > 0) seed[0] = 1, any = true;
+  return any ? seed : std::vector<char>{};
+}
+
+}  // namespace
+
+Skeleton trace_skeleton(const Mesh& mesh, const Layout& seamless_uv, const CutGraph& cut,
+                        const VertexData<int>& valence, const TraceOptions& options) {
+  require_sizes(mesh, seamless_uv, cut, valence);
+  TraceInput in{mesh, seamless_uv.uv, cut, valence};
+  Skeleton skeleton = trace_once(in, seamless_uv, options);
+  if (skeleton.all_rectangles) return skeleton;
+  in.seed = seeds_for(mesh, skeleton);
+  if (in.seed.empty()) return skeleton;
+  return trace_once(in, seamless_uv, options);
 }
 
 double median_uv_edge_length(const Mesh& mesh, const CornerData<Eigen::Vector2d>& uv) {

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <limits>
 #include <map>
 #include <set>
@@ -142,6 +143,29 @@ TEST_P(QuadEightExample, IsAValidQuadMeshWithThePrescribedSingularities) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Paper, QuadEightExample, testing::Values("eight-4.cones.json", "eight-8.cones.json"));
+
+TEST(QuadPipeline, ATorusWithoutConesIsSeededIntoOneRectangle) {
+  // No cone, no boundary: no separatrix at all, so one regular vertex sends out four prongs.
+  const LoadedInput input = load_input(test::shared_mesh("torus.obj"));
+  const QuadResult r = expect_valid_quad_mesh(input, cone_spec_for(input, ""));
+  EXPECT_EQ(r.skeleton.seeds, 1);
+}
+
+TEST(QuadPipeline, AnAnnulusWithoutConesIsSeededOnItsLoops) {
+  // A 48-gon with a round hole and straight boundaries: both loops are closed geodesics, so a
+  // seed prong on each loop cuts the annulus open into rectangles.
+  std::string outer;
+  for (int i = 0; i < 48; ++i)
+    outer += (i ? "," : "") + std::string("[") + std::to_string(std::cos(2 * M_PI * i / 48)) + "," +
+             std::to_string(std::sin(2 * M_PI * i / 48)) + "]";
+  const std::string path = test::temp_dir() + "/annulus.json";
+  test::write_text(path, R"({"outer": {"polygon": [)" + outer +
+                             R"(]}, "holes": [{"circle": {"center": [0.2, 0.1], "radius": 0.35}}], "mesh_size": 0.06,
+                             "corners": "none"})");
+  const LoadedInput input = load_input(path);
+  const QuadResult r = expect_valid_quad_mesh(input, input.cones);
+  EXPECT_GE(r.skeleton.seeds, 1);
+}
 
 TEST(QuadPipeline, FaceCountLandsWithinTwentyPercent) {
   const LoadedInput input = square_with_two_cones(0.05);

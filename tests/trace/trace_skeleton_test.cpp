@@ -396,14 +396,19 @@ TEST(TraceSkeleton, FaceCrossingCapStopsTheTracerWithANumericalError) {
   EXPECT_THROW(trace_skeleton(c.mesh, c.uv, c.cut, c.valence, options), NumericalError);
 }
 
-TEST(TraceSkeleton, SurfaceWithoutConesOrBoundaryGivesAnEmptySkeletonAndSaysSo) {
+TEST(TraceSkeleton, SurfaceWithoutConesOrBoundaryIsSeededIntoOneRectangle) {
+  // The flat torus has no separatrix; a seed at vertex 0 sends four prongs around its two
+  // loops, which meet head-on on the way round: one node, two loop arcs, one rectangle.
   const SeamlessCase c = test::flat_torus(8, 5);
   const Skeleton s = trace(c);
-  EXPECT_EQ(s.prongs, 0);
-  EXPECT_TRUE(s.nodes.empty());
-  EXPECT_TRUE(s.patches.empty());
-  EXPECT_FALSE(s.all_rectangles);
-  EXPECT_FALSE(s.warnings.messages.empty());
+  EXPECT_EQ(s.seeds, 1);
+  EXPECT_EQ(s.prongs, 4);
+  ASSERT_EQ(s.nodes.size(), 1u);
+  EXPECT_EQ(s.nodes[0].kind, NodeKind::Seed);
+  EXPECT_EQ(s.arcs.size(), 2u);
+  expect_valid(s, c);
+  // Without merging, the exact tracer gives the same single rectangle.
+  EXPECT_TRUE(trace(c, 0).all_rectangles);
 }
 
 TEST(TraceSkeleton, RejectsMismatchedInputsAndNonSeamlessMaps) {

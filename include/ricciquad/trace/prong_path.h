@@ -61,7 +61,10 @@ struct TraceInput {
   const CornerData<Eigen::Vector2d>& uv;
   const CutGraph& cut;
   const VertexData<int>& valence;
-  /// Singular vertices (valence ≠ 4 inside, ≠ 2 on the boundary) stop every prong.
+  /// Regular vertices that send out prongs like singular ones (seeds of the skeleton where no
+  /// separatrix would cut the surface into disks); empty or one flag per vertex.
+  std::vector<char> seed = {};
+  /// Singular vertices (valence ≠ 4 inside, ≠ 2 on the boundary) and seeds stop every prong.
   bool singular(int v) const;
 };
 

@@ -35,6 +35,7 @@ enum class NodeKind {
   BoundaryHit,   // a prong stopped at the boundary
   LoopPoint,     // a boundary loop without any other node gets one, so its arc has ends
   Feature,       // a straight boundary vertex kept as a node (TraceOptions::boundary_features)
+  Seed,          // a regular vertex whose 4 (inside) or 1 (boundary) prongs cut a cylinder or torus open
 };
 
 /// A node of the skeleton graph.
@@ -84,6 +85,7 @@ struct Skeleton {
   int critical_arcs = 0;
   int merged_nodes = 0;      // nodes merged into a nearby node (TraceOptions::merge_fraction)
   int duplicate_arcs = 0;    // traced arcs dropped because they ran along another one
+  int seeds = 0;             // regular vertices traced like cones to cut a cylinder or torus open
   bool all_rectangles = false;   // every patch a rectangle and nodes − arcs + patches == χ
   Warnings warnings;
 };
@@ -93,6 +95,9 @@ struct Skeleton {
 /// from each interior vertex of valence k ≠ 4, k−1 from each boundary vertex of valence k ≠ 2,
 /// each a straight line in uv stopped at the boundary, at a cone, or on the first trail laid
 /// before it (motorcycle graph, Eppstein–Goodrich–Kim–Tamstorf 2008), with exact predicates.
+/// When those separatrices leave a patch that is not a disk (a boundary loop none of them
+/// reaches, as in an annulus without cones, or a torus without cones), it traces again with a
+/// seed: a regular vertex on each such loop (one prong) or vertex 0 (four prongs).
 /// Throws InputError when `valence` or `seamless_uv` do not fit the mesh, NumericalError when
 /// the map is not seamless at a vertex or a prong does not stop within the face-crossing cap.
 Skeleton trace_skeleton(const Mesh& mesh, const Layout& seamless_uv, const CutGraph& cut,
