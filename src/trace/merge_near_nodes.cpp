@@ -110,7 +110,10 @@ class Merger {
     auto carried = [&](double phi) { return wrap_angle(at_keep + symmetric_angle(phi - at_gone - M_PI), total); };
     alive_[static_cast<std::size_t>(a)] = 0;
     node_alive_[static_cast<std::size_t>(gone)] = 0;
-    const SurfacePoint point = node(keep).point;
+    // The arcs that ended at the removed node now run on along the contracted arc, so their
+    // polylines stay connected on the surface.
+    std::vector<SurfacePoint> keep_to_gone = e.points;
+    if (!keep_from) std::reverse(keep_to_gone.begin(), keep_to_gone.end());
     for (std::size_t b = 0; b < s_.arcs.size(); ++b) {
       if (!alive_[b]) continue;
       SkeletonArc& other = s_.arcs[b];
@@ -118,12 +121,16 @@ class Merger {
       if (other.from == gone) {
         other.from = keep;
         other.from_angle = boundary ? 0.0 : carried(other.from_angle);
-        other.points.front() = point;
+        other.points.erase(other.points.begin());
+        other.points.insert(other.points.begin(), keep_to_gone.begin(), keep_to_gone.end());
+        other.uv_length += e.uv_length;
       }
       if (other.to == gone) {
         other.to = keep;
         other.to_angle = boundary ? total : carried(other.to_angle);
-        other.points.back() = point;
+        other.points.pop_back();
+        other.points.insert(other.points.end(), keep_to_gone.rbegin(), keep_to_gone.rend());
+        other.uv_length += e.uv_length;
       }
     }
   }

@@ -12,6 +12,9 @@
 namespace rq {
 namespace {
 
+/// Barycentric coordinates below this are round-off of a point on an edge or at a vertex.
+constexpr double kRoundOffBary = 1e-12;
+
 /// Chart angle of axis direction q.
 double axis_angle(int axis) { return wrap_angle(axis * (M_PI / 2)); }
 
@@ -87,9 +90,14 @@ class GraphBuilder {
     return vertex_nodes_[v] = add_node(kind, vertex_point(v), valence, total);
   }
 
+  /// The surface point at chart position x of face f; barycentric coordinates at round-off
+  /// level are zeroed, so a point on an edge is on it for both faces and the polylines through
+  /// it stay connected.
   SurfacePoint chart_point(int f, const Eigen::Vector2d& x) const {
-    const Eigen::Vector3d bary = barycentric(in_.uv[3 * f], in_.uv[3 * f + 1], in_.uv[3 * f + 2], x);
-    return face_point(f, face_vertex_indices(in_.mesh, f), bary);
+    Eigen::Vector3d bary = barycentric(in_.uv[3 * f], in_.uv[3 * f + 1], in_.uv[3 * f + 2], x);
+    for (int i = 0; i < 3; ++i)
+      if (std::abs(bary[i]) < kRoundOffBary) bary[i] = 0;
+    return face_point(f, face_vertex_indices(in_.mesh, f), bary / bary.sum());
   }
 
   void add_split(int prong, double param, int node, double back, double forward) {

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "ricciquad/core/error.h"
+#include "ricciquad/mesh/disjoint_sets.h"
 #include "ricciquad/trace/merge_near_nodes.h"
 #include "ricciquad/trace/motorcycle_graph.h"
 #include "ricciquad/trace/prong_starts.h"
@@ -96,14 +97,31 @@ Skeleton trace_once(const TraceInput& in, const Layout& seamless_uv, const Trace
   return skeleton;
 }
 
-/// Seeds for a skeleton that does not cut the surface into disks: the vertex of every
-/// boundary loop no separatrix reaches (its LoopPoint), and vertex 0 of a surface without any
-/// node at all (a torus without cones). Empty when there is nothing to seed.
+/// Seeds for a skeleton that does not cut the surface into disks: a vertex node (a LoopPoint
+/// or a Feature) of every boundary loop that no separatrix starts or ends on, and vertex 0 of
+/// a surface without any node at all (a torus without cones). Empty when there is nothing to seed.
 std::vector<char> seeds_for(const Mesh& mesh, const Skeleton& skeleton) {
+  const int n = static_cast<int>(skeleton.nodes.size());
+  DisjointSets loops(n);   // the nodes of one boundary loop are joined by its boundary arcs
+  for (const SkeletonArc& arc : skeleton.arcs)
+    if (arc.kind == ArcKind::Boundary) loops.unite(arc.from, arc.to);
+  std::vector<char> reached(static_cast<std::size_t>(n), 0);
+  for (int i = 0; i < n; ++i) {
+    const NodeKind kind = skeleton.nodes[static_cast<std::size_t>(i)].kind;
+    if (kind == NodeKind::Corner || kind == NodeKind::BoundaryHit || kind == NodeKind::Seed)
+      reached[static_cast<std::size_t>(loops.find(i))] = 1;
+  }
   std::vector<char> seed(static_cast<std::size_t>(mesh.nVertices()), 0);
   bool any = false;
-  for (const SkeletonNode& node : skeleton.nodes)
-    if (node.kind == NodeKind::LoopPoint && node.point.vertex >= 0) seed[static_cast<std::size_t>(node.point.vertex)] = 1, any = true;
+  for (int i = 0; i < n; ++i) {
+    const SkeletonNode& node = skeleton.nodes[static_cast<std::size_t>(i)];
+    const bool loop_vertex = (node.kind == NodeKind::LoopPoint || node.kind == NodeKind::Feature) && node.point.vertex >= 0;
+    const std::size_t root = static_cast<std::size_t>(loops.find(i));
+    if (!loop_vertex || reached[root]) continue;
+    seed[static_cast<std::size_t>(node.point.vertex)] = 1;
+    reached[root] = 1;
+    any = true;
+  }
   if (skeleton.nodes.empty() && mesh.nVertices() > 0) seed[0] = 1, any = true;
   return any ? seed : std::vector<char>{};
 }
