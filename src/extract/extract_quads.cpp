@@ -15,9 +15,12 @@ namespace {
 
 /// Quad vertices created so far, with the shared ones (nodes, arc points) indexed once.
 struct VertexPool {
+  const Eigen::MatrixXd& V;
   std::vector<Eigen::Vector3d> positions;
-  int add(const Eigen::Vector3d& x) {
-    positions.push_back(x);
+  std::vector<SurfacePoint> points;
+  int add(const SurfacePoint& p) {
+    positions.push_back(surface_position(p, V));
+    points.push_back(p);
     return static_cast<int>(positions.size()) - 1;
   }
 };
@@ -81,11 +84,11 @@ QuadMesh extract_quads(const Mesh& mesh, const Eigen::MatrixXd& V, const Layout&
   if (skeleton.patches.empty())
     throw InputError("extract: the skeleton has no patches (a closed surface without cones has no separatrices); "
                      "prescribe cones so the surface splits into rectangles");
-  VertexPool pool;
+  VertexPool pool{V, {}, {}};
   std::vector<int> node_id(skeleton.nodes.size());
   QuadMesh out;
   for (std::size_t n = 0; n < skeleton.nodes.size(); ++n) {
-    node_id[n] = pool.add(surface_position(skeleton.nodes[n].point, V));
+    node_id[n] = pool.add(skeleton.nodes[n].point);
     const NodeKind kind = skeleton.nodes[n].kind;
     if (kind == NodeKind::Cone || kind == NodeKind::Corner) out.singular_vertices.push_back(node_id[n]);
   }
@@ -95,7 +98,7 @@ QuadMesh extract_quads(const Mesh& mesh, const Eigen::MatrixXd& V, const Layout&
     const std::vector<SurfacePoint> samples = arc_subdivision(mesh, uv, skeleton, a, n);
     std::vector<int>& ids = arc_ids[static_cast<std::size_t>(a)];
     ids.push_back(node_id[static_cast<std::size_t>(skeleton.arcs[static_cast<std::size_t>(a)].from)]);
-    for (int k = 1; k < n; ++k) ids.push_back(pool.add(surface_position(samples[static_cast<std::size_t>(k)], V)));
+    for (int k = 1; k < n; ++k) ids.push_back(pool.add(samples[static_cast<std::size_t>(k)]));
     ids.push_back(node_id[static_cast<std::size_t>(skeleton.arcs[static_cast<std::size_t>(a)].to)]);
   }
 
@@ -144,7 +147,7 @@ QuadMesh extract_quads(const Mesh& mesh, const Eigen::MatrixXd& V, const Layout&
           if (!point)
             throw NumericalError("extract: grid point (" + std::to_string(i) + ", " + std::to_string(j) + ") of patch " +
                                  std::to_string(p) + " lies in no developed face");
-          at(i, j) = pool.add(surface_position(*point, V));
+          at(i, j) = pool.add(*point);
         }
     }
     for (int j = 0; j < b; ++j)
@@ -152,6 +155,7 @@ QuadMesh extract_quads(const Mesh& mesh, const Eigen::MatrixXd& V, const Layout&
   }
   out.V.resize(static_cast<Eigen::Index>(pool.positions.size()), 3);
   for (std::size_t v = 0; v < pool.positions.size(); ++v) out.V.row(static_cast<Eigen::Index>(v)) = pool.positions[v].transpose();
+  out.points = std::move(pool.points);
   out.Q.resize(static_cast<Eigen::Index>(quads.size()), 4);
   for (std::size_t q = 0; q < quads.size(); ++q) out.Q.row(static_cast<Eigen::Index>(q)) = quads[q].transpose();
   return out;

@@ -7,7 +7,6 @@
 
 #include "ricciquad/core/error.h"
 #include "ricciquad/io/write_mesh.h"
-#include "ricciquad/metrics/triangle_tree.h"
 #include "ricciquad/pipeline/report.h"
 #include "stage_clock.h"
 
@@ -31,17 +30,27 @@ double target_size(const QuadOptions& o, const Skeleton& skeleton, double uv_per
   return default_target_size(skeleton, input_faces);
 }
 
-/// Per-quad unit normal of the input surface at the nearest input triangle to the quad's centroid.
+/// Per-quad unit normal of the input surface where the quad lies: the sum of the normals of
+/// the input faces holding its four vertices (a vertex on a mesh vertex counts the area-weighted
+/// normals around it). Exact where a nearest-triangle lookup is not: across thin walls.
 Eigen::MatrixXd surface_normals_at_quads(const QuadMesh& quads, const Eigen::MatrixXd& V, const Eigen::MatrixXi& F) {
-  const TriangleTree tree(V, F);
+  const Mesh mesh(static_cast<int>(V.rows()), F);
+  auto face_normal = [&](int f) {
+    const Eigen::Vector3d a = V.row(F(f, 0)), b = V.row(F(f, 1)), c = V.row(F(f, 2));
+    return Eigen::Vector3d((b - a).cross(c - a));
+  };
+  auto point_normal = [&](const SurfacePoint& p) {
+    if (p.vertex < 0) return face_normal(p.face).normalized();
+    Eigen::Vector3d n = Eigen::Vector3d::Zero();
+    for (Halfedge h : mesh.outgoingHalfedges(Vertex{p.vertex}))
+      if (!mesh.isBoundary(h)) n += face_normal(mesh.face(h).idx);
+    return n.normalized();
+  };
   Eigen::MatrixXd normals(quads.Q.rows(), 3);
-  int hint = -1;
   for (int q = 0; q < quads.Q.rows(); ++q) {
-    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-    for (int j = 0; j < 4; ++j) centroid += quads.V.row(quads.Q(q, j)).transpose() / 4.0;
-    hint = tree.closest_point(centroid, hint).triangle;
-    const Eigen::Vector3d a = V.row(F(hint, 0)), b = V.row(F(hint, 1)), c = V.row(F(hint, 2));
-    normals.row(q) = (b - a).cross(c - a).normalized().transpose();
+    Eigen::Vector3d n = Eigen::Vector3d::Zero();
+    for (int j = 0; j < 4; ++j) n += point_normal(quads.points[static_cast<std::size_t>(quads.Q(q, j))]);
+    normals.row(q) = n.normalized().transpose();
   }
   return normals;
 }
@@ -96,7 +105,7 @@ QuadResult quad_pipeline(const LoadedInput& input, const ConeSpec& cones, const 
 
   if (progress) progress("metrics: topology, quality and Hausdorff distance of " + std::to_string(r.quads.Q.rows()) + " quads");
   r.topology = quad_topology(r.quads.V, r.quads.Q);
-  r.quality = quad_quality(r.quads.V, r.quads.Q, surface_normals_at_quads(r.quads, input.V, input.F));
+  r.quality = quad_quality(r.quads.V, r.quads.Q, surface_normals_at_quads(r.quads, r.flat.V, r.flat.F));
   r.hausdorff = hausdorff_distance(r.quads.V, r.quads.Q, input.V, input.F);
   clock.done("metrics");
 

@@ -34,6 +34,20 @@ int expected_quads(const Skeleton& s, const Quantization& q) {
 
 bool planar(const test::TracedCase& c) { return c.map.V.col(2).cwiseAbs().maxCoeff() == 0; }
 
+/// Area-weighted normal of the input surface at its vertex nearest to p.
+Eigen::Vector3d surface_normal_near(const test::TracedCase& c, const Eigen::Vector3d& p) {
+  Eigen::Index nearest = 0;
+  (c.map.V.rowwise() - p.transpose()).rowwise().squaredNorm().minCoeff(&nearest);
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();
+  for (Halfedge h : c.map.mesh.outgoingHalfedges(Vertex{static_cast<int>(nearest)})) {
+    if (c.map.mesh.isBoundary(h)) continue;
+    const int f = c.map.mesh.face(h).idx;
+    const Eigen::Vector3d a = c.map.V.row(c.map.F(f, 0)), b = c.map.V.row(c.map.F(f, 1)), d = c.map.V.row(c.map.F(f, 2));
+    n += (b - a).cross(d - a);
+  }
+  return n;
+}
+
 void expect_valid_quad_mesh(const test::TracedCase& c, const QuadMesh& q) {
   ASSERT_EQ(q.Q.cols(), 4);
   ASSERT_TRUE(q.V.allFinite());
@@ -73,7 +87,7 @@ void expect_valid_quad_mesh(const test::TracedCase& c, const QuadMesh& q) {
       }
     } else {
       const Eigen::Vector3d normal = (p2 - p0).cross(p3 - p1), centroid = (p0 + p1 + p2 + p3) / 4;
-      EXPECT_GT(normal.dot(centroid), 0) << "quad " << f << " faces inwards";
+      EXPECT_GT(normal.dot(surface_normal_near(c, centroid)), 0) << "quad " << f << " faces inwards";
     }
   }
 }
@@ -152,10 +166,17 @@ TEST(ExtractQuads, CoarseGridOnAFineMeshLocatesEveryPoint) {
 }
 
 TEST(ExtractQuads, RejectsAnEmptySkeleton) {
-  const test::TracedCase c = test::traced("torus", test::flat_torus(8, 5));   // no cone: no separatrix
-  const Quantization q = quantize_skeleton(c.skeleton, 0.5);
-  EXPECT_TRUE(q.segments.empty());
-  EXPECT_THROW(extract_quads(c.map.mesh, c.map.V, c.map.uv, c.skeleton, q), InputError);
+  const test::TracedCase c = test::traced("square", test::cell_domain(1, 1, 4, [](int, int) { return true; }));
+  const Skeleton empty;
+  EXPECT_THROW(extract_quads(c.map.mesh, c.map.V, c.map.uv, empty, Quantization()), InputError);
+}
+
+TEST(ExtractQuads, SeededTorusWithoutConesIsAGrid) {
+  // No cone: the tracer seeds one regular vertex, whose loops cut the torus into one rectangle.
+  const test::TracedCase c = test::traced("torus", test::flat_torus(8, 5));
+  EXPECT_EQ(c.skeleton.seeds, 1);
+  const QuadMesh q = extract(c, 0.5);
+  expect_valid_quad_mesh(c, q);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include "ricciquad/mesh/mesh.h"
 #include "ricciquad/quantize/quantize.h"
 #include "ricciquad/trace/skeleton.h"
+#include "ricciquad/trace/surface_point.h"
 
 namespace rq {
 
@@ -16,6 +17,7 @@ struct QuadMesh {
   Eigen::MatrixXd V;                     // #V×3 positions
   Eigen::MatrixXi Q;                     // #Q×4 vertex indices, counter-clockwise
   std::vector<int> singular_vertices;    // the quad vertices at skeleton cones and corners
+  std::vector<SurfacePoint> points;      // where each quad vertex lies on the input surface
 };
 
 /// Builds the quad mesh of a quantized skeleton: arc grid points at equal uv-length fractions
