@@ -8,6 +8,7 @@
 #include "ricciquad/core/error.h"
 #include "ricciquad/extract/arc_samples.h"
 #include "ricciquad/extract/patch_chart.h"
+#include "ricciquad/mesh/disjoint_sets.h"
 #include "ricciquad/quantize/patch_sides.h"
 
 namespace rq {
@@ -30,6 +31,43 @@ struct SideGrid {
   std::vector<int> ids;
   std::vector<double> along;
 };
+
+/// One quad vertex per node, shared by the nodes that vanished arcs join (may_vanish: a boundary
+/// feature and its neighbour, placed at the node that is not a feature); the cones' and
+/// corners' vertices are appended to `singular`. Throws InputError for a zero count elsewhere.
+std::vector<int> node_vertices(const Skeleton& skeleton, const Quantization& quantization, VertexPool& pool,
+                               std::vector<int>& singular) {
+  const int nodes = static_cast<int>(skeleton.nodes.size());
+  DisjointSets joined(nodes);
+  for (int a = 0; a < static_cast<int>(skeleton.arcs.size()); ++a) {
+    const int n = quantization.segments[static_cast<std::size_t>(a)];
+    if (n > 0) continue;
+    if (n < 0 || !may_vanish(skeleton, a))
+      throw InputError("extract: skeleton arc " + std::to_string(a) + " has " + std::to_string(n) +
+                       " segments; only boundary arcs at a boundary feature may have none (quantize_skeleton)");
+    joined.unite(skeleton.arcs[static_cast<std::size_t>(a)].from, skeleton.arcs[static_cast<std::size_t>(a)].to);
+  }
+  std::vector<int> placed_at(static_cast<std::size_t>(nodes), -1);   // per root: the node its vertex sits at
+  for (int i = 0; i < nodes; ++i) {
+    int& at = placed_at[static_cast<std::size_t>(joined.find(i))];
+    if (at < 0 || (skeleton.nodes[static_cast<std::size_t>(at)].kind == NodeKind::Feature &&
+                   skeleton.nodes[static_cast<std::size_t>(i)].kind != NodeKind::Feature))
+      at = i;
+  }
+  std::vector<int> root_vertex(static_cast<std::size_t>(nodes), -1), id(static_cast<std::size_t>(nodes));
+  for (int i = 0; i < nodes; ++i) {
+    const int root = joined.find(i);
+    int& vertex = root_vertex[static_cast<std::size_t>(root)];
+    if (vertex < 0) {
+      const int at = placed_at[static_cast<std::size_t>(root)];
+      vertex = pool.add(skeleton.nodes[static_cast<std::size_t>(at)].point);
+      const NodeKind kind = skeleton.nodes[static_cast<std::size_t>(at)].kind;
+      if (kind == NodeKind::Cone || kind == NodeKind::Corner) singular.push_back(vertex);
+    }
+    id[static_cast<std::size_t>(i)] = vertex;
+  }
+  return id;
+}
 
 /// The axis direction (±u or ±v) nearest to d.
 Eigen::Vector2d snapped_to_axis(const Eigen::Vector2d& d) {
@@ -85,20 +123,17 @@ QuadMesh extract_quads(const Mesh& mesh, const Eigen::MatrixXd& V, const Layout&
     throw InputError("extract: the skeleton has no patches (a closed surface without cones has no separatrices); "
                      "prescribe cones so the surface splits into rectangles");
   VertexPool pool{V, {}, {}};
-  std::vector<int> node_id(skeleton.nodes.size());
   QuadMesh out;
-  for (std::size_t n = 0; n < skeleton.nodes.size(); ++n) {
-    node_id[n] = pool.add(skeleton.nodes[n].point);
-    const NodeKind kind = skeleton.nodes[n].kind;
-    if (kind == NodeKind::Cone || kind == NodeKind::Corner) out.singular_vertices.push_back(node_id[n]);
-  }
+  const std::vector<int> node_id = node_vertices(skeleton, quantization, pool, out.singular_vertices);
   std::vector<std::vector<int>> arc_ids(skeleton.arcs.size());   // from node .. to node
   for (int a = 0; a < static_cast<int>(skeleton.arcs.size()); ++a) {
     const int n = quantization.segments[static_cast<std::size_t>(a)];
-    const std::vector<SurfacePoint> samples = arc_subdivision(mesh, uv, skeleton, a, n);
     std::vector<int>& ids = arc_ids[static_cast<std::size_t>(a)];
     ids.push_back(node_id[static_cast<std::size_t>(skeleton.arcs[static_cast<std::size_t>(a)].from)]);
-    for (int k = 1; k < n; ++k) ids.push_back(pool.add(samples[static_cast<std::size_t>(k)]));
+    if (n > 0) {
+      const std::vector<SurfacePoint> samples = arc_subdivision(mesh, uv, skeleton, a, n);
+      for (int k = 1; k < n; ++k) ids.push_back(pool.add(samples[static_cast<std::size_t>(k)]));
+    }
     ids.push_back(node_id[static_cast<std::size_t>(skeleton.arcs[static_cast<std::size_t>(a)].to)]);
   }
 
@@ -116,10 +151,11 @@ QuadMesh extract_quads(const Mesh& mesh, const Eigen::MatrixXd& V, const Layout&
         std::vector<int> ids = arc_ids[static_cast<std::size_t>(d.arc)];
         if (!d.forward) std::reverse(ids.begin(), ids.end());
         const double length = skeleton.arcs[static_cast<std::size_t>(d.arc)].uv_length * scale;
-        const int n = static_cast<int>(ids.size()) - 1;
+        const int n = quantization.segments[static_cast<std::size_t>(d.arc)];
+        // A vanished arc adds no grid point: its two ends are one quad vertex.
         for (int k = g.ids.empty() ? 0 : 1; k <= n; ++k) {
           g.ids.push_back(ids[static_cast<std::size_t>(k)]);
-          g.along.push_back(offset + length * k / n);
+          g.along.push_back(g.ids.size() == 1 ? 0.0 : offset + length * k / n);
         }
         offset += length;
       }

@@ -50,7 +50,40 @@ void add_equal_sides(glp_prob* lp, const std::vector<SideDart>& side_a, const st
   glp_set_mat_row(lp, row, static_cast<int>(index.size()) - 1, index.data(), value.data());
 }
 
+/// For every run of boundary arcs through boundary features between two other nodes (corners,
+/// prong ends, seeds; possibly the same one around a loop): the row Σ n ≥ 1, so vanishing
+/// arcs never join two such nodes.
+void add_feature_run_rows(glp_prob* lp, const Skeleton& skeleton) {
+  const int arcs = static_cast<int>(skeleton.arcs.size());
+  std::vector<int> next_boundary_arc(skeleton.nodes.size(), -1);   // the boundary arc leaving each node
+  for (int a = 0; a < arcs; ++a)
+    if (skeleton.arcs[static_cast<std::size_t>(a)].kind == ArcKind::Boundary)
+      next_boundary_arc[static_cast<std::size_t>(skeleton.arcs[static_cast<std::size_t>(a)].from)] = a;
+  auto feature = [&](int node) { return skeleton.nodes[static_cast<std::size_t>(node)].kind == NodeKind::Feature; };
+  for (int a = 0; a < arcs; ++a) {
+    const SkeletonArc& first = skeleton.arcs[static_cast<std::size_t>(a)];
+    if (first.kind != ArcKind::Boundary || feature(first.from) || !may_vanish(skeleton, a)) continue;
+    std::vector<int> index{0};
+    std::vector<double> value{0};
+    for (int b = a; b >= 0 && static_cast<int>(index.size()) <= arcs;) {
+      index.push_back(length_column(b));
+      value.push_back(1);
+      const int to = skeleton.arcs[static_cast<std::size_t>(b)].to;
+      b = feature(to) ? next_boundary_arc[static_cast<std::size_t>(to)] : -1;
+    }
+    const int row = glp_add_rows(lp, 1);
+    glp_set_row_bnds(lp, row, GLP_LO, 1, 0);
+    glp_set_mat_row(lp, row, static_cast<int>(index.size()) - 1, index.data(), value.data());
+  }
+}
+
 }  // namespace
+
+bool may_vanish(const Skeleton& skeleton, int arc) {
+  const SkeletonArc& a = skeleton.arcs[static_cast<std::size_t>(arc)];
+  return a.kind == ArcKind::Boundary && (skeleton.nodes[static_cast<std::size_t>(a.from)].kind == NodeKind::Feature ||
+                                         skeleton.nodes[static_cast<std::size_t>(a.to)].kind == NodeKind::Feature);
+}
 
 Quantization quantize_skeleton(const Skeleton& skeleton, double target_size, const QuantizeOptions& options) {
   if (!(target_size > 0) || !std::isfinite(target_size))
@@ -77,7 +110,7 @@ Quantization quantize_skeleton(const Skeleton& skeleton, double target_size, con
     const double weight = 1 / std::max(t, 1.0);
     const int n = length_column(a);
     glp_set_col_kind(lp.get(), n, GLP_IV);
-    glp_set_col_bnds(lp.get(), n, GLP_LO, options.min_segments, 0);
+    glp_set_col_bnds(lp.get(), n, GLP_LO, may_vanish(skeleton, a) ? 0 : options.min_segments, 0);
     for (int dev = n + 1; dev <= n + 2; ++dev) {
       glp_set_col_bnds(lp.get(), dev, GLP_LO, 0, 0);
       glp_set_obj_coef(lp.get(), dev, weight);
@@ -88,6 +121,7 @@ Quantization quantize_skeleton(const Skeleton& skeleton, double target_size, con
     const double value[] = {0, 1, -1, 1};
     glp_set_mat_row(lp.get(), row, 3, index, value);
   }
+  add_feature_run_rows(lp.get(), skeleton);
   for (int p = 0; p < static_cast<int>(skeleton.patches.size()); ++p) {
     const PatchSides sides = patch_sides(skeleton.patches[static_cast<std::size_t>(p)], p);
     add_equal_sides(lp.get(), sides[0], sides[2]);

@@ -171,6 +171,17 @@ TEST(ExtractQuads, RejectsAnEmptySkeleton) {
   EXPECT_THROW(extract_quads(c.map.mesh, c.map.V, c.map.uv, empty, Quantization()), InputError);
 }
 
+TEST(ExtractQuads, VanishedArcsAtBoundaryFeaturesShareOneVertex) {
+  // Features a quarter quad apart: their short boundary arcs get 0 segments and their nodes
+  // share the corner's quad vertex; the mesh stays the conforming 3×2 grid.
+  const test::TracedCase c = test::rectangle_with_features_near_a_corner();
+  const Quantization q = quantize_skeleton(c.skeleton, 1.0);
+  const QuadMesh quads = extract_quads(c.map.mesh, c.map.V, c.map.uv, c.skeleton, q);
+  EXPECT_EQ(quads.Q.rows(), 6);
+  EXPECT_EQ(quads.V.rows(), 12);
+  expect_valid_quad_mesh(c, quads);
+}
+
 TEST(ExtractQuads, SeededTorusWithoutConesIsAGrid) {
   // No cone: the tracer seeds one regular vertex, whose loops cut the torus into one rectangle.
   const test::TracedCase c = test::traced("torus", test::flat_torus(8, 5));

@@ -38,4 +38,15 @@ inline std::vector<TracedCase> traced_cases() {
   return cases;
 }
 
+/// The 3×2 rectangle (4×4 squares per cell) traced with boundary features at the two bottom
+/// vertices next to its corner (0, 0), a quarter and a half square away.
+inline TracedCase rectangle_with_features_near_a_corner() {
+  SeamlessCase c = cell_domain(3, 2, 4, [](int, int) { return true; });
+  TraceOptions options;
+  for (int v = 0; v < c.mesh.nVertices(); ++v)
+    if (c.V(v, 1) == 0 && c.V(v, 0) > 0 && c.V(v, 0) < 0.6) options.boundary_features.push_back(v);
+  Skeleton s = trace_skeleton(c.mesh, c.uv, c.cut, c.valence, options);
+  return {"rectangle_features", std::move(c), std::move(s)};
+}
+
 }  // namespace rq::test

@@ -116,3 +116,34 @@ TEST(QuantizeSkeleton, RejectsBadTargetSizesAndNonRectangles) {
 
 }  // namespace
 }  // namespace rq
+
+namespace rq {
+namespace {
+
+TEST(QuantizeSkeleton, ArcsAtBoundaryFeaturesMayVanish) {
+  const test::TracedCase c = test::rectangle_with_features_near_a_corner();
+  int feature_arcs = 0;
+  for (int a = 0; a < static_cast<int>(c.skeleton.arcs.size()); ++a) feature_arcs += may_vanish(c.skeleton, a);
+  EXPECT_EQ(feature_arcs, 3);   // corner–f1, f1–f2, f2–next corner
+  const Quantization q = quantize_skeleton(c.skeleton, 1.0);   // the features are a quarter quad apart
+  expect_consistent(c.skeleton, q, 0);
+  int vanished = 0;
+  for (int a = 0; a < static_cast<int>(c.skeleton.arcs.size()); ++a) {
+    if (!may_vanish(c.skeleton, a)) EXPECT_GE(q.segments[static_cast<std::size_t>(a)], 1) << a;
+    vanished += q.segments[static_cast<std::size_t>(a)] == 0;
+  }
+  EXPECT_EQ(vanished, 2);   // both short arcs; the long one keeps the side's 3 quads
+}
+
+TEST(QuantizeSkeleton, VanishingArcsNeverJoinTwoCorners) {
+  const test::TracedCase c = test::rectangle_with_features_near_a_corner();
+  const Quantization q = quantize_skeleton(c.skeleton, 100.0);   // every target ≪ 1
+  expect_consistent(c.skeleton, q, 0);
+  int bottom = 0;   // the segments from corner (0, 0) to corner (3, 0), through the features
+  for (int a = 0; a < static_cast<int>(c.skeleton.arcs.size()); ++a)
+    if (may_vanish(c.skeleton, a)) bottom += q.segments[static_cast<std::size_t>(a)];
+  EXPECT_GE(bottom, 1);
+}
+
+}  // namespace
+}  // namespace rq

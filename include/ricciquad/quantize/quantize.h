@@ -32,13 +32,19 @@ struct Quantization {
 /// Solves the mixed-integer program of Campen–Bommes–Kobbelt 2015 (QGP) on the T-mesh with
 /// GLPK: minimise Σ_a w_a |n_a − len_a/h| (w_a = 1/max(len_a/h, 1), a relative error, so long
 /// arcs may deviate more in absolute terms) subject to equal integer sums on opposite sides of
-/// every patch and n_a ≥ options.min_segments. With min_segments = 1 the program is feasible
+/// every patch and n_a ≥ options.min_segments (≥ 0 where may_vanish). With min_segments = 1 the program is feasible
 /// whenever the uv lengths satisfy the side equations (a seamless map): the equations are
 /// homogeneous with integer coefficients and have the positive real solution len_a, so they have
 /// a positive rational one, and a multiple of it is integral and ≥ 1. Throws InputError for a
 /// non-rectangular patch, a non-positive/non-finite arc length or target size, NumericalError
 /// when the program has no solution or GLPK finds none within the time limit.
 Quantization quantize_skeleton(const Skeleton& skeleton, double target_size, const QuantizeOptions& options = {});
+
+/// Whether arc a may get 0 segments: a boundary arc at a boundary feature (NodeKind::Feature),
+/// which then shares its quad vertex with the arc's other end — where the quads are larger than
+/// the spacing of the input's bends, not every bend can be a quad vertex. Every other arc keeps
+/// at least QuantizeOptions::min_segments, so no cone or corner ever collapses onto another.
+bool may_vanish(const Skeleton& skeleton, int arc);
 
 /// Total uv area of the patches (width × height, each the mean of two opposite sides).
 double skeleton_uv_area(const Skeleton& skeleton);
