@@ -51,24 +51,9 @@ std::string node_kind_name(NodeKind kind) {
 
 namespace {
 
-/// Traces the prongs of `in` and builds the skeleton's nodes, arcs and patches.
-Skeleton trace_once(const TraceInput& in, const Layout& seamless_uv, const TraceOptions& options) {
-  const Mesh& mesh = in.mesh;
-  const std::vector<ProngStart> starts = prong_starts(in);
-  const long budget = options.max_face_crossings > 0
-                          ? options.max_face_crossings
-                          : (8L * mesh.nFaces() + 4096) * static_cast<long>(std::max<std::size_t>(starts.size(), 1));
-  const MotorcycleGraph graph = motorcycle_graph(in, starts, budget);
-
-  Skeleton skeleton;
-  skeleton.prongs = static_cast<int>(starts.size());
-  skeleton_graph(in, graph, options.boundary_features, skeleton);
-  if (options.merge_fraction > 0) {
-    const NodeMerges merges =
-        merge_near_nodes(skeleton, options.merge_fraction * median_uv_edge_length(mesh, seamless_uv.uv));
-    skeleton.merged_nodes = merges.contracted_arcs;
-    skeleton.duplicate_arcs = merges.duplicate_arcs;
-  }
+/// Classifies the nodes, counts them, finds the patches and checks that they are rectangles
+/// and that the graph has the surface's Euler characteristic.
+void finish_skeleton(const Mesh& mesh, Skeleton& skeleton) {
   for (SkeletonNode& node : skeleton.nodes)
     if (node.kind == NodeKind::TJunction && node.degree >= 4) node.kind = NodeKind::Crossing;
   for (const SkeletonNode& node : skeleton.nodes) skeleton.t_junctions += node.kind == NodeKind::TJunction;
@@ -94,7 +79,35 @@ Skeleton trace_once(const TraceInput& in, const Layout& seamless_uv, const Trace
                             std::to_string(skeleton.patches[i].corners) + " corners and " +
                             std::to_string(skeleton.patches[i].arcs.size()) + " sides; it is not a rectangle");
     }
-  return skeleton;
+}
+
+/// Traces the prongs of `in` and builds the skeleton's nodes, arcs and patches: with the near
+/// nodes merged (merge_near_nodes) when that gives rectangles, else as traced exactly when
+/// that does (a merge can pinch a patch that is thinner than the merge distance), else merged.
+Skeleton trace_once(const TraceInput& in, const Layout& seamless_uv, const TraceOptions& options) {
+  const Mesh& mesh = in.mesh;
+  const std::vector<ProngStart> starts = prong_starts(in);
+  const long budget = options.max_face_crossings > 0
+                          ? options.max_face_crossings
+                          : (8L * mesh.nFaces() + 4096) * static_cast<long>(std::max<std::size_t>(starts.size(), 1));
+  const MotorcycleGraph graph = motorcycle_graph(in, starts, budget);
+
+  Skeleton exact;
+  exact.prongs = static_cast<int>(starts.size());
+  skeleton_graph(in, graph, options.boundary_features, exact);
+  if (options.merge_fraction <= 0) {
+    finish_skeleton(mesh, exact);
+    return exact;
+  }
+  Skeleton merged = exact;
+  const NodeMerges merges =
+      merge_near_nodes(merged, options.merge_fraction * median_uv_edge_length(mesh, seamless_uv.uv));
+  merged.merged_nodes = merges.contracted_arcs;
+  merged.duplicate_arcs = merges.duplicate_arcs;
+  finish_skeleton(mesh, merged);
+  if (merged.all_rectangles || merges.contracted_arcs + merges.duplicate_arcs == 0) return merged;
+  finish_skeleton(mesh, exact);
+  return exact.all_rectangles ? exact : merged;
 }
 
 /// Seeds for a skeleton that does not cut the surface into disks: a vertex node (a LoopPoint

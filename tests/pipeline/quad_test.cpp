@@ -167,6 +167,24 @@ TEST(QuadPipeline, AnAnnulusWithoutConesIsSeededOnItsLoops) {
   EXPECT_GE(r.skeleton.seeds, 1);
 }
 
+TEST(QuadPipeline, AMergeThatWouldPinchAPatchFallsBackToTheExactSkeleton) {
+  // Genus 3 with eight farthest-point cones of valence 6: merging the near nodes pinches one
+  // thin patch (a bigon), so the tracer keeps the exactly traced skeleton, which is rectangular.
+  const LoadedInput input = load_input(test::shared_mesh("3holes.off"));
+  const std::string cones = test::temp_dir() + "/3holes.cones.json";
+  test::write_text(cones, R"({"cones": [{"vertex": 3254, "valence": 6}, {"vertex": 1671, "valence": 6},
+    {"vertex": 2773, "valence": 6}, {"vertex": 3554, "valence": 6}, {"vertex": 2338, "valence": 6},
+    {"vertex": 1534, "valence": 6}, {"vertex": 3335, "valence": 6}, {"vertex": 3385, "valence": 6}]})");
+  const FlattenResult flat = flatten(input, cone_spec_for(input, cones));
+  const Mesh mesh(static_cast<int>(flat.V.rows()), flat.F);
+  const Skeleton s = trace_skeleton(mesh, flat.seamless_layout, flat.cut, flat.cones.valence);
+  EXPECT_TRUE(s.all_rectangles);
+  EXPECT_EQ(s.merged_nodes, 0);
+  TraceOptions exact;
+  exact.merge_fraction = 0;
+  EXPECT_TRUE(trace_skeleton(mesh, flat.seamless_layout, flat.cut, flat.cones.valence, exact).all_rectangles);
+}
+
 TEST(QuadPipeline, FaceCountLandsWithinTwentyPercent) {
   const LoadedInput input = square_with_two_cones(0.05);
   for (int n : {300, 1200}) {
