@@ -95,6 +95,11 @@ QuadResult quad_pipeline(const LoadedInput& input, const ConeSpec& cones, const 
 
   r.uv_per_input_unit = uv_scale(r.flat.V, r.flat.F, r.flat.uv);
   const double h = target_size(options, r.skeleton, r.uv_per_input_unit, static_cast<int>(input.F.rows()));
+  const double expected_quads = skeleton_uv_area(r.skeleton) / (h * h);
+  if (expected_quads > kMaxQuads)
+    throw InputError("quad: the requested size gives about " + std::to_string(static_cast<long long>(expected_quads)) +
+                     " quads, more than " + std::to_string(static_cast<long long>(kMaxQuads)) +
+                     "; use a larger --size or a smaller --faces");
   if (progress) progress("quantize: integer lengths of " + std::to_string(r.skeleton.arcs.size()) + " arcs");
   r.quantization = quantize_skeleton(r.skeleton, h);
   clock.done("quantize");

@@ -77,6 +77,25 @@ void add_feature_run_rows(glp_prob* lp, const Skeleton& skeleton) {
   }
 }
 
+/// Two arcs between the same two nodes close a loop, which takes 3 quad edges to be a polygon
+/// (2 would be a doubled edge): the row n_a + n_b ≥ 3 for each such pair.
+void add_bigon_rows(glp_prob* lp, const Skeleton& skeleton) {
+  std::map<std::pair<int, int>, std::vector<int>> between;
+  for (int a = 0; a < static_cast<int>(skeleton.arcs.size()); ++a) {
+    const SkeletonArc& arc = skeleton.arcs[static_cast<std::size_t>(a)];
+    if (arc.from != arc.to) between[{std::min(arc.from, arc.to), std::max(arc.from, arc.to)}].push_back(a);
+  }
+  for (const auto& [ends, arcs] : between)
+    for (std::size_t i = 0; i < arcs.size(); ++i)
+      for (std::size_t j = i + 1; j < arcs.size(); ++j) {
+        const int index[] = {0, length_column(arcs[i]), length_column(arcs[j])};
+        const double value[] = {0, 1, 1};
+        const int row = glp_add_rows(lp, 1);
+        glp_set_row_bnds(lp, row, GLP_LO, 3, 0);
+        glp_set_mat_row(lp, row, 2, index, value);
+      }
+}
+
 }  // namespace
 
 bool may_vanish(const Skeleton& skeleton, int arc) {
@@ -110,7 +129,10 @@ Quantization quantize_skeleton(const Skeleton& skeleton, double target_size, con
     const double weight = 1 / std::max(t, 1.0);
     const int n = length_column(a);
     glp_set_col_kind(lp.get(), n, GLP_IV);
-    glp_set_col_bnds(lp.get(), n, GLP_LO, may_vanish(skeleton, a) ? 0 : options.min_segments, 0);
+    const SkeletonArc& arc = skeleton.arcs[static_cast<std::size_t>(a)];
+    const int lowest = may_vanish(skeleton, a) ? 0 : options.min_segments;
+    // An arc from a node back to itself closes a loop, which takes 3 quad edges to be a polygon.
+    glp_set_col_bnds(lp.get(), n, GLP_LO, arc.from == arc.to ? std::max(lowest, 3) : lowest, 0);
     for (int dev = n + 1; dev <= n + 2; ++dev) {
       glp_set_col_bnds(lp.get(), dev, GLP_LO, 0, 0);
       glp_set_obj_coef(lp.get(), dev, weight);
@@ -122,6 +144,7 @@ Quantization quantize_skeleton(const Skeleton& skeleton, double target_size, con
     glp_set_mat_row(lp.get(), row, 3, index, value);
   }
   add_feature_run_rows(lp.get(), skeleton);
+  add_bigon_rows(lp.get(), skeleton);
   for (int p = 0; p < static_cast<int>(skeleton.patches.size()); ++p) {
     const PatchSides sides = patch_sides(skeleton.patches[static_cast<std::size_t>(p)], p);
     add_equal_sides(lp.get(), sides[0], sides[2]);

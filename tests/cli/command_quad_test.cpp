@@ -86,6 +86,16 @@ TEST(CommandQuad, NonPositiveSizeOrFacesIsRefusedWithAMessage) {
   }
 }
 
+TEST(CommandQuad, ASizeGivingTooManyQuadsIsRefusedBeforeExtraction) {
+  const std::string dir = temp_dir();
+  const std::string spec = put_file(dir, "square.json", kDomain);
+  const CliResult r = run_cli({"quad", spec, "-o", dir + "/quad.obj", "--size", "1e-5", "-q"});
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_TRUE(mentions(r.err, "more than 20000000")) << r.err;
+  EXPECT_TRUE(mentions(r.err, "larger --size")) << r.err;
+  EXPECT_FALSE(fs::exists(dir + "/quad.obj"));
+}
+
 TEST(CommandQuad, MissingInputFileIsABadInputAndLeavesNoFile) {
   const std::string dir = temp_dir();
   const CliResult r = run_cli({"quad", dir + "/missing.obj", "-o", dir + "/quad.obj", "--report", dir + "/r.json"});

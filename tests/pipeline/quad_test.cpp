@@ -165,6 +165,23 @@ TEST(QuadPipeline, AnAnnulusWithoutConesIsSeededOnItsLoops) {
   const LoadedInput input = load_input(path);
   const QuadResult r = expect_valid_quad_mesh(input, input.cones);
   EXPECT_GE(r.skeleton.seeds, 1);
+  // Each loop is split into two arcs between the same two nodes: however coarse the target,
+  // the two together get the three quad edges a polygon needs.
+  const Quantization coarse = quantize_skeleton(r.skeleton, 1e3 * r.quantization.target_size);
+  std::map<std::pair<int, int>, std::vector<int>> between;
+  for (int a = 0; a < static_cast<int>(r.skeleton.arcs.size()); ++a) {
+    const SkeletonArc& arc = r.skeleton.arcs[static_cast<std::size_t>(a)];
+    if (arc.from != arc.to) between[{std::min(arc.from, arc.to), std::max(arc.from, arc.to)}].push_back(a);
+  }
+  int bigons = 0;
+  for (const auto& [ends, arcs] : between) {
+    if (arcs.size() < 2) continue;
+    ++bigons;
+    int total = 0;
+    for (int a : arcs) total += coarse.segments[static_cast<std::size_t>(a)];
+    EXPECT_GE(total, 3);
+  }
+  EXPECT_GE(bigons, 2);
 }
 
 TEST(QuadPipeline, AMergeThatWouldPinchAPatchFallsBackToTheExactSkeleton) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
 #include "quantize_cases.h"
 #include "ricciquad/core/error.h"
@@ -143,6 +144,22 @@ TEST(QuantizeSkeleton, VanishingArcsNeverJoinTwoCorners) {
   for (int a = 0; a < static_cast<int>(c.skeleton.arcs.size()); ++a)
     if (may_vanish(c.skeleton, a)) bottom += q.segments[static_cast<std::size_t>(a)];
   EXPECT_GE(bottom, 1);
+}
+
+}  // namespace
+}  // namespace rq
+
+namespace rq {
+namespace {
+
+TEST(QuantizeSkeleton, ClosedLoopsGetAtLeastThreeSegments) {
+  // The flat torus's seed skeleton: one node, two arcs from it back to itself. However coarse
+  // the target, each loop needs three quad edges to be a polygon.
+  const test::TracedCase c = test::traced("torus", test::flat_torus(8, 5));
+  const Quantization q = quantize_skeleton(c.skeleton, 100.0);
+  expect_consistent(c.skeleton, q, 1);
+  for (std::size_t a = 0; a < c.skeleton.arcs.size(); ++a)
+    if (c.skeleton.arcs[a].from == c.skeleton.arcs[a].to) EXPECT_GE(q.segments[a], 3) << a;
 }
 
 }  // namespace

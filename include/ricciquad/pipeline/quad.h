@@ -16,6 +16,9 @@
 
 namespace rq {
 
+/// Largest quad count the pipeline makes (a --size that would give more is refused up front).
+constexpr double kMaxQuads = 20e6;
+
 /// Choices of the quad pipeline; at most one of `size` and `faces` is set (> 0).
 struct QuadOptions {
   double size = 0;   // --size: quad edge length in input units (0 = not given)
@@ -45,7 +48,8 @@ double uv_scale(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, const Eigen:
 /// `options` (size·uv_scale, target_size_for_faces, or default_target_size), extract_quads,
 /// quad_topology, quad_quality and hausdorff_distance to the input, then
 /// require_valid_quad_mesh. Throws InputError for bad options (both or a non-positive size or
-/// face count), NumericalError when the skeleton is not all rectangles or a stage fails.
+/// face count, or a size giving more than kMaxQuads quads), NumericalError when the skeleton
+/// is not all rectangles or a stage fails.
 QuadResult quad_pipeline(const LoadedInput& input, const ConeSpec& cones, const QuadOptions& options = {});
 
 /// Throws NumericalError saying what is wrong unless the quad mesh is conforming and manifold,
