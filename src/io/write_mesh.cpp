@@ -2,30 +2,20 @@
 // write_file_atomically. Every value is checked before the first byte is written.
 #include "ricciquad/io/write_mesh.h"
 
-#include <charconv>
 #include <cmath>
 #include <ostream>
 #include <string_view>
 
 #include "ricciquad/core/error.h"
 #include "ricciquad/io/file_extension.h"
+#include "ricciquad/io/number_text.h"
 
 namespace rq {
 
 namespace {
 
 /// Appends x with 17 significant digits, enough to read back the identical double.
-void append_number(std::string& out, double x) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x, std::chars_format::general, 17);
-  out.append(buffer, result.ptr);
-}
-
-void append_index(std::string& out, long long i) {
-  char buffer[24];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, i);
-  out.append(buffer, result.ptr);
-}
+void append_number(std::string& out, double x) { append_real(out, x, 17); }
 
 /// Appends `keyword` (if any) and the row's values separated by spaces ("v x y z\n").
 void append_row(std::string& out, std::string_view keyword, const Eigen::MatrixXd& M, Eigen::Index row) {
@@ -70,10 +60,10 @@ std::string obj_text(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, bool wi
     out += 'f';
     for (Eigen::Index k = 0; k < F.cols(); ++k) {
       out += ' ';
-      append_index(out, F(f, k) + 1LL);
+      append_integer(out, F(f, k) + 1LL);
       if (with_uv) {
         out += '/';
-        append_index(out, f * F.cols() + k + 1);
+        append_integer(out, f * F.cols() + k + 1);
       }
     }
     out += '\n';
@@ -86,10 +76,10 @@ std::string off_body(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F) {
   std::string out;
   for (Eigen::Index v = 0; v < V.rows(); ++v) append_row(out, "", V, v);
   for (Eigen::Index f = 0; f < F.rows(); ++f) {
-    append_index(out, F.cols());
+    append_integer(out, F.cols());
     for (Eigen::Index k = 0; k < F.cols(); ++k) {
       out += ' ';
-      append_index(out, F(f, k));
+      append_integer(out, F(f, k));
     }
     out += '\n';
   }
@@ -156,7 +146,7 @@ void write_polylines_obj(const std::string& path, const std::vector<Eigen::Matri
     for (Eigen::Index r = 0; r < polyline.rows(); ++r) {
       append_row(points, "v", polyline, r);
       lines += ' ';
-      append_index(lines, next_vertex++);
+      append_integer(lines, next_vertex++);
     }
     lines += '\n';
   }

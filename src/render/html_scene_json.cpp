@@ -1,9 +1,9 @@
 // The scene JSON of the 3D view: checked shapes, finite values, reals with 7 significant digits.
-#include <charconv>
 #include <cmath>
 #include <string>
 
 #include "ricciquad/core/error.h"
+#include "ricciquad/io/number_text.h"
 #include "ricciquad/render/html_view.h"
 
 namespace rq {
@@ -11,17 +11,7 @@ namespace rq {
 namespace {
 
 /// Appends x with 7 significant digits (the viewer draws in single precision).
-void append_real(std::string& out, double x) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x, std::chars_format::general, 7);
-  out.append(buffer, result.ptr);
-}
-
-void append_int(std::string& out, long long i) {
-  char buffer[24];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, i);
-  out.append(buffer, result.ptr);
-}
+void append_real(std::string& out, double x) { rq::append_real(out, x, 7); }
 
 /// Throws InputError unless M has `cols` columns (when it has rows) and only finite entries;
 /// row r is named "<what> r<of>" in the message ("surface vertex 3", "point 2 of skeleton polyline 1").
@@ -91,7 +81,7 @@ void append_flat(std::string& out, const Eigen::MatrixXi& M) {
   for (Eigen::Index r = 0; r < M.rows(); ++r)
     for (Eigen::Index c = 0; c < M.cols(); ++c) {
       if (r > 0 || c > 0) out += ',';
-      append_int(out, M(r, c));
+      append_integer(out, M(r, c));
     }
   out += ']';
 }
@@ -103,7 +93,7 @@ void append_cones(std::string& out, const std::vector<SceneCone>& cones) {
     out += "{\"position\":";
     append_flat(out, Eigen::MatrixXd(cones[c].position.transpose()));
     out += ",\"valence\":";
-    append_int(out, cones[c].valence);
+    append_integer(out, cones[c].valence);
     out += cones[c].boundary ? ",\"boundary\":true}" : ",\"boundary\":false}";
   }
   out += ']';
