@@ -1,4 +1,4 @@
-// Sides of a rectangular patch, split at its four π/2 corners.
+// Sides of a rectangular patch as darts, from the tracer's split at its four π/2 corners.
 #include "ricciquad/quantize/patch_sides.h"
 
 #include <string>
@@ -8,21 +8,14 @@
 namespace rq {
 
 PatchSides patch_sides(const SkeletonPatch& patch, int index) {
-  const int n = static_cast<int>(patch.arcs.size());
-  if (!patch.rectangle || patch.corners != 4 || static_cast<int>(patch.corner_quarters.size()) != n ||
-      static_cast<int>(patch.forward.size()) != n)
+  if (!patch.rectangle || patch.sides.size() != 4)
     throw InputError("quantize: skeleton patch " + std::to_string(index) +
                      " is not a rectangle with 4 corners; the seamless map or cone valences must be fixed so "
                      "the traced skeleton consists of rectangles");
-  int first = 0;   // first dart after a corner: corner_quarters[i] is the angle at dart i's end
-  while (patch.corner_quarters[static_cast<std::size_t>((first + n - 1) % n)] != 1) ++first;
-  PatchSides sides;
-  int side = 0;
-  for (int k = 0; k < n; ++k) {
-    const std::size_t i = static_cast<std::size_t>((first + k) % n);
-    sides[static_cast<std::size_t>(side)].push_back({patch.arcs[i], patch.forward[i] != 0});
-    if (patch.corner_quarters[i] == 1) ++side;
-  }
+  PatchSides sides;   // the darts of the tracer's sides (SkeletonPatch::sides holds their positions)
+  for (std::size_t s = 0; s < 4; ++s)
+    for (int i : patch.sides[s])
+      sides[s].push_back({patch.arcs[static_cast<std::size_t>(i)], patch.forward[static_cast<std::size_t>(i)] != 0});
   return sides;
 }
 

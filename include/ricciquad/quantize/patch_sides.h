@@ -17,8 +17,8 @@ struct SideDart {
 /// at a corner, and side s ends where side s+1 starts; sides 0/2 and 1/3 are opposite.
 using PatchSides = std::array<std::vector<SideDart>, 4>;
 
-/// Splits a rectangular patch's darts into its four sides at the nodes whose interior angle is
-/// π/2 (SkeletonPatch::corner_quarters == 1); throws InputError naming patch `index` when the
+/// The four sides of a rectangular patch as darts (SkeletonPatch::sides, split by the tracer at
+/// the nodes whose interior angle is π/2); throws InputError naming patch `index` when the
 /// patch is not a rectangle.
 PatchSides patch_sides(const SkeletonPatch& patch, int index);
 
