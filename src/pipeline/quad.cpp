@@ -33,8 +33,8 @@ double target_size(const QuadOptions& o, const Skeleton& skeleton, double uv_per
 /// Per-quad unit normal of the input surface where the quad lies: the sum of the normals of
 /// the input faces holding its four vertices (a vertex on a mesh vertex counts the area-weighted
 /// normals around it). Exact where a nearest-triangle lookup is not: across thin walls.
-Eigen::MatrixXd surface_normals_at_quads(const QuadMesh& quads, const Eigen::MatrixXd& V, const Eigen::MatrixXi& F) {
-  const Mesh mesh(static_cast<int>(V.rows()), F);
+Eigen::MatrixXd surface_normals_at_quads(const QuadMesh& quads, const Mesh& mesh, const Eigen::MatrixXd& V,
+                                         const Eigen::MatrixXi& F) {
   auto face_normal = [&](int f) {
     const Eigen::Vector3d a = V.row(F(f, 0)), b = V.row(F(f, 1)), c = V.row(F(f, 2));
     return Eigen::Vector3d((b - a).cross(c - a));
@@ -110,7 +110,7 @@ QuadResult quad_pipeline(const LoadedInput& input, const ConeSpec& cones, const 
 
   if (progress) progress("metrics: topology, quality and Hausdorff distance of " + std::to_string(r.quads.Q.rows()) + " quads");
   r.topology = quad_topology(r.quads.V, r.quads.Q);
-  r.quality = quad_quality(r.quads.V, r.quads.Q, surface_normals_at_quads(r.quads, r.flat.V, r.flat.F));
+  r.quality = quad_quality(r.quads.V, r.quads.Q, surface_normals_at_quads(r.quads, mesh, r.flat.V, r.flat.F));
   r.hausdorff = hausdorff_distance(r.quads.V, r.quads.Q, input.V, input.F);
   clock.done("metrics");
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "ricciquad/core/error.h"
 #include "ricciquad/mesh/intrinsic_geometry.h"
@@ -151,11 +152,11 @@ std::string failure_message(const Constraints& k, const Eigen::VectorXd& F, int 
   return s.str();
 }
 
-/// Newton's method from the Ricci-flow lengths (see seamless_metric).
-SeamlessMetric newton(const Mesh& mesh, const EdgeData<double>& ricci_lengths, const VertexData<double>& target_angles,
-                      const SeamlessOptions& options, const std::vector<HolonomyLoop>& loops, const Constraints& k) {
+/// Newton's method from the Ricci-flow lengths and their corner `angles` (see seamless_metric).
+SeamlessMetric newton(const Mesh& mesh, const EdgeData<double>& ricci_lengths, CornerData<double> angles,
+                      const VertexData<double>& target_angles, const SeamlessOptions& options,
+                      const std::vector<HolonomyLoop>& loops, const Constraints& k) {
   VertexSpaceSolver solver;
-  CornerData<double> angles = corner_angles(mesh, ricci_lengths);
   SeamlessMetric result;
   for (const HolonomyLoop& loop : loops) ++(loop.kind == HolonomyLoop::Kind::Handle ? result.handle_loops : result.boundary_paths);
   EdgeData<double> lengths = ricci_lengths;
@@ -269,8 +270,9 @@ SeamlessMetric seamless_metric(const Mesh& mesh, const EdgeData<double>& ricci_l
   const auto start = std::chrono::steady_clock::now();
   check_inputs(mesh, ricci_lengths, target_angles);
   const std::vector<HolonomyLoop> loops = holonomy_loops(mesh);
-  const Constraints k = build_constraints(mesh, target_angles, loops, corner_angles(mesh, ricci_lengths));
-  SeamlessMetric result = newton(mesh, ricci_lengths, target_angles, options, loops, k);
+  CornerData<double> angles = corner_angles(mesh, ricci_lengths);
+  const Constraints k = build_constraints(mesh, target_angles, loops, angles);
+  SeamlessMetric result = newton(mesh, ricci_lengths, std::move(angles), target_angles, options, loops, k);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

@@ -38,7 +38,7 @@ struct SeamlessMetric {
 /// the norm Σ_c w_c·Δθ_c² + ε|Δλ|² (as-conformal-as-possible), w_c raised by a barrier on corners
 /// below 10° whose gradient also opens them while far from convergence — in its diagonal
 /// (Jacobi) approximation, solved in the space of the constraint multipliers
-/// (vertex_space_step.h; 6–8× faster than the full norm in the edge space was);
+/// (vertex_space_step.h; 4–7× faster than the full norm in the edge space was, bench/RESULTS.md);
 /// chord steps re-use the factorization while they converge fast; backtracking on ‖F‖ rejects
 /// degenerate triangles. Start from the Ricci-flow lengths so the rounding is meaningful.
 /// Throws InputError on mismatched sizes, non-positive lengths, a disconnected mesh or targets
