@@ -3,6 +3,7 @@
 
 #include <array>
 #include <filesystem>
+#include <memory>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -101,17 +102,16 @@ void write_pictures(const Scene& scene, const PictureRequest& request) {
     if (!request.png.empty() && is_planar(scene.V)) {
       write_planar_png(scene, request.layers, request.png, request.png_width);
     } else if (!request.png.empty()) {
-      const std::string page = request.html.empty() ? request.png + ".view.html" : request.html;
-      if (request.html.empty()) write_html_view(scene, request.layers, page);
-      try {
-        render_html_png(page, request.png, request.png_width, request.png_width * 3 / 4);
-      } catch (...) {
-        std::error_code ignored;
-        if (request.html.empty()) std::filesystem::remove(page, ignored);
-        throw;
-      }
-      std::error_code ignored;
-      if (request.html.empty()) std::filesystem::remove(page, ignored);
+      // Chromium photographs the --html page, or a temporary one removed however the shot ends.
+      const bool temporary = request.html.empty();
+      const std::string page = temporary ? request.png + ".view.html" : request.html;
+      const std::unique_ptr<const std::string, void (*)(const std::string*)> removal(
+          temporary ? &page : nullptr, [](const std::string* path) {
+            std::error_code ignored;
+            std::filesystem::remove(*path, ignored);
+          });
+      if (temporary) write_html_view(scene, request.layers, page);
+      render_html_png(page, request.png, request.png_width, request.png_width * 3 / 4);
     }
   } catch (...) {
     std::error_code ignored;
