@@ -7,6 +7,8 @@
 
 #include <cmath>
 
+#include "hand_skeletons.h"
+
 namespace rq {
 namespace {
 
@@ -20,15 +22,8 @@ int add_node(Skeleton& s, NodeKind kind, double total) {
 
 int add_arc(Skeleton& s, int from, double from_angle, int to, double to_angle, double length,
             ArcKind kind = ArcKind::Separatrix) {
-  SkeletonArc a;
-  a.kind = kind;
-  a.from = from;
-  a.to = to;
-  a.from_angle = from_angle;
-  a.to_angle = to_angle;
-  a.uv_length = length;
-  a.points.resize(2);
-  s.arcs.push_back(a);
+  s.arcs.push_back(test::skeleton_arc(kind, from, to, from_angle, to_angle, length));
+  s.arcs.back().points.resize(2);
   return static_cast<int>(s.arcs.size()) - 1;
 }
 

@@ -6,19 +6,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hand_skeletons.h"
+
 namespace rq {
 namespace {
 
 constexpr double Q = M_PI / 2;
 
 SkeletonArc arc(ArcKind kind, int from, int to, double from_angle, double to_angle) {
-  SkeletonArc a;
-  a.kind = kind;
-  a.from = from;
-  a.to = to;
-  a.from_angle = from_angle;
-  a.to_angle = to_angle;
-  return a;
+  return test::skeleton_arc(kind, from, to, from_angle, to_angle);
 }
 
 Skeleton with_corners(int n, double total) {

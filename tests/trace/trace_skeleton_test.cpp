@@ -305,21 +305,26 @@ TEST(TraceSkeleton, TracesTheLayoutStageOutputOfAFlatDomain) {
   expect_valid(s, c);
 }
 
-/// The skeleton of a domain spec after the whole pipeline before this stage (Gmsh, cone
-/// resolution, Ricci flow, seamless metric, cut graph, layout).
-Skeleton pipeline_skeleton(const DomainSpec& spec, SeamlessCase& c) {
-  const DomainMesh dm = triangulate_domain(spec);
-  c.V = dm.V;
-  c.F = dm.F;
-  c.mesh = Mesh(static_cast<int>(dm.V.rows()), dm.F);
-  const ConeSet cones = resolve_cones(dm.cones, c.mesh, dm.V);
-  const ConeMetric flat = ricci_flow(c.mesh, edge_lengths(c.mesh, dm.V), cones.target_angle);
+/// Fills c's seamless map from its mesh (c.V, c.F, c.mesh) and cones by the stages before the
+/// tracer: Ricci flow, seamless metric, cut graph, layout.
+void flatten_case(SeamlessCase& c, const ConeSet& cones) {
+  const ConeMetric flat = ricci_flow(c.mesh, edge_lengths(c.mesh, c.V), cones.target_angle);
   const SeamlessMetric seamless = seamless_metric(c.mesh, flat.lengths, cones.target_angle);
   std::vector<int> cone_vertices;
   for (const Cone& cone : cones.cones) cone_vertices.push_back(cone.vertex);
   c.cut = cut_graph(c.mesh, seamless.lengths, cone_vertices);
   c.uv = layout(c.mesh, seamless.lengths, c.cut);
   c.valence = cones.valence;
+}
+
+/// The skeleton of a domain spec after the whole pipeline before this stage (Gmsh, cone
+/// resolution, then flatten_case).
+Skeleton pipeline_skeleton(const DomainSpec& spec, SeamlessCase& c) {
+  const DomainMesh dm = triangulate_domain(spec);
+  c.V = dm.V;
+  c.F = dm.F;
+  c.mesh = Mesh(static_cast<int>(dm.V.rows()), dm.F);
+  flatten_case(c, resolve_cones(dm.cones, c.mesh, dm.V));
   return trace(c);
 }
 
@@ -358,14 +363,7 @@ TEST(TraceSkeleton, GenusTwoEightWithPaperConesGivesRectangularSkeletons) {
     c.V = soup.V;
     c.F = F;
     c.mesh = Mesh(static_cast<int>(soup.V.rows()), F);
-    const ConeSet cones = resolve_cones(read_cone_spec(test::example(name)), c.mesh, c.V);
-    const ConeMetric flat = ricci_flow(c.mesh, edge_lengths(c.mesh, c.V), cones.target_angle);
-    const SeamlessMetric seamless = seamless_metric(c.mesh, flat.lengths, cones.target_angle);
-    std::vector<int> cone_vertices;
-    for (const Cone& cone : cones.cones) cone_vertices.push_back(cone.vertex);
-    c.cut = cut_graph(c.mesh, seamless.lengths, cone_vertices);
-    c.uv = layout(c.mesh, seamless.lengths, c.cut);
-    c.valence = cones.valence;
+    flatten_case(c, resolve_cones(read_cone_spec(test::example(name)), c.mesh, c.V));
     const Skeleton s = trace(c);
     EXPECT_EQ(s.prongs, prongs);
     expect_valid(s, c, 1e-8, merge_slack(s, c));
