@@ -82,19 +82,27 @@ inline bool svg_has_paths(const std::string& path) {
   return std::system(command.c_str()) == 0;
 }
 
+/// The planar triangles V, F as a scene whose uv is their own xy per corner, with the given
+/// checker size.
+inline Scene xy_mapped_scene(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, double checker_size) {
+  Scene scene;
+  scene.V = V;
+  scene.F = F;
+  scene.uv.resize(3 * F.rows(), 2);
+  for (int f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) scene.uv.row(3 * f + k) = V.row(F(f, k)).head<2>();
+  scene.checker_size = checker_size;
+  return scene;
+}
+
 /// The unit square [0,1]² as two triangles with uv = xy per corner and checker size 0.5, so
 /// its four checker squares are the quarters of the square.
 inline Scene unit_square_scene() {
-  Scene scene;
-  scene.V.resize(4, 3);
-  scene.V << 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0;
-  scene.F.resize(2, 3);
-  scene.F << 0, 1, 2, 0, 2, 3;
-  scene.uv.resize(6, 2);
-  for (int f = 0; f < 2; ++f)
-    for (int k = 0; k < 3; ++k) scene.uv.row(3 * f + k) = scene.V.row(scene.F(f, k)).head<2>();
-  scene.checker_size = 0.5;
-  return scene;
+  Eigen::MatrixXd V(4, 3);
+  V << 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0;
+  Eigen::MatrixXi F(2, 3);
+  F << 0, 1, 2, 0, 2, 3;
+  return xy_mapped_scene(V, F, 0.5);
 }
 
 /// The picture point of the scene point (x, y, 0).

@@ -7,6 +7,7 @@
 
 #include "ricciquad/core/error.h"
 #include "ricciquad/mesh/generators.h"
+#include "../render/picture_checks.h"
 #include "ricciquad/render/html_view.h"
 #include "test_support.h"
 
@@ -18,13 +19,7 @@ namespace fs = std::filesystem;
 /// A 4×2 grid with its own coordinates as uv: a checkerboard page.
 std::string write_grid_page(const std::string& dir) {
   const TriangleArrays grid = grid_rectangle(8, 4, 2.0, 1.0);
-  Scene s;
-  s.V = grid.V;
-  s.F = grid.F;
-  s.uv.resize(3 * grid.F.rows(), 2);
-  for (int f = 0; f < grid.F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) s.uv.row(3 * f + k) = grid.V.row(grid.F(f, k)).head<2>();
-  s.checker_size = 0.25;
+  const Scene s = test::xy_mapped_scene(grid.V, grid.F, 0.25);
   const std::string path = dir + "/grid.html";
   write_html_view(s, SceneLayers{}, path);
   return path;

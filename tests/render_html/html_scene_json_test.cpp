@@ -7,6 +7,7 @@
 
 #include "ricciquad/core/error.h"
 #include "ricciquad/mesh/generators.h"
+#include "../render/picture_checks.h"
 #include "ricciquad/render/html_view.h"
 #include "test_support.h"
 
@@ -90,13 +91,7 @@ TEST(HtmlSceneJson, RealsHaveSevenSignificantDigits) {
 
 TEST(HtmlSceneJson, GridSceneHasOneEntryPerVertexFaceAndCorner) {
   const TriangleArrays grid = grid_rectangle(7, 5, 3.5, 2.5);
-  Scene s;
-  s.V = grid.V;
-  s.F = grid.F;
-  s.uv.resize(3 * grid.F.rows(), 2);
-  for (int f = 0; f < grid.F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) s.uv.row(3 * f + k) = grid.V.row(grid.F(f, k)).head<2>();
-  s.checker_size = 0.5;
+  const Scene s = test::xy_mapped_scene(grid.V, grid.F, 0.5);
   const nlohmann::json j = nlohmann::json::parse(html_scene_json(s, SceneLayers{}));
   EXPECT_EQ(j["surface"]["vertices"].size(), static_cast<std::size_t>(3 * grid.V.rows()));
   EXPECT_EQ(j["surface"]["faces"].size(), static_cast<std::size_t>(3 * grid.F.rows()));
