@@ -74,4 +74,24 @@ void add_quiet_flag(CLI::App& app, bool& quiet) {
   app.add_flag("-q,--quiet", quiet, "Do not print progress on stderr (warnings and errors still are)");
 }
 
+void AutoConeFlags::apply(AutoConeOptions& options) const {
+  options.align_curvature = align == "curvature";
+  if (max_spread > 0) options.max_log_scale_spread = max_spread;
+}
+
+void add_auto_cone_flags(CLI::App& app, AutoConeFlags& flags) {
+  app.add_option("--align", flags.align,
+                 "Automatic cones: align the cross field to the boundary only, or to principal curvature directions too")
+      ->check(CLI::IsMember({"boundary", "curvature"}))
+      ->capture_default_str();
+  app.add_option("--max-spread", flags.max_spread,
+                 "Automatic cones: add (3, 5) cone pairs while the log scale factor spreads more than this "
+                 "(default ln 4 = 1.386)")
+      ->check(CLI::PositiveNumber);
+}
+
+const char* const kConesOptionHelp =
+    "Cone spec (.json); \"auto\" (the default for a mesh file, and for a domain spec without cones): "
+    "automatic cones from a cross field; \"none\": no interior cones, corners \"auto\"";
+
 }  // namespace rq::cli

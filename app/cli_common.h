@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "ricciquad/cones/auto_cones.h"
 #include "ricciquad/core/diagnostics.h"
 
 namespace rq::cli {
@@ -34,11 +35,26 @@ void print_warnings(const std::string& command, const std::vector<std::string>& 
 /// Adds the --quiet flag every long-running command has.
 void add_quiet_flag(CLI::App& app, bool& quiet);
 
+/// The choices of automatic cone placement on the command line.
+struct AutoConeFlags {
+  std::string align = "boundary";
+  double max_spread = 0;   // 0: the default (ln 4)
+  /// Copies the flags into `options` (target_edge untouched).
+  void apply(AutoConeOptions& options) const;
+};
+
+/// Adds --align and --max-spread (automatic cones, docs/cli.md).
+void add_auto_cone_flags(CLI::App& app, AutoConeFlags& flags);
+
+/// Help text of --cones for the commands that flatten.
+extern const char* const kConesOptionHelp;
+
 Command add_info_command(CLI::App& root);
 Command add_domain_command(CLI::App& root);
 Command add_refine_command(CLI::App& root);
 Command add_flatten_command(CLI::App& root);
 Command add_quad_command(CLI::App& root);
+Command add_cones_command(CLI::App& root);
 Command add_demo_command(CLI::App& root);
 
 }  // namespace rq::cli

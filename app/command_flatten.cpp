@@ -16,6 +16,7 @@ Command add_flatten_command(CLI::App& root) {
     std::string input, cones, out, report, layout = "seamless";
     bool quiet = false;
     PictureOptions pictures;
+    AutoConeFlags auto_cones;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* app = root.add_subcommand(
@@ -23,8 +24,7 @@ Command add_flatten_command(CLI::App& root) {
                  "to a disk, lay it out and measure its holonomy. Writes the mesh with per-corner uv.");
   app->add_option("INPUT", opt->input, "Mesh file (.obj .off .ply .stl) or planar domain spec with its cones (.json)")
       ->required();
-  app->add_option("--cones", opt->cones,
-                  "Cone spec (.json) for a mesh file; without it: no interior cones, corners \"auto\"");
+  app->add_option("--cones", opt->cones, kConesOptionHelp);
   app->add_option("-o,--output", opt->out, "Output OBJ with per-corner uv (full precision), written atomically")
       ->required();
   app->add_option("--report", opt->report, "JSON report (docs/formats.md), written atomically");
@@ -34,11 +34,13 @@ Command add_flatten_command(CLI::App& root) {
       ->check(CLI::IsMember({"seamless", "ricci"}))
       ->capture_default_str();
   add_picture_options(*app, opt->pictures, "checkerboard,cones");
+  add_auto_cone_flags(*app, opt->auto_cones);
   add_quiet_flag(*app, opt->quiet);
   return {app, [opt] {
             FlattenOptions options;
             options.layout = opt->layout;
             options.progress = stderr_progress("flatten", opt->quiet);
+            opt->auto_cones.apply(options.auto_cones);
             const LoadedInput input = load_input(opt->input, options.progress);
             print_warnings("flatten", input.warnings.messages);   // before a later stage may fail
             const PictureRequest pictures = checked_picture_request(opt->pictures, input.V);

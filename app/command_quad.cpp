@@ -19,6 +19,7 @@ Command add_quad_command(CLI::App& root) {
     int faces = 0;
     bool quiet = false;
     PictureOptions pictures;
+    AutoConeFlags auto_cones;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* app = root.add_subcommand(
@@ -27,8 +28,7 @@ Command add_quad_command(CLI::App& root) {
               "and subdivide every patch into a grid of quads on the input surface.");
   app->add_option("INPUT", opt->input, "Mesh file (.obj .off .ply .stl) or planar domain spec with its cones (.json)")
       ->required();
-  app->add_option("--cones", opt->cones,
-                  "Cone spec (.json) for a mesh file; without it: no interior cones, corners \"auto\"");
+  app->add_option("--cones", opt->cones, kConesOptionHelp);
   app->add_option("-o,--output", opt->out, "Output quad mesh (.obj .off .ply), written atomically")->required();
   CLI::Option* size = app->add_option("--size", opt->size, "Target quad edge length in input units")
                           ->check(CLI::PositiveNumber);
@@ -38,12 +38,14 @@ Command add_quad_command(CLI::App& root) {
   app->add_option("--report", opt->report, "JSON report (docs/formats.md), written atomically");
   app->add_option("--skeleton", opt->skeleton, "Skeleton separatrices as OBJ polylines, written atomically");
   add_picture_options(*app, opt->pictures, "quads,skeleton,cones");
+  add_auto_cone_flags(*app, opt->auto_cones);
   add_quiet_flag(*app, opt->quiet);
   return {app, [opt] {
             QuadOptions options;
             options.size = opt->size;
             options.faces = opt->faces;
             options.flatten.progress = stderr_progress("quad", opt->quiet);
+            opt->auto_cones.apply(options.flatten.auto_cones);
             const LoadedInput input = load_input(opt->input, options.flatten.progress);
             print_warnings("quad", input.warnings.messages);   // before a later stage may fail
             const PictureRequest pictures = checked_picture_request(opt->pictures, input.V);

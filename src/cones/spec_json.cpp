@@ -152,3 +152,24 @@ std::string format(const Eigen::Vector3d& p) {
 }
 
 }  // namespace rq::spec_json
+
+namespace rq {
+
+std::string cone_spec_json(const ConeSpec& spec) {
+  auto entries = [](const std::vector<ConeEntry>& list) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const ConeEntry& e : list) {
+      nlohmann::json j = {{"valence", e.valence}};
+      if (e.vertex) j["vertex"] = *e.vertex;
+      else if (e.position) j["position"] = {e.position->x(), e.position->y(), e.position->z()};
+      out.push_back(j);
+    }
+    return out;
+  };
+  nlohmann::json root = {{"cones", entries(spec.cones)}};
+  if (spec.corners == ConeSpec::Corners::List) root["corners"] = entries(spec.corner_list);
+  else root["corners"] = spec.corners == ConeSpec::Corners::Auto ? "auto" : "none";
+  return root.dump(2);
+}
+
+}  // namespace rq

@@ -1,11 +1,13 @@
 // The flatten pipeline: cones → (adaptively refined) Ricci flow → cut graph → layout → holonomy.
 #include "ricciquad/pipeline/flatten.h"
 
+#include <Eigen/Geometry>
 #include <filesystem>
 
 #include "ricciquad/conformal/adaptive_ricci_flow.h"
 #include "ricciquad/core/error.h"
 #include "ricciquad/cut/cut_graph.h"
+#include "ricciquad/field/smoothest_field.h"
 #include "ricciquad/io/write_mesh.h"
 #include "ricciquad/mesh/intrinsic_geometry.h"
 #include "ricciquad/pipeline/report.h"
@@ -50,6 +52,21 @@ Eigen::MatrixXd corner_uv_matrix(const Mesh& mesh, const Layout& layout) {
 
 }  // namespace
 
+double default_quad_edge(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, double quads) {
+  if (!(quads >= 1)) throw InputError("quad size: the quad count must be at least 1, got " + std::to_string(quads));
+  double area = 0;
+  for (int f = 0; f < F.rows(); ++f) {
+    const Eigen::Vector3d a = V.row(F(f, 0)).transpose(), b = V.row(F(f, 1)).transpose(), c = V.row(F(f, 2)).transpose();
+    area += 0.5 * (b - a).cross(c - a).norm();
+  }
+  return std::sqrt(area / quads);
+}
+
+double target_quad_edge(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, double size, int faces) {
+  if (size > 0) return size;
+  return default_quad_edge(V, F, faces > 0 ? faces : std::max(1.0, 0.5 * static_cast<double>(F.rows())));
+}
+
 FlattenResult flatten(const LoadedInput& input, const ConeSpec& spec, const FlattenOptions& options) {
   if (options.layout != "ricci" && options.layout != "seamless")
     throw InputError("flatten: unknown layout \"" + options.layout + "\"; use seamless or ricci");
@@ -59,10 +76,19 @@ FlattenResult flatten(const LoadedInput& input, const ConeSpec& spec, const Flat
   r.seconds.emplace_back("load", input.seconds);
   StageClock clock(r.seconds);
 
-  if (progress) progress("cones: resolving the cone spec and checking Gauss-Bonnet");
   Mesh mesh(static_cast<int>(input.V.rows()), input.F);
   r.input = topology(mesh, input.V);
-  ConeSet cones = resolve_cones(spec, mesh, input.V);
+  r.cones_source = spec.source.empty() ? "spec" : spec.source;
+  ConeSpec chosen = spec;
+  if (spec.automatic) {
+    AutoConeOptions automatic = options.auto_cones;
+    if (!(automatic.target_edge > 0)) automatic.target_edge = target_quad_edge(input.V, input.F, 0, 0);
+    automatic.progress = progress;
+    r.auto_cones = auto_cones(mesh, input.V, automatic);
+    chosen = r.auto_cones->spec;
+  }
+  if (progress) progress("cones: resolving the cone spec and checking Gauss-Bonnet");
+  ConeSet cones = resolve_cones(chosen, mesh, input.V);
   require_gauss_bonnet(mesh, cones);
   r.gauss_bonnet = gauss_bonnet(mesh, cones);
   clock.done("cones");
@@ -109,6 +135,13 @@ FlattenResult flatten(const LoadedInput& input, const ConeSpec& spec, const Flat
     if (progress) progress("seamless: deforming the metric to quarter-turn holonomy and aligned boundaries");
     SeamlessOptions deformation;
     deformation.progress = progress;
+    r.holonomy_source = "rounded";
+    if (spec.automatic) {
+      deformation.holonomy_field = cross_field_with_valences(mesh, r.V, cones.valence);
+      if (deformation.holonomy_field) r.holonomy_source = "field";
+      else r.warnings.add("seamless: the cross field with the automatic cones did not reproduce their valences; "
+                          "the handle and boundary rotations are rounded instead");
+    }
     r.seamless_metric = seamless_metric(mesh, r.metric.lengths, cones.target_angle, deformation);
     r.seamless_layout = layout(mesh, r.seamless_metric.lengths, cut, singular);
     const Layout& seamless = r.seamless_layout;

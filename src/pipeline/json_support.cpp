@@ -26,4 +26,14 @@ void require_finite_json(const nlohmann::json& value, const std::string& where) 
     for (std::size_t i = 0; i < value.size(); ++i) require_finite_json(value[i], where + "[" + std::to_string(i) + "]");
 }
 
+nlohmann::json auto_cones_json(const AutoCones& a) {
+  return {{"field_singularities", a.field_singularities}, {"cancelled_pairs", a.cancelled_pairs},
+          {"moved", a.moved},
+          {"boundary_corners", a.boundary_corners},
+          {"added_pairs", a.added_pairs},
+          {"log_scale_spread", a.log_scale_spread},
+          {"spread_bound_met", a.spread_bound_met},
+          {"seconds", a.seconds}};
+}
+
 }  // namespace rq

@@ -54,13 +54,26 @@ LoadedInput load_input(const std::string& path, const ProgressSink& progress) {
 }
 
 ConeSpec cone_spec_for(const LoadedInput& input, const std::string& cones_path) {
+  ConeSpec automatic;
+  automatic.automatic = true;
+  automatic.source = "auto";
+  if (cones_path == "auto") return automatic;
+  if (cones_path == "none") {
+    ConeSpec none;   // no interior cones, corners "auto"
+    none.source = "none";
+    return none;
+  }
   if (input.from_domain) {
     if (!cones_path.empty())
       throw InputError("cones: the domain spec already carries its cones; drop --cones " + cones_path +
                        " or move its entries into the domain spec's \"cones\"");
-    return input.cones;
+    const bool has_cones = !input.cones.cones.empty() || input.cones.corners != ConeSpec::Corners::Auto;
+    if (!has_cones) return automatic;
+    ConeSpec spec = input.cones;
+    spec.source = "domain";
+    return spec;
   }
-  if (cones_path.empty()) return ConeSpec{};   // no interior cones, corners "auto"
+  if (cones_path.empty()) return automatic;
   ConeSpec spec = read_cone_spec(cones_path);
   // The validator may weld or drop vertices: map file indices onto the kept vertices.
   std::vector<int> kept(static_cast<std::size_t>(input.file_vertices), -1);
@@ -77,6 +90,7 @@ ConeSpec cone_spec_for(const LoadedInput& input, const std::string& cones_path) 
   };
   reindex(spec.cones);
   reindex(spec.corner_list);
+  spec.source = cones_path;
   return spec;
 }
 

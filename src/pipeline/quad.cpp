@@ -75,7 +75,10 @@ QuadResult quad_pipeline(const LoadedInput& input, const ConeSpec& cones, const 
   require_size_options(options);
   const ProgressSink& progress = options.flatten.progress;
   QuadResult r;
-  r.flat = flatten(input, cones, options.flatten);
+  FlattenOptions flatten_options = options.flatten;
+  if (!(flatten_options.auto_cones.target_edge > 0))   // automatic cones at the scale of the quads
+    flatten_options.auto_cones.target_edge = target_quad_edge(input.V, input.F, options.size, options.faces);
+  r.flat = flatten(input, cones, flatten_options);
   r.seconds = r.flat.seconds;
   StageClock clock(r.seconds);
   const Mesh mesh(static_cast<int>(r.flat.V.rows()), r.flat.F);

@@ -19,6 +19,7 @@ nlohmann::json cones_json(const FlattenResult& r) {
   return cones;
 }
 
+
 /// Segments and chains of the written layout, with the before (and, when seamless, after) maxima.
 nlohmann::json holonomy_json(const FlattenResult& r) {
   const Holonomy& h = r.seamless ? r.holonomy_after : r.holonomy;
@@ -62,6 +63,7 @@ nlohmann::json flatten_report(const FlattenResult& r) {
                   {"refinement_rounds", r.refinement_rounds}}},
       {"layout", r.layout},
       {"cones", cones_json(r)},
+      {"cones_source", r.cones_source},
       {"gauss_bonnet", {{"prescribed", r.gauss_bonnet.prescribed}, {"required", r.gauss_bonnet.required},
                         {"ok", r.gauss_bonnet.ok()}, {"unit", "pi/2"}}},
       {"conformal", {{"iterations", m.iterations}, {"flips", m.flips}, {"max_angle_error", m.max_angle_error},
@@ -71,12 +73,14 @@ nlohmann::json flatten_report(const FlattenResult& r) {
       {"holonomy", holonomy_json(r)},
       {"seconds", seconds_json(r.seconds, r.total_seconds)},
       {"warnings", r.warnings.messages}};
+  if (r.auto_cones) report["auto_cones"] = auto_cones_json(*r.auto_cones);
   if (r.seamless) {
     const SeamlessMetric& s = r.seamless_metric;
     report["seamless"] = {{"inverted_triangles", r.distortion.inverted},
                           {"iterations", s.iterations},
                           {"handle_loops", s.handle_loops},
                           {"boundary_paths", s.boundary_paths},
+                          {"holonomy_source", r.holonomy_source},
                           {"max_constraint_error", s.max_constraint_error},
                           {"residual_history", s.residual_history},
                           {"seconds", s.seconds}};

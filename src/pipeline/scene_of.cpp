@@ -42,4 +42,15 @@ Scene scene_of(const QuadResult& result) {
   return scene;
 }
 
+Scene scene_of(const PlacedCones& placed) {
+  Scene scene;
+  scene.V = placed.V;
+  scene.F = placed.F;
+  const ConeSpec& spec = placed.cones.spec;
+  for (const auto* list : {&spec.cones, &spec.corner_list})
+    for (const ConeEntry& e : *list)
+      scene.cones.push_back({placed.V.row(*e.vertex).transpose(), e.valence, list == &spec.corner_list});
+  return scene;
+}
+
 }  // namespace rq

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
@@ -12,6 +13,7 @@
 #include "ricciquad/mesh/intrinsic_geometry.h"
 #include "ricciquad/seamless/angle_barrier.h"
 #include "ricciquad/seamless/angle_jacobian.h"
+#include "ricciquad/seamless/field_holonomy.h"
 #include "ricciquad/seamless/holonomy_loops.h"
 #include "ricciquad/seamless/vertex_space_step.h"
 
@@ -43,8 +45,11 @@ struct Constraints {
   std::vector<HolonomyLoop::Kind> loop_kinds;
 };
 
+/// Loop targets: the field's own holonomy when one is given, else each loop's rotation under
+/// `angles` rounded to the nearest quarter turn.
 Constraints build_constraints(const Mesh& mesh, const VertexData<double>& target_angles,
-                              const std::vector<HolonomyLoop>& loops, const CornerData<double>& angles) {
+                              const std::vector<HolonomyLoop>& loops, const CornerData<double>& angles,
+                              const std::optional<CrossField>& field) {
   Constraints k;
   // Σ_v Θ_v = π·#F for any metric, so the last vertex's angle sum follows from the others.
   k.vertex_rows = mesh.nVertices() - 1;
@@ -56,10 +61,14 @@ Constraints build_constraints(const Mesh& mesh, const VertexData<double>& target
     if (v < k.vertex_rows) entries.emplace_back(v, c, 1.0);
   }
   for (int v = 0; v < k.vertex_rows; ++v) k.target[v] = target_angles[v];
+  if (field && (static_cast<int>(field->angle.size()) != mesh.nFaces() ||
+                static_cast<int>(field->corner_angles.size()) != mesh.nCorners()))
+    throw std::logic_error("internal error: seamless: the holonomy field lives on another mesh");
+  const std::vector<double> field_targets = field ? field_loop_rotations(mesh, loops, *field) : std::vector<double>();
   for (std::size_t i = 0; i < loops.size(); ++i) {
     const int row = k.vertex_rows + static_cast<int>(i);
     for (const SignedCorner& t : loops[i].terms) entries.emplace_back(row, t.corner.idx, double(t.sign));
-    k.target[row] = nearest_quarter_turn(loop_rotation(loops[i], angles));
+    k.target[row] = field ? field_targets[i] : nearest_quarter_turn(loop_rotation(loops[i], angles));
     k.loop_kinds.push_back(loops[i].kind);
   }
   k.C.resize(rows, mesh.nCorners());
@@ -168,7 +177,8 @@ SeamlessMetric newton(const Mesh& mesh, const EdgeData<double>& ricci_lengths, C
     for (int v = 0; v < mesh.nVertices(); ++v)
       result.initial_angle_error = std::max(result.initial_angle_error, std::abs(sums[v] - target_angles[v]));
   }
-  // Rounding to the nearest quarter turn puts the initial loop residuals in [0, π/4].
+  // Rounding to the nearest quarter turn puts the initial loop residuals in [0, π/4] (a field's
+  // own holonomy may be farther from the input metric's).
   result.initial_rotation_error = max_loop_error(k, F, HolonomyLoop::Kind::Handle);
   result.initial_alignment_error = max_loop_error(k, F, HolonomyLoop::Kind::BoundaryPath);
   result.residual_history.push_back(max_abs(F));
@@ -271,7 +281,7 @@ SeamlessMetric seamless_metric(const Mesh& mesh, const EdgeData<double>& ricci_l
   check_inputs(mesh, ricci_lengths, target_angles);
   const std::vector<HolonomyLoop> loops = holonomy_loops(mesh);
   CornerData<double> angles = corner_angles(mesh, ricci_lengths);
-  const Constraints k = build_constraints(mesh, target_angles, loops, angles);
+  const Constraints k = build_constraints(mesh, target_angles, loops, angles, options.holonomy_field);
   SeamlessMetric result = newton(mesh, ricci_lengths, std::move(angles), target_angles, options, loops, k);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

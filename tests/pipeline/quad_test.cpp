@@ -147,7 +147,7 @@ INSTANTIATE_TEST_SUITE_P(Paper, QuadEightExample, testing::Values("eight-4.cones
 TEST(QuadPipeline, ATorusWithoutConesIsSeededIntoOneRectangle) {
   // No cone, no boundary: no separatrix at all, so one regular vertex sends out four prongs.
   const LoadedInput input = load_input(test::shared_mesh("torus.obj"));
-  const QuadResult r = expect_valid_quad_mesh(input, cone_spec_for(input, ""));
+  const QuadResult r = expect_valid_quad_mesh(input, cone_spec_for(input, "none"));
   EXPECT_EQ(r.skeleton.seeds, 1);
 }
 

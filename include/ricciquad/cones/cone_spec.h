@@ -16,12 +16,15 @@ struct ConeEntry {
   int valence = 4;
 };
 
-/// The parsed spec: interior cones and the boundary-corner rule.
+/// The parsed spec: interior cones and the boundary-corner rule, or the request to place the
+/// cones automatically (auto_cones.h).
 struct ConeSpec {
   enum class Corners { Auto, None, List };
   std::vector<ConeEntry> cones;
   Corners corners = Corners::Auto;
   std::vector<ConeEntry> corner_list;   // when corners == List
+  bool automatic = false;               // no cones given: the pipeline chooses them (then the rest is empty)
+  std::string source;                   // where it came from: a file path, "domain", "none" or "auto"
 };
 
 /// Parses a cone spec from JSON text; `where` names the source in error messages. Throws
@@ -29,6 +32,9 @@ struct ConeSpec {
 ConeSpec parse_cone_spec(const std::string& json_text, const std::string& where);
 /// Reads and parses a cone-spec file.
 ConeSpec read_cone_spec(const std::string& path);
+/// The spec as JSON text parse_cone_spec reads back: each entry with its "vertex" or, when it
+/// has none, its "position"; corners "auto", "none" or the list.
+std::string cone_spec_json(const ConeSpec& spec);
 
 /// One singular vertex after resolution (interior cone or boundary corner).
 struct Cone {

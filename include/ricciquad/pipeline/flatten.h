@@ -1,10 +1,12 @@
 // The flatten pipeline (issue 3; the paper's steps 2–4): cones → Ricci flow → cut → layout → holonomy.
 #pragma once
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "ricciquad/cones/auto_cones.h"
 #include "ricciquad/cones/cone_spec.h"
 #include "ricciquad/conformal/ricci_flow.h"
 #include "ricciquad/core/diagnostics.h"
@@ -22,7 +24,19 @@ struct FlattenOptions {
   std::string layout = "seamless";   // "seamless" (conformal structure deformation) or "ricci"
   double flow_tolerance = RicciFlowOptions().tolerance;   // Ricci flow stop: max |target − angle sum|
   ProgressSink progress;
+  /// For automatic cones (ConeSpec::automatic); a target_edge ≤ 0 means default_quad_edge for
+  /// about half as many quads as the input has triangles.
+  AutoConeOptions auto_cones;
 };
+
+/// Quad edge length in input units for about `quads` quads on the triangles V, F:
+/// sqrt(surface area / quads). Throws InputError when quads < 1.
+double default_quad_edge(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, double quads);
+
+/// The target quad edge (input units) automatic cones are spaced by: `size` when > 0, else the
+/// edge of `faces` quads when > 0, else of half as many quads as there are triangles (the quad
+/// pipeline's default count).
+double target_quad_edge(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, double size, int faces);
 
 /// Everything flatten computed: the (possibly refined) mesh with per-corner uv and the facts
 /// the report states.
@@ -35,6 +49,9 @@ struct FlattenResult {
   int refinement_vertices = 0;    // vertices added around cones and where the metric degenerated
   int refinement_rounds = 0;      // flows re-run after splitting degenerate triangles
   ConeSet cones;                  // on the final mesh
+  std::string cones_source;       // ConeSpec::source: "auto", "none", "domain" or the cone file
+  std::optional<AutoCones> auto_cones;   // how automatic cones were chosen
+  std::string holonomy_source;    // "field": the cones' cross field set the loop targets; "rounded"
   GaussBonnet gauss_bonnet;
   ConeMetric metric;
   double flow_tolerance = 0;      // the stop criterion the metric was computed with
@@ -50,10 +67,12 @@ struct FlattenResult {
   Warnings warnings;
 };
 
-/// Runs the pipeline on a loaded input: resolve_cones, require_gauss_bonnet,
+/// Runs the pipeline on a loaded input: auto_cones when the spec asks for them, resolve_cones, require_gauss_bonnet,
 /// adaptive_ricci_flow (refine_around_cones, ricci_flow, splits where the metric degenerates),
 /// cut_graph, layout, holonomy, and for the seamless layout seamless_metric, layout, holonomy
-/// again and conformal_distortion. Throws InputError for a bad
+/// again and conformal_distortion; with automatic cones the seamless loop targets are the
+/// holonomy of the smoothest cross field with exactly those cones (cross_field_with_valences),
+/// which always admits a seamless map, instead of the rounded holonomy. Throws InputError for a bad
 /// cone spec or layout name, NumericalError when a stage fails or a result is not finite.
 FlattenResult flatten(const LoadedInput& input, const ConeSpec& cones, const FlattenOptions& options = {});
 

@@ -32,10 +32,12 @@ LoadedInput load_domain(const DomainSpec& spec, const ProgressSink& progress = {
 /// domain spec (.json). Throws InputError naming the file and the problem.
 LoadedInput load_input(const std::string& path, const ProgressSink& progress = {});
 
-/// The cone spec to flatten `input` with: its domain cones, or the file at `cones_path`
-/// (vertex indices of the file re-indexed onto the validated mesh), or, for a mesh without
-/// a cone file, no interior cones and corners "auto". Throws InputError when a domain spec is
-/// given a second cone file or a cone names a vertex validation dropped.
+/// The cone spec to flatten `input` with: `cones_path` "auto" asks for automatic cones, "none"
+/// for no interior cones and corners "auto"; otherwise the domain's cones, or the file at
+/// `cones_path` (vertex indices of the file re-indexed onto the validated mesh). A mesh without
+/// a cone file, and a domain spec without cones or corners, get automatic cones. Throws
+/// InputError when a domain spec is given a second cone file or a cone names a vertex
+/// validation dropped.
 ConeSpec cone_spec_for(const LoadedInput& input, const std::string& cones_path);
 
 }  // namespace rq

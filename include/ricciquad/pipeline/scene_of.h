@@ -1,6 +1,7 @@
 // Scenes of the pipeline's results for the pictures (issue 6).
 #pragma once
 #include "ricciquad/pipeline/flatten.h"
+#include "ricciquad/pipeline/place_cones.h"
 #include "ricciquad/pipeline/quad.h"
 #include "ricciquad/render/scene.h"
 
@@ -13,6 +14,8 @@ Scene scene_of(const FlattenResult& flat);
 /// scene_of(result.flat) plus the skeleton and the quad mesh; the checker size is the
 /// quantization's target quad size, so one square is about one quad.
 Scene scene_of(const QuadResult& result);
+/// The input surface and its automatic cones.
+Scene scene_of(const PlacedCones& placed);
 
 /// Per-face unit 3D direction along which the map `uv` (#F·3×2) increases in u only
 /// (the u axis of the cross field the map induces, Chen et al. 2017 §4).

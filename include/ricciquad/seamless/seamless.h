@@ -1,9 +1,11 @@
 // The paper's "conformal structure deformation" (DESIGN.md §3.2) done at the metric level: edge
 // lengths whose layout is seamless (quarter-turn transitions) and boundary-aligned.
 #pragma once
+#include <optional>
 #include <vector>
 
 #include "ricciquad/core/diagnostics.h"
+#include "ricciquad/field/cross_field.h"
 #include "ricciquad/mesh/mesh.h"
 
 namespace rq {
@@ -12,6 +14,10 @@ struct SeamlessOptions {
   double tolerance = 1e-12;   // max |constraint| (radians) at convergence
   int max_iterations = 100;
   ProgressSink progress;
+  /// When set, the loops' quarter-turn targets are this field's own holonomy
+  /// (field_loop_rotations, field_holonomy.h) instead of the input metric's rounded to k·π/2.
+  /// The field must live on the same mesh.
+  std::optional<CrossField> holonomy_field;
 };
 
 /// Edge lengths of a flat cone metric with the target angle sums whose handle holonomies and

@@ -1,0 +1,49 @@
+// Automatic cone placement (docs/design.md §4a): a cone set read off the smoothest cross field,
+// cleaned up at the scale of the target quad size and refined where the flat metric is stretched.
+#pragma once
+#include <Eigen/Core>
+#include <cmath>
+
+#include "ricciquad/cones/cone_spec.h"
+#include "ricciquad/core/diagnostics.h"
+#include "ricciquad/mesh/mesh.h"
+
+namespace rq {
+
+struct AutoConeOptions {
+  double target_edge = 0;          // target quad edge length in input units (> 0)
+  bool align_curvature = false;    // align the field to principal curvature directions too
+  double max_log_scale_spread = std::log(4.0);   // refine while max u − min u exceeds this
+  int max_refinement_rounds = 4;   // cone pairs added at most
+  ProgressSink progress;
+};
+
+/// The chosen cones as a spec a user can edit, and how they were found.
+struct AutoCones {
+  ConeSpec spec;                   // vertex indices; every boundary corner listed ("corners" list)
+  int field_singularities = 0;     // vertices where the raw field's valence is not regular
+  int cancelled_pairs = 0;         // (+,−) pairs closer than two target edges removed
+  int moved = 0;                   // cones moved away from the boundary or another cone
+  int boundary_corners = 0;        // boundary vertices of valence ≠ 2 (rounded turning)
+  int added_pairs = 0;             // (valence 3, valence 5) pairs added for distortion
+  double log_scale_spread = 0;     // max u − min u of the final cone set's Ricci flow, away from the cones
+  bool spread_bound_met = true;    // log_scale_spread ≤ max_log_scale_spread
+  double seconds = 0;
+};
+
+/// Cones for `mesh` (#V×3 positions V) without any user input:
+///  1. the smoothest boundary-aligned cross field (smoothest_cross_field, Knöppel et al. 2013);
+///  2. its valence at every vertex (field_valences); on the boundary the valence is the turning
+///     θ_v rounded to k·π/2 (k ≥ 1) and what the field disagrees by becomes interior charge
+///     near v, so Gauss–Bonnet holds exactly by construction (checked; a failure is a bug);
+///  3. interior charges as unit cones (valence 3 or 5): (+,−) pairs closer than 2·target_edge
+///     cancel, and a cone closer than one target edge (edge-graph distance) to the boundary or
+///     to another cone moves to the nearest vertex that is not;
+///  4. while the Ricci flow's log scale factor u spreads more than max_log_scale_spread (over the
+///     vertices farther than one target edge from every cone, as u is singular at a cone), a
+///     valence-3 cone where u is smallest and a valence-5 cone where it is largest (Ben-Chen,
+///     Gotsman, Bunin 2008), at most max_refinement_rounds times, kept only while they help.
+/// Throws InputError for a non-positive target edge or a mesh the field cannot be built on.
+AutoCones auto_cones(const Mesh& mesh, const Eigen::MatrixXd& V, const AutoConeOptions& options);
+
+}  // namespace rq

@@ -1,0 +1,290 @@
+// Automatic cones: cross-field singularities, cleaned up and refined (docs/design.md §4a).
+#include "ricciquad/cones/auto_cones.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "ricciquad/conformal/adaptive_ricci_flow.h"
+#include "ricciquad/core/error.h"
+#include "ricciquad/field/cross_field.h"
+#include "ricciquad/field/smoothest_field.h"
+#include "ricciquad/mesh/edge_distance.h"
+#include "ricciquad/mesh/intrinsic_geometry.h"
+
+namespace rq {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// The refinement's Ricci flows only measure the spread of u: a loose tolerance suffices.
+constexpr double kSpreadFlowTolerance = 1e-7;
+
+/// One unit of interior curvature, +1 (valence 3) or −1 (valence 5), at a vertex.
+struct Charge {
+  int vertex = -1;
+  int sign = 1;
+};
+
+/// Boundary valences from the turning: θ rounded to k·π/2 with k ≥ 1.
+int rounded_boundary_valence(double theta) { return std::max(1, static_cast<int>(std::lround(theta / (M_PI / 2)))); }
+
+class Placement {
+ public:
+  Placement(const Mesh& mesh, const Eigen::MatrixXd& V, const AutoConeOptions& options)
+      : mesh_(mesh), h_(options.target_edge), lengths_(edge_lengths(mesh, V)) {
+    std::vector<int> boundary;
+    for (int v = 0; v < mesh.nVertices(); ++v)
+      if (mesh.isBoundary(Vertex{v})) boundary.push_back(v);
+    to_boundary_ = edge_distance(mesh, lengths_, boundary);
+  }
+
+  /// Charges and boundary valences of the field; returns the count of irregular vertices.
+  int read_field(const CrossField& field) {
+    const VertexData<int> k = field_valences(mesh_, field);
+    const VertexData<double> theta = angle_sums(mesh_, field.corner_angles);
+    boundary_valence_ = VertexData<int>(static_cast<std::size_t>(mesh_.nVertices()), 2);
+    int irregular = 0;
+    for (int v = 0; v < mesh_.nVertices(); ++v) {
+      int units;
+      if (mesh_.isBoundary(Vertex{v})) {
+        irregular += k[v] != 2;
+        boundary_valence_[v] = rounded_boundary_valence(theta[v]);
+        units = boundary_valence_[v] - k[v];   // (2 − k) of the field minus (2 − rounded)
+      } else {
+        irregular += k[v] != 4;
+        units = 4 - k[v];
+      }
+      for (int i = 0; i < std::abs(units); ++i) charges_.push_back({v, units > 0 ? 1 : -1});
+    }
+    check_gauss_bonnet();
+    return irregular;
+  }
+
+  /// Removes (+,−) pairs closer than two target edges, nearest pairs first.
+  int cancel_pairs() {
+    struct Pair {
+      double distance;
+      int plus, minus;
+    };
+    std::vector<Pair> pairs;
+    for (int i = 0; i < static_cast<int>(charges_.size()); ++i) {
+      if (charges_[i].sign < 0) continue;
+      const VertexData<double> d = edge_distance(mesh_, lengths_, {charges_[i].vertex}, 2 * h_);
+      for (int j = 0; j < static_cast<int>(charges_.size()); ++j)
+        if (charges_[j].sign < 0 && d[charges_[j].vertex] < 2 * h_) pairs.push_back({d[charges_[j].vertex], i, j});
+    }
+    std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.distance < b.distance; });
+    std::vector<char> gone(charges_.size(), 0);
+    int cancelled = 0;
+    for (const Pair& p : pairs) {
+      if (gone[p.plus] || gone[p.minus]) continue;
+      gone[p.plus] = gone[p.minus] = 1;
+      ++cancelled;
+    }
+    std::vector<Charge> kept;
+    for (std::size_t i = 0; i < charges_.size(); ++i)
+      if (!gone[i]) kept.push_back(charges_[i]);
+    charges_ = std::move(kept);
+    return cancelled;
+  }
+
+  /// Moves every charge within one target edge of the boundary or of an earlier charge to the
+  /// nearest vertex that is at least that far from both (or, on a surface too small for that,
+  /// to the vertex farthest from both). Returns how many moved.
+  int separate() {
+    to_cones_ = VertexData<double>(static_cast<std::size_t>(mesh_.nVertices()), kInfinity);
+    int moved = 0;
+    for (Charge& c : charges_) {
+      if (!allowed(c.vertex)) {
+        c.vertex = nearest_allowed(c.vertex);
+        ++moved;
+      }
+      lower_edge_distance(mesh_, lengths_, c.vertex, h_, to_cones_);
+    }
+    return moved;
+  }
+
+  /// The allowed vertices (see separate) with the smallest and largest `u`, or −1.
+  std::pair<int, int> extreme_allowed(const VertexData<double>& u) const {
+    int low = -1, high = -1;
+    for (int v = 0; v < mesh_.nVertices(); ++v) {
+      if (!allowed(v)) continue;
+      if (low < 0 || u[v] < u[low]) low = v;
+      if (high < 0 || u[v] > u[high]) high = v;
+    }
+    return {low, high};
+  }
+
+  /// max u − min u away from the cones (farther than one target edge): next to a cone u has a
+  /// logarithmic singularity that no placement removes.
+  double spread(const VertexData<double>& u) const {
+    double low = kInfinity, high = -kInfinity;
+    for (int v = 0; v < mesh_.nVertices(); ++v)
+      if (to_cones_[v] >= h_) low = std::min(low, u[v]), high = std::max(high, u[v]);
+    return high >= low ? high - low : 0.0;
+  }
+
+  void add_charge(Charge c) {
+    charges_.push_back(c);
+    lower_edge_distance(mesh_, lengths_, c.vertex, h_, to_cones_);
+  }
+  void remove_last_charges(int n) {
+    charges_.resize(charges_.size() - static_cast<std::size_t>(n));
+    to_cones_ = VertexData<double>(static_cast<std::size_t>(mesh_.nVertices()), kInfinity);
+    for (const Charge& c : charges_) lower_edge_distance(mesh_, lengths_, c.vertex, h_, to_cones_);
+  }
+
+  /// (vertex, target angle) of every cone and corner, for the Ricci flow.
+  std::vector<std::pair<int, double>> targets() const {
+    std::vector<std::pair<int, double>> t;
+    for (const auto& [v, k] : valences()) t.emplace_back(v, k * M_PI / 2);
+    return t;
+  }
+
+  ConeSpec spec() const {
+    ConeSpec s;
+    s.corners = ConeSpec::Corners::List;
+    for (const auto& [v, k] : valences()) {
+      ConeEntry e;
+      e.vertex = v;
+      e.valence = k;
+      (mesh_.isBoundary(Vertex{v}) ? s.corner_list : s.cones).push_back(e);
+    }
+    return s;
+  }
+
+  int boundary_corners() const {
+    int n = 0;
+    for (int v = 0; v < mesh_.nVertices(); ++v) n += mesh_.isBoundary(Vertex{v}) && boundary_valence_[v] != 2;
+    return n;
+  }
+
+ private:
+  bool allowed(int v) const {
+    return !mesh_.isBoundary(Vertex{v}) && to_boundary_[v] >= h_ && to_cones_[v] >= h_;
+  }
+
+  int nearest_allowed(int from) const {
+    const VertexData<double> d = edge_distance(mesh_, lengths_, {from});
+    int best = -1, roomiest = -1;
+    double roomiest_clearance = -1;
+    for (int v = 0; v < mesh_.nVertices(); ++v) {
+      if (mesh_.isBoundary(Vertex{v})) continue;
+      if (allowed(v) && (best < 0 || d[v] < d[best])) best = v;
+      const double clearance = std::min(to_boundary_[v], to_cones_[v]);
+      if (clearance > roomiest_clearance) roomiest_clearance = clearance, roomiest = v;
+    }
+    if (best >= 0) return best;
+    if (roomiest >= 0) return roomiest;
+    throw InputError("cones: the mesh has no interior vertex to put a cone on; refine it (ricciquad refine)");
+  }
+
+  /// Per singular vertex its valence: 4 − Σ charges inside, the rounded turning on the boundary.
+  std::vector<std::pair<int, int>> valences() const {
+    std::vector<int> units(static_cast<std::size_t>(mesh_.nVertices()), 0);
+    for (const Charge& c : charges_) units[c.vertex] += c.sign;
+    std::vector<std::pair<int, int>> out;
+    for (int v = 0; v < mesh_.nVertices(); ++v) {
+      const int k = mesh_.isBoundary(Vertex{v}) ? boundary_valence_[v] - units[v] : 4 - units[v];
+      if (k != (mesh_.isBoundary(Vertex{v}) ? 2 : 4)) out.emplace_back(v, k);
+    }
+    return out;
+  }
+
+  /// Σ_inside (4 − k) + Σ_boundary (2 − k) = 4χ; field_valences makes it exact.
+  void check_gauss_bonnet() const {
+    int total = 0;
+    for (const Charge& c : charges_) total += c.sign;
+    for (int v = 0; v < mesh_.nVertices(); ++v)
+      if (mesh_.isBoundary(Vertex{v})) total += 2 - boundary_valence_[v];
+    const int chi = mesh_.nVertices() - mesh_.nEdges() + mesh_.nFaces();
+    if (total != 4 * chi)
+      throw std::logic_error("internal error: automatic cones: the cross field's valences give " + std::to_string(total) +
+                             " quarter turns of curvature, Gauss–Bonnet needs 4χ = " + std::to_string(4 * chi));
+  }
+
+  const Mesh& mesh_;
+  double h_;
+  EdgeData<double> lengths_;
+  VertexData<double> to_boundary_, to_cones_;
+  VertexData<int> boundary_valence_;
+  std::vector<Charge> charges_;
+};
+
+/// The log scale factor u of the flat metric with these targets, on the input's vertices.
+VertexData<double> log_scale_factor(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+                                    const std::vector<std::pair<int, double>>& targets) {
+  RicciFlowOptions flow;
+  flow.tolerance = kSpreadFlowTolerance;
+  const AdaptiveConeMetric metric = adaptive_ricci_flow(V, F, targets, flow);
+  VertexData<double> u(static_cast<std::size_t>(V.rows()));
+  for (int v = 0; v < V.rows(); ++v) u[v] = metric.metric.u[v];
+  return u;
+}
+
+}  // namespace
+
+AutoCones auto_cones(const Mesh& mesh, const Eigen::MatrixXd& V, const AutoConeOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  if (!(options.target_edge > 0) || !std::isfinite(options.target_edge))
+    throw InputError("cones: the target quad edge length must be positive, got " + std::to_string(options.target_edge));
+  const ProgressSink& progress = options.progress;
+  if (progress) progress("cones: smoothest cross field on " + std::to_string(mesh.nFaces()) + " faces");
+  SmoothestFieldOptions field_options;
+  field_options.align_curvature = options.align_curvature;
+  field_options.curvature_length = 3 * options.target_edge;
+  const CrossField field = smoothest_cross_field(mesh, V, field_options);
+
+  AutoCones result;
+  Placement placement(mesh, V, options);
+  result.field_singularities = placement.read_field(field);
+  result.cancelled_pairs = placement.cancel_pairs();
+  result.moved = placement.separate();
+  result.boundary_corners = placement.boundary_corners();
+
+  const Eigen::MatrixXi F = mesh.faces();
+  VertexData<double> u;
+  if (progress) progress("cones: Ricci flow to measure the area distortion");
+  try {
+    u = log_scale_factor(V, F, placement.targets());
+    result.log_scale_spread = placement.spread(u);
+    while (result.log_scale_spread > options.max_log_scale_spread && result.added_pairs < options.max_refinement_rounds) {
+      // Positive curvature where the metric shrinks most, negative where it grows most; the
+      // second cone is chosen after the first so the two keep their distance.
+      const int low = placement.extreme_allowed(u).first;
+      if (low < 0) break;
+      placement.add_charge({low, +1});
+      const int high = placement.extreme_allowed(u).second;
+      if (high < 0 || !(u[high] > u[low])) {
+        placement.remove_last_charges(1);
+        break;
+      }
+      placement.add_charge({high, -1});
+      VertexData<double> trial_u = log_scale_factor(V, F, placement.targets());
+      const double spread = placement.spread(trial_u);
+      if (!(spread < result.log_scale_spread)) {   // kept only while it helps
+        placement.remove_last_charges(2);
+        break;
+      }
+      result.log_scale_spread = spread;
+      u = std::move(trial_u);
+      ++result.added_pairs;
+      if (progress) progress("cones: added a (3, 5) pair; log scale spread " + std::to_string(spread));
+    }
+  } catch (const NumericalError& e) {
+    // The flow is only a measurement here: a cone set whose flow fails is left as it is and
+    // the pipeline's own flow reports the failure with its full diagnosis.
+    if (progress) progress(std::string("cones: distortion refinement skipped: ") + e.what());
+  }
+  result.spread_bound_met = result.log_scale_spread <= options.max_log_scale_spread;
+  result.spec = placement.spec();
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace rq
