@@ -70,6 +70,36 @@ TEST(CommandCones, ASquareDomainWithoutConesGetsItsCorners) {
   }
 }
 
+/// A regular hexagon (120° corners) and a trapezoid (60° and 120° corners): corner valences
+/// come from rounding the turning, interior cones make up the balance, and the quads are valid.
+TEST(CommandCones, PolygonsWithCornersFarFromRightAnglesGiveValidQuads) {
+  const std::string dir = test::temp_dir();
+  const std::string hexagon = R"({"outer": {"polygon": [[1,0],[0.5,0.8660254],[-0.5,0.8660254],[-1,0],[-0.5,-0.8660254],[0.5,-0.8660254]]}, "mesh_size": 0.05})";
+  const std::string trapezoid = R"({"outer": {"polygon": [[0,0],[2,0],[1.5,0.8660254],[0.5,0.8660254]]}, "mesh_size": 0.04})";
+  for (const auto& [name, text] : {std::pair<std::string, std::string>{"hexagon", hexagon}, {"trapezoid", trapezoid}}) {
+    const std::string domain = test::put_file(dir, name + ".json", text);
+    const std::string report = dir + "/" + name + ".report.json";
+    const test::CliResult r = test::run_cli({"quad", domain, "-o", dir + "/" + name + ".obj", "--faces", "1500",
+                                             "--report", report, "--quiet"});
+    ASSERT_EQ(r.exit_code, 0) << name << ": " << r.err;
+    const nlohmann::json rep = nlohmann::json::parse(test::read_text(report));
+    int corners = 0, units = 0;
+    for (const auto& c : rep["cones"]) {
+      const int k = c["valence"].get<int>();
+      if (c["boundary"].get<bool>()) {
+        EXPECT_EQ(k, 1) << name;   // 120° and 60° both round to one quarter turn
+        ++corners;
+        units += 2 - k;
+      } else {
+        units += 4 - k;
+      }
+    }
+    EXPECT_EQ(corners, name == "hexagon" ? 6 : 4);
+    EXPECT_EQ(units, 4) << name;   // a disk: 4χ quarter turns
+    EXPECT_EQ(rep["quad_mesh"]["inverted"], 0) << name;
+  }
+}
+
 TEST(CommandCones, BadInputsFailCleanlyWithoutOutput) {
   const std::string dir = test::temp_dir();
   const std::string out = dir + "/c.json";
