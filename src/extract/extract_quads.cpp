@@ -137,6 +137,9 @@ QuadMesh extract_quads(const Mesh& mesh, const Eigen::MatrixXd& V, const Layout&
     ids.push_back(node_id[static_cast<std::size_t>(skeleton.arcs[static_cast<std::size_t>(a)].to)]);
   }
 
+  VertexData<char> cone(static_cast<std::size_t>(mesh.nVertices()), 0);   // the walk never turns around these
+  for (const SkeletonNode& n : skeleton.nodes)
+    if (n.kind == NodeKind::Cone && n.point.vertex >= 0) cone[n.point.vertex] = 1;
   std::vector<Eigen::Vector4i> quads;
   for (int p = 0; p < static_cast<int>(skeleton.patches.size()); ++p) {
     const PatchSides sides = patch_sides(skeleton.patches[static_cast<std::size_t>(p)], p);
@@ -174,7 +177,7 @@ QuadMesh extract_quads(const Mesh& mesh, const Eigen::MatrixXd& V, const Layout&
     for (int i = 0; i <= a; ++i) at(i, 0) = grid[0].ids[static_cast<std::size_t>(i)], at(i, b) = grid[2].ids[static_cast<std::size_t>(a - i)];
     for (int j = 0; j <= b; ++j) at(a, j) = grid[1].ids[static_cast<std::size_t>(j)], at(0, j) = grid[3].ids[static_cast<std::size_t>(b - j)];
     if (a > 1 && b > 1) {
-      const PatchChart chart = develop_patch(mesh, uv, frame, 1e-9 * std::min(frame.width, frame.height));
+      const PatchChart chart = develop_patch(mesh, uv, frame, 1e-9 * std::min(frame.width, frame.height), cone);
       for (int j = 1; j < b; ++j)
         for (int i = 1; i < a; ++i) {
           const double xi = double(i) / a, eta = double(j) / b;

@@ -33,6 +33,29 @@ bool triangle_meets_box(const std::array<Eigen::Vector2d, 3>& t, const Eigen::Ve
   return true;
 }
 
+/// The fraction of the segment ab inside the box [lo, hi] (Liang–Barsky clipping), or −1 when
+/// it misses the box.
+double fraction_in_box(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+  double t0 = 0, t1 = 1;
+  const Eigen::Vector2d d = b - a;
+  for (int k = 0; k < 2; ++k) {
+    for (const auto& [p, q] : {std::pair<double, double>{-d[k], a[k] - lo[k]}, {d[k], hi[k] - a[k]}}) {
+      if (p == 0) {
+        if (q < 0) return -1;
+        continue;
+      }
+      const double t = q / p;
+      if (p < 0) t0 = std::max(t0, t);
+      else t1 = std::min(t1, t);
+      if (t0 > t1) return -1;
+    }
+  }
+  return t1 - t0;
+}
+
+// An edge at a cone is crossed only when this fraction of it lies inside the rectangle.
+constexpr double kConeEdgeInside = 0.05;
+
 /// The bucket range of a box in a chart of `cells`² buckets over the rectangle.
 std::array<int, 4> bucket_range(const PatchChart& chart, const PatchFrame& frame, Eigen::Vector2d lo, Eigen::Vector2d hi) {
   auto cell = [&](double v, double size) {
@@ -44,7 +67,7 @@ std::array<int, 4> bucket_range(const PatchChart& chart, const PatchFrame& frame
 }  // namespace
 
 PatchChart develop_patch(const Mesh& mesh, const CornerData<Eigen::Vector2d>& uv, const PatchFrame& frame,
-                         double inset) {
+                         double inset, const VertexData<char>& cone) {
   PatchChart chart;
   chart.inset = inset;
   const Eigen::Vector2d lo(inset, inset), hi(frame.width - inset, frame.height - inset);
@@ -77,13 +100,22 @@ PatchChart develop_patch(const Mesh& mesh, const CornerData<Eigen::Vector2d>& uv
   while (!queue.empty()) {
     const auto [f, tri] = queue.front();
     queue.pop_front();
-    const bool inside = triangle_meets_box(tri, lo, hi);
-    if (inside) chart.faces.push_back(f), chart.corners.push_back(tri);
-    if (!inside && !first) continue;
-    first = false;
+    if (triangle_meets_box(tri, lo, hi)) chart.faces.push_back(f), chart.corners.push_back(tri);
     for (int k = 0; k < 3; ++k) {
       const Halfedge twin = mesh.twin(Halfedge{3 * f + k});
       if (mesh.isBoundary(twin)) continue;
+      // Only across an edge that meets the shrunk rectangle: the walk stays inside the patch
+      // (beyond a side or around a corner cone lies another patch's sheet of the chart). The
+      // seed face touches side 0 and may lie outside, so its edges all count.
+      const Eigen::Vector2d& e0 = tri[static_cast<std::size_t>(k)];
+      const Eigen::Vector2d& e1 = tri[static_cast<std::size_t>((k + 1) % 3)];
+      const double inside = fraction_in_box(e0, e1, lo, hi);
+      if (!first && inside < 0) continue;
+      // An edge at a cone only when it really enters the rectangle: a cone sits on the patch's
+      // border, and turning around it leads onto another sheet of the development (a node
+      // merged off its arc's line, or the drift of a long development, can put it a hair inside).
+      const Halfedge h{3 * f + k};
+      if (!first && (cone[mesh.tail(h)] || cone[mesh.head(h)]) && inside < kConeEdgeInside) continue;
       const int g = mesh.face(twin).idx;
       // twin runs head→tail of h: its tail sits at tri[k+1], its head at tri[k].
       const int kt = twin.idx - 3 * g;
@@ -97,6 +129,7 @@ PatchChart develop_patch(const Mesh& mesh, const CornerData<Eigen::Vector2d>& uv
       placed[static_cast<std::size_t>((kt + 1) % 3)] = B;
       if (place(g, placed)) queue.push_back({g, placed});
     }
+    first = false;
   }
   chart.cells = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(chart.faces.size()) / 2)));
   chart.buckets.assign(static_cast<std::size_t>(chart.cells * chart.cells), {});

@@ -13,7 +13,7 @@ TEST(PatchChart, UnitSquareDevelopsAllFacesAndLocatesPointsExactly) {
   PatchFrame frame;
   frame.seed_face = 0;
   frame.width = frame.height = 1;
-  const PatchChart chart = develop_patch(c.mesh, c.uv.uv, frame, 0.05);
+  const PatchChart chart = develop_patch(c.mesh, c.uv.uv, frame, 0.05, VertexData<char>(static_cast<std::size_t>(c.mesh.nVertices()), 0));
   EXPECT_EQ(static_cast<int>(chart.faces.size()), c.mesh.nFaces());
   for (double x : {0.1, 0.37, 0.5, 0.93})
     for (double y : {0.07, 0.5, 0.81}) {
@@ -37,7 +37,7 @@ TEST(PatchChart, InsetKeepsTheDevelopmentInsideOneSheetAroundACone) {
   PatchFrame frame;
   frame.seed_face = seed;
   frame.width = frame.height = 1;
-  const PatchChart chart = develop_patch(c.mesh, c.uv.uv, frame, 1e-9);
+  const PatchChart chart = develop_patch(c.mesh, c.uv.uv, frame, 1e-9, VertexData<char>(static_cast<std::size_t>(c.mesh.nVertices()), 0));
   // square 0 has 4·4·2 faces; its neighbours across the spokes touch the square only on its
   // border, so exactly the faces of square 0 are developed.
   EXPECT_EQ(chart.faces.size(), 32u);

@@ -30,12 +30,13 @@ struct PatchChart {
 };
 
 /// Develops the faces meeting the rectangle shrunk by `inset` (breadth-first from the seed face,
-/// each neighbour placed rigidly on the shared edge, never expanding past a face outside the
-/// shrunk rectangle, so the walk cannot wrap around a cone into another sheet; a face is placed
+/// each neighbour placed rigidly on the shared edge, crossing only edges that meet the shrunk
+/// rectangle, and an edge at a vertex flagged in `cone` only when 5 % of it lies inside, so the walk cannot wrap around a
+/// cone into another sheet — on a helical patch around a handle that gave dozens; a face is placed
 /// again wherever the walk reaches it at another position, as along a glued pair of sides). A tiny inset
 /// (round-off level) suffices: faces beyond the patch's sides only touch the rectangle.
 PatchChart develop_patch(const Mesh& mesh, const CornerData<Eigen::Vector2d>& uv, const PatchFrame& frame,
-                         double inset);
+                         double inset, const VertexData<char>& cone);
 
 /// The surface point at patch-frame position p (inside the shrunk rectangle), or nothing when
 /// no developed face holds it.
