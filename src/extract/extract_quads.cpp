@@ -182,7 +182,11 @@ QuadMesh extract_quads(const Mesh& mesh, const Eigen::MatrixXd& V, const Layout&
         for (int i = 1; i < a; ++i) {
           const double xi = double(i) / a, eta = double(j) / b;
           const Eigen::Vector2d q((1 - eta) * bottom_x(i) + eta * top_x(i), (1 - xi) * left_y(j) + xi * right_y(j));
-          const std::optional<SurfacePoint> point = locate_in_patch(mesh, chart, frame, q);
+          // Between the grid points on its left and below (border points at i = 1, j = 1): on
+          // the sheet the patch continues on.
+          const Eigen::Vector3d near = (pool.positions[static_cast<std::size_t>(at(i - 1, j))] +
+                                        pool.positions[static_cast<std::size_t>(at(i, j - 1))]) / 2;
+          const std::optional<SurfacePoint> point = locate_in_patch(mesh, chart, frame, q, V, near);
           if (!point)
             throw NumericalError("extract: grid point (" + std::to_string(i) + ", " + std::to_string(j) + ") of patch " +
                                  std::to_string(p) + " lies in no developed face");

@@ -143,22 +143,46 @@ PatchChart develop_patch(const Mesh& mesh, const CornerData<Eigen::Vector2d>& uv
   return chart;
 }
 
-std::optional<SurfacePoint> locate_in_patch(const Mesh& mesh, const PatchChart& chart, const PatchFrame& frame,
-                                            const Eigen::Vector2d& p) {
+namespace {
+
+/// The developed faces holding p (barycentric coordinates ≥ −1e-9, round-off on shared edges),
+/// as surface points with their coordinates clamped, and each one's smallest coordinate.
+std::vector<std::pair<SurfacePoint, double>> faces_holding(const Mesh& mesh, const PatchChart& chart,
+                                                           const PatchFrame& frame, const Eigen::Vector2d& p) {
   const std::array<int, 4> r = bucket_range(chart, frame, p, p);
-  int best = -1;
-  Eigen::Vector3d best_bary;
-  double best_min = -1e-9;   // tolerate round-off on shared edges; the most interior face wins
+  std::vector<std::pair<SurfacePoint, double>> found;
   for (int i : chart.buckets[static_cast<std::size_t>(r[2] * chart.cells + r[0])]) {
     const auto& t = chart.corners[static_cast<std::size_t>(i)];
     const Eigen::Vector3d bary = barycentric(t[0], t[1], t[2], p);
-    if (bary.allFinite() && bary.minCoeff() > best_min) best = i, best_min = bary.minCoeff(), best_bary = bary;
+    if (!bary.allFinite() || !(bary.minCoeff() > -1e-9)) continue;
+    const int f = chart.faces[static_cast<std::size_t>(i)];
+    const Eigen::Vector3d clamped = bary.cwiseMax(0.0) / bary.cwiseMax(0.0).sum();
+    found.emplace_back(face_point(f, face_vertex_indices(mesh, f), clamped), bary.minCoeff());
   }
-  if (best < 0) return std::nullopt;
-  const int f = chart.faces[static_cast<std::size_t>(best)];
-  const Eigen::Vector3d clamped = best_bary.cwiseMax(0.0) / best_bary.cwiseMax(0.0).sum();
-  return face_point(f, Eigen::Vector3i(mesh.vertex(Face{f}, 0).idx, mesh.vertex(Face{f}, 1).idx, mesh.vertex(Face{f}, 2).idx),
-                    clamped);
+  return found;
+}
+
+}  // namespace
+
+std::optional<SurfacePoint> locate_in_patch(const Mesh& mesh, const PatchChart& chart, const PatchFrame& frame,
+                                            const Eigen::Vector2d& p) {
+  std::optional<SurfacePoint> best;
+  double best_min = -INFINITY;   // the most interior face wins
+  for (const auto& [point, interior] : faces_holding(mesh, chart, frame, p))
+    if (interior > best_min) best = point, best_min = interior;
+  return best;
+}
+
+std::optional<SurfacePoint> locate_in_patch(const Mesh& mesh, const PatchChart& chart, const PatchFrame& frame,
+                                            const Eigen::Vector2d& p, const Eigen::MatrixXd& V,
+                                            const Eigen::Vector3d& near) {
+  std::optional<SurfacePoint> best;
+  double best_distance = INFINITY;
+  for (const auto& [point, interior] : faces_holding(mesh, chart, frame, p)) {
+    const double d = (surface_position(point, V) - near).norm();
+    if (d < best_distance) best = point, best_distance = d;
+  }
+  return best;
 }
 
 }  // namespace rq

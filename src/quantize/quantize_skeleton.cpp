@@ -16,13 +16,24 @@ namespace rq {
 namespace {
 
 /// Wall-clock guard for glp_intopt: GLPK's own tm_lim is not checked in every phase, so the
-/// branch-and-cut callback stops the search once the deadline has passed.
+/// branch-and-cut callback stops the search once the deadline has passed, or once the incumbent
+/// has not improved for `stall` (the real lengths solve the relaxation, so its bound is near 0
+/// and a relative gap to it is seldom proven: without this every search ran to the deadline).
 struct SearchDeadline {
   std::chrono::steady_clock::time_point end;
+  std::chrono::steady_clock::duration stall{};
+  std::chrono::steady_clock::time_point last_improvement{};
+  bool has_incumbent = false;
 };
 
 void stop_after_deadline(glp_tree* tree, void* info) {
-  if (std::chrono::steady_clock::now() > static_cast<const SearchDeadline*>(info)->end) glp_ios_terminate(tree);
+  auto* d = static_cast<SearchDeadline*>(info);
+  const auto now = std::chrono::steady_clock::now();
+  if (glp_ios_reason(tree) == GLP_IBINGO) {
+    d->has_incumbent = true;
+    d->last_improvement = now;
+  }
+  if (now > d->end || (d->has_incumbent && now - d->last_improvement > d->stall)) glp_ios_terminate(tree);
 }
 
 
@@ -166,8 +177,9 @@ Quantization quantize_skeleton(const Skeleton& skeleton, double target_size, con
   parm.fp_heur = GLP_OFF;
   parm.mip_gap = options.relative_gap;
   parm.tm_lim = static_cast<int>(std::min(options.time_limit_seconds * 1000, 2.0e9));
-  SearchDeadline deadline{std::chrono::steady_clock::now() +
-                          std::chrono::milliseconds(static_cast<long long>(parm.tm_lim))};
+  SearchDeadline deadline;
+  deadline.end = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long long>(parm.tm_lim));
+  deadline.stall = std::chrono::milliseconds(static_cast<long long>(std::max(0.0, options.stall_seconds) * 1000));
   parm.cb_func = stop_after_deadline;
   parm.cb_info = &deadline;
   const int code = glp_intopt(lp.get(), &parm);

@@ -1,6 +1,7 @@
 // trace_skeleton: prongs from every singular vertex, motorcycle graph, arcs and patches.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "ricciquad/core/error.h"
@@ -82,8 +83,10 @@ void finish_skeleton(const Mesh& mesh, Skeleton& skeleton) {
 }
 
 /// Traces the prongs of `in` and builds the skeleton's nodes, arcs and patches: with the near
-/// nodes merged (merge_near_nodes) when that gives rectangles, else as traced exactly when
-/// that does (a merge can pinch a patch that is thinner than the merge distance), else merged.
+/// nodes merged (merge_near_nodes) when that gives rectangles; a merge can pinch a patch that is
+/// thinner than the merge distance, so then with merge distances a thousand and a million times
+/// smaller (which still contract the round-off-length arcs of critical trajectories, whose
+/// patches the extraction cannot stretch), then as traced exactly, else merged.
 Skeleton trace_once(const TraceInput& in, const Layout& seamless_uv, const TraceOptions& options) {
   const Mesh& mesh = in.mesh;
   const std::vector<ProngStart> starts = prong_starts(in);
@@ -99,15 +102,19 @@ Skeleton trace_once(const TraceInput& in, const Layout& seamless_uv, const Trace
     finish_skeleton(mesh, exact);
     return exact;
   }
-  Skeleton merged = exact;
-  const NodeMerges merges =
-      merge_near_nodes(merged, options.merge_fraction * median_uv_edge_length(mesh, seamless_uv.uv));
-  merged.merged_nodes = merges.contracted_arcs;
-  merged.duplicate_arcs = merges.duplicate_arcs;
-  finish_skeleton(mesh, merged);
-  if (merged.all_rectangles || merges.contracted_arcs + merges.duplicate_arcs == 0) return merged;
+  const double median = median_uv_edge_length(mesh, seamless_uv.uv);
+  std::optional<Skeleton> first_merged;
+  for (const double shrink : {1.0, 1e-3, 1e-6}) {
+    Skeleton merged = exact;
+    const NodeMerges merges = merge_near_nodes(merged, shrink * options.merge_fraction * median);
+    merged.merged_nodes = merges.contracted_arcs;
+    merged.duplicate_arcs = merges.duplicate_arcs;
+    finish_skeleton(mesh, merged);
+    if (merged.all_rectangles || merges.contracted_arcs + merges.duplicate_arcs == 0) return merged;
+    if (!first_merged) first_merged = std::move(merged);
+  }
   finish_skeleton(mesh, exact);
-  return exact.all_rectangles ? exact : merged;
+  return exact.all_rectangles ? exact : *first_merged;
 }
 
 /// Seeds for a skeleton that does not cut the surface into disks: a vertex node (a LoopPoint

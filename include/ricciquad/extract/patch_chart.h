@@ -43,4 +43,11 @@ PatchChart develop_patch(const Mesh& mesh, const CornerData<Eigen::Vector2d>& uv
 std::optional<SurfacePoint> locate_in_patch(const Mesh& mesh, const PatchChart& chart, const PatchFrame& frame,
                                             const Eigen::Vector2d& p);
 
+/// The same, but where several developed faces hold p (the development of a patch that winds
+/// around a handle can overlap itself) the one whose point on V (#V×3) is nearest to `near`, a
+/// neighbouring grid point's position: the sheet the patch continues on.
+std::optional<SurfacePoint> locate_in_patch(const Mesh& mesh, const PatchChart& chart, const PatchFrame& frame,
+                                            const Eigen::Vector2d& p, const Eigen::MatrixXd& V,
+                                            const Eigen::Vector3d& near);
+
 }  // namespace rq

@@ -18,6 +18,10 @@ struct QuantizeOptions {
   /// Wall-clock limit of the GLPK branch-and-bound in seconds; the best solution found by then
   /// is returned (proven_optimal = false), none found is a NumericalError.
   double time_limit_seconds = 10;
+  /// The search also stops once its best solution has not improved for this long: the real
+  /// lengths solve the LP relaxation, whose bound therefore lies near 0, so the gap above is
+  /// seldom proven and the search would otherwise always run to the time limit.
+  double stall_seconds = 0.5;
 };
 
 /// Integer arc lengths and what they cost.
