@@ -1,6 +1,7 @@
 // trace_skeleton: prongs from every singular vertex, motorcycle graph, arcs and patches.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -84,9 +85,10 @@ void finish_skeleton(const Mesh& mesh, Skeleton& skeleton) {
 
 /// Traces the prongs of `in` and builds the skeleton's nodes, arcs and patches: with the near
 /// nodes merged (merge_near_nodes) when that gives rectangles; a merge can pinch a patch that is
-/// thinner than the merge distance, so then with merge distances a thousand and a million times
-/// smaller (which still contract the round-off-length arcs of critical trajectories, whose
-/// patches the extraction cannot stretch), then as traced exactly, else merged.
+/// thinner than the merge distance, so then with the largest smaller merge distance that gives
+/// rectangles (each just above a shorter arc's length, so the round-off-length arcs of critical
+/// trajectories, whose patches the extraction cannot stretch, are still contracted), then as
+/// traced exactly, else merged.
 Skeleton trace_once(const TraceInput& in, const Layout& seamless_uv, const TraceOptions& options) {
   const Mesh& mesh = in.mesh;
   const std::vector<ProngStart> starts = prong_starts(in);
@@ -102,11 +104,18 @@ Skeleton trace_once(const TraceInput& in, const Layout& seamless_uv, const Trace
     finish_skeleton(mesh, exact);
     return exact;
   }
-  const double median = median_uv_edge_length(mesh, seamless_uv.uv);
+  // Merge distances to try, largest first: the full one, then just above each shorter arc's
+  // length (thresholds between two consecutive lengths merge the same arcs).
+  const double distance = options.merge_fraction * median_uv_edge_length(mesh, seamless_uv.uv);
+  std::vector<double> distances{distance};
+  for (const SkeletonArc& arc : exact.arcs)
+    if (arc.uv_length < distance) distances.push_back(arc.uv_length * (1 + 1e-9) + 1e-300);
+  std::sort(distances.begin() + 1, distances.end(), std::greater<double>());
+  distances.erase(std::unique(distances.begin(), distances.end()), distances.end());
   std::optional<Skeleton> first_merged;
-  for (const double shrink : {1.0, 1e-3, 1e-6}) {
+  for (const double d : distances) {
     Skeleton merged = exact;
-    const NodeMerges merges = merge_near_nodes(merged, shrink * options.merge_fraction * median);
+    const NodeMerges merges = merge_near_nodes(merged, d);
     merged.merged_nodes = merges.contracted_arcs;
     merged.duplicate_arcs = merges.duplicate_arcs;
     finish_skeleton(mesh, merged);

@@ -20,7 +20,7 @@ struct TraceOptions {
   /// Arcs shorter than this fraction of the median uv edge length are contracted and the
   /// separatrices they duplicate merged (merge_near_nodes): the map cannot place a node more
   /// precisely than its triangles. Kept only when the merged graph is all rectangles; otherwise
-  /// 1e-3 and 1e-6 of the distance are tried, then the exact graph if it is all rectangles (a
+  /// smaller distances are tried (just above each shorter arc's length, largest first), then the exact graph if it is all rectangles (a
   /// merge can pinch a patch thinner than the distance). 0 keeps the exactly traced graph.
   double merge_fraction = 0.1;
   /// Boundary vertices that get a node (so a quad vertex) although they are not corners: where
