@@ -32,9 +32,17 @@ struct SideGrid {
   std::vector<double> along;
 };
 
-/// One quad vertex per node, shared by the nodes that vanished arcs join (may_vanish: a boundary
-/// feature and its neighbour, placed at the node that is not a feature); the cones' and
-/// corners' vertices are appended to `singular`. Throws InputError for a zero count elsewhere.
+/// How strongly a node keeps its place when a vanished arc joins it to another: a cone or corner
+/// over any other node, a boundary feature last.
+int node_rank(NodeKind kind) {
+  if (kind == NodeKind::Cone || kind == NodeKind::Corner) return 2;
+  return kind == NodeKind::Feature ? 0 : 1;
+}
+
+/// One quad vertex per node, shared by the nodes that vanished arcs join (Quantization::may_be_zero:
+/// a boundary feature and its neighbour, or the short sides of a collapsed thin patch; placed at
+/// the node of highest node_rank); the cones' and corners' vertices are appended to `singular`.
+/// Throws InputError for a zero count elsewhere.
 std::vector<int> node_vertices(const Skeleton& skeleton, const Quantization& quantization, VertexPool& pool,
                                std::vector<int>& singular) {
   const int nodes = static_cast<int>(skeleton.nodes.size());
@@ -42,16 +50,17 @@ std::vector<int> node_vertices(const Skeleton& skeleton, const Quantization& qua
   for (int a = 0; a < static_cast<int>(skeleton.arcs.size()); ++a) {
     const int n = quantization.segments[static_cast<std::size_t>(a)];
     if (n > 0) continue;
-    if (n < 0 || !may_vanish(skeleton, a))
+    if (n < 0 || quantization.may_be_zero.size() != skeleton.arcs.size() || !quantization.may_be_zero[static_cast<std::size_t>(a)])
       throw InputError("extract: skeleton arc " + std::to_string(a) + " has " + std::to_string(n) +
-                       " segments; only boundary arcs at a boundary feature may have none (quantize_skeleton)");
+                       " segments; only boundary arcs at a boundary feature and the short sides of a thin patch "
+                       "may have none (quantize_skeleton)");
     joined.unite(skeleton.arcs[static_cast<std::size_t>(a)].from, skeleton.arcs[static_cast<std::size_t>(a)].to);
   }
   std::vector<int> placed_at(static_cast<std::size_t>(nodes), -1);   // per root: the node its vertex sits at
   for (int i = 0; i < nodes; ++i) {
     int& at = placed_at[static_cast<std::size_t>(joined.find(i))];
-    if (at < 0 || (skeleton.nodes[static_cast<std::size_t>(at)].kind == NodeKind::Feature &&
-                   skeleton.nodes[static_cast<std::size_t>(i)].kind != NodeKind::Feature))
+    if (at < 0 || node_rank(skeleton.nodes[static_cast<std::size_t>(i)].kind) >
+                      node_rank(skeleton.nodes[static_cast<std::size_t>(at)].kind))
       at = i;
   }
   std::vector<int> root_vertex(static_cast<std::size_t>(nodes), -1), id(static_cast<std::size_t>(nodes));
@@ -66,7 +75,48 @@ std::vector<int> node_vertices(const Skeleton& skeleton, const Quantization& qua
     }
     id[static_cast<std::size_t>(i)] = vertex;
   }
+  std::vector<int> singular_nodes(static_cast<std::size_t>(nodes), 0);   // per root
+  for (int i = 0; i < nodes; ++i)
+    if (node_rank(skeleton.nodes[static_cast<std::size_t>(i)].kind) == 2 &&
+        ++singular_nodes[static_cast<std::size_t>(joined.find(i))] > 1)
+      throw NumericalError("extract: vanished skeleton arcs join two cones or corners into one quad vertex (node " +
+                           std::to_string(i) + "); use a smaller --size or more --faces");
   return id;
+}
+
+/// Merges the glued pairs of quad vertices into one each (kept at a singular one), compacts the
+/// pool, renumbers `singular` and returns the new index of every old vertex. Throws
+/// NumericalError when two singular vertices would become one.
+std::vector<int> glue_vertices(VertexPool& pool, const std::vector<std::pair<int, int>>& glued, std::vector<int>& singular) {
+  const int n = static_cast<int>(pool.positions.size());
+  DisjointSets sets(n);
+  for (const auto& [x, y] : glued) sets.unite(x, y);
+  std::vector<char> is_singular(static_cast<std::size_t>(n), 0);
+  for (int v : singular) is_singular[static_cast<std::size_t>(v)] = 1;
+  std::vector<int> keep(static_cast<std::size_t>(n), -1);   // per root: the vertex kept
+  for (int v = 0; v < n; ++v) {
+    int& k = keep[static_cast<std::size_t>(sets.find(v))];
+    if (k >= 0 && is_singular[static_cast<std::size_t>(k)] && is_singular[static_cast<std::size_t>(v)])
+      throw NumericalError("extract: a collapsed thin patch would join two cones or corners into one quad vertex; "
+                           "use a smaller --size or more --faces");
+    if (k < 0 || is_singular[static_cast<std::size_t>(v)]) k = v;
+  }
+  std::vector<int> index(static_cast<std::size_t>(n), -1), new_of_kept(static_cast<std::size_t>(n), -1);
+  std::vector<Eigen::Vector3d> positions;
+  std::vector<SurfacePoint> points;
+  for (int v = 0; v < n; ++v) {
+    const int k = keep[static_cast<std::size_t>(sets.find(v))];
+    if (new_of_kept[static_cast<std::size_t>(k)] < 0) {
+      new_of_kept[static_cast<std::size_t>(k)] = static_cast<int>(positions.size());
+      positions.push_back(pool.positions[static_cast<std::size_t>(k)]);
+      points.push_back(pool.points[static_cast<std::size_t>(k)]);
+    }
+    index[static_cast<std::size_t>(v)] = new_of_kept[static_cast<std::size_t>(k)];
+  }
+  pool.positions = std::move(positions);
+  pool.points = std::move(points);
+  for (int& v : singular) v = index[static_cast<std::size_t>(v)];
+  return index;
 }
 
 /// The axis direction (±u or ±v) nearest to d.
@@ -141,6 +191,7 @@ QuadMesh extract_quads(const Mesh& mesh, const Eigen::MatrixXd& V, const Layout&
   for (const SkeletonNode& n : skeleton.nodes)
     if (n.kind == NodeKind::Cone && n.point.vertex >= 0) cone[n.point.vertex] = 1;
   std::vector<Eigen::Vector4i> quads;
+  std::vector<std::pair<int, int>> glued;   // quad vertices that are one (across collapsed patches)
   for (int p = 0; p < static_cast<int>(skeleton.patches.size()); ++p) {
     const PatchSides sides = patch_sides(skeleton.patches[static_cast<std::size_t>(p)], p);
     const PatchFrame frame = patch_frame(mesh, uv, skeleton, sides, p);
@@ -167,6 +218,15 @@ QuadMesh extract_quads(const Mesh& mesh, const Eigen::MatrixXd& V, const Layout&
     if (static_cast<int>(grid[2].ids.size()) - 1 != a || static_cast<int>(grid[3].ids.size()) - 1 != b)
       throw InputError("extract: opposite sides of patch " + std::to_string(p) +
                        " have different integer lengths; quantize the skeleton with quantize_skeleton()");
+    if (a == 0 || b == 0) {   // a collapsed thin patch (collapsible_arcs): its long sides are one line
+      if (a == 0 && b == 0)
+        throw NumericalError("extract: patch " + std::to_string(p) + " collapsed to a point; use a smaller --size");
+      const std::size_t s = a == 0 ? 1 : 0;
+      const std::vector<int>& side = grid[s].ids;
+      const std::vector<int>& opposite = grid[s + 2].ids;
+      for (std::size_t k = 0; k < side.size(); ++k) glued.emplace_back(side[k], opposite[side.size() - 1 - k]);
+      continue;
+    }
     // Border positions in the frame: x of the bottom/top points, y of the right/left points.
     auto bottom_x = [&](int i) { return grid[0].along[static_cast<std::size_t>(i)]; };
     auto top_x = [&](int i) { return frame.width - grid[2].along[static_cast<std::size_t>(a - i)]; };
@@ -196,11 +256,13 @@ QuadMesh extract_quads(const Mesh& mesh, const Eigen::MatrixXd& V, const Layout&
     for (int j = 0; j < b; ++j)
       for (int i = 0; i < a; ++i) quads.emplace_back(at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
   }
+  const std::vector<int> index = glue_vertices(pool, glued, out.singular_vertices);
   out.V.resize(static_cast<Eigen::Index>(pool.positions.size()), 3);
   for (std::size_t v = 0; v < pool.positions.size(); ++v) out.V.row(static_cast<Eigen::Index>(v)) = pool.positions[v].transpose();
   out.points = std::move(pool.points);
   out.Q.resize(static_cast<Eigen::Index>(quads.size()), 4);
-  for (std::size_t q = 0; q < quads.size(); ++q) out.Q.row(static_cast<Eigen::Index>(q)) = quads[q].transpose();
+  for (std::size_t q = 0; q < quads.size(); ++q)
+    for (int k = 0; k < 4; ++k) out.Q(static_cast<Eigen::Index>(q), k) = index[static_cast<std::size_t>(quads[q][k])];
   return out;
 }
 

@@ -140,6 +140,7 @@ std::string quad_report_json(const QuadResult& r) {
                             {"objective", q.objective},
                             {"max_relative_error", q.max_relative_error},
                             {"proven_optimal", q.proven_optimal},
+                            {"collapsed_patches", q.collapsed_patches},
                             {"seconds", stage_seconds(r, "quantize")}};
   report["quad_mesh"] = quad_mesh_json(r);
   const Hausdorff& h = r.hausdorff;

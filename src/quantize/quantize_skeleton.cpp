@@ -15,27 +15,30 @@
 namespace rq {
 namespace {
 
-/// Wall-clock guard for glp_intopt: GLPK's own tm_lim is not checked in every phase, so the
-/// branch-and-cut callback stops the search once the deadline has passed, or once the incumbent
-/// has not improved for `stall` (the real lengths solve the relaxation, so its bound is near 0
-/// and a relative gap to it is seldom proven: without this every search ran to the deadline).
-struct SearchDeadline {
+/// Guard for glp_intopt: GLPK's own tm_lim is not checked in every phase, so the branch-and-cut
+/// callback stops the search once the deadline has passed, or once the incumbent has not
+/// improved over `stall_nodes` further subproblems (the real lengths solve the relaxation, so its
+/// bound is near 0 and a relative gap to it is seldom proven: without this every search ran to
+/// the deadline). Counting subproblems, not seconds, keeps the result independent of the load.
+struct SearchLimits {
   std::chrono::steady_clock::time_point end;
-  std::chrono::steady_clock::duration stall{};
-  std::chrono::steady_clock::time_point last_improvement{};
+  int stall_nodes = 0;
+  int nodes_at_improvement = 0;
   bool has_incumbent = false;
 };
 
-void stop_after_deadline(glp_tree* tree, void* info) {
-  auto* d = static_cast<SearchDeadline*>(info);
-  const auto now = std::chrono::steady_clock::now();
+void stop_search(glp_tree* tree, void* info) {
+  auto* limits = static_cast<SearchLimits*>(info);
+  int active = 0, current = 0, total = 0;
+  glp_ios_tree_size(tree, &active, &current, &total);
   if (glp_ios_reason(tree) == GLP_IBINGO) {
-    d->has_incumbent = true;
-    d->last_improvement = now;
+    limits->has_incumbent = true;
+    limits->nodes_at_improvement = total;
   }
-  if (now > d->end || (d->has_incumbent && now - d->last_improvement > d->stall)) glp_ios_terminate(tree);
+  if (std::chrono::steady_clock::now() > limits->end ||
+      (limits->has_incumbent && total - limits->nodes_at_improvement > limits->stall_nodes))
+    glp_ios_terminate(tree);
 }
-
 
 /// Owns a GLPK problem object.
 struct ProblemDeleter {
@@ -115,6 +118,34 @@ bool may_vanish(const Skeleton& skeleton, int arc) {
                                          skeleton.nodes[static_cast<std::size_t>(a.to)].kind == NodeKind::Feature);
 }
 
+std::vector<char> collapsible_arcs(const Skeleton& skeleton, double target_size) {
+  std::vector<char> collapsible(skeleton.arcs.size(), 0);
+  auto singular = [&](int node) {
+    const NodeKind k = skeleton.nodes[static_cast<std::size_t>(node)].kind;
+    return k == NodeKind::Cone || k == NodeKind::Corner;
+  };
+  for (int p = 0; p < static_cast<int>(skeleton.patches.size()); ++p) {
+    const SkeletonPatch& patch = skeleton.patches[static_cast<std::size_t>(p)];
+    if (!patch.rectangle) continue;
+    const PatchSides sides = patch_sides(patch, p);
+    for (int s = 0; s < 2; ++s) {
+      const double short_a = side_uv_length(skeleton, sides[s]), short_b = side_uv_length(skeleton, sides[s + 2]);
+      const double long_a = side_uv_length(skeleton, sides[s + 1]), long_b = side_uv_length(skeleton, sides[(s + 3) % 4]);
+      if (std::max(short_a, short_b) >= 0.25 * target_size || std::min(long_a, long_b) < 0.5 * target_size) continue;
+      bool ok = true;
+      for (const int side : {s, s + 2})
+        for (const SideDart& d : sides[static_cast<std::size_t>(side)]) {
+          const SkeletonArc& arc = skeleton.arcs[static_cast<std::size_t>(d.arc)];
+          ok = ok && arc.kind != ArcKind::Boundary && !(singular(arc.from) && singular(arc.to)) && arc.from != arc.to;
+        }
+      if (!ok) continue;
+      for (const int side : {s, s + 2})
+        for (const SideDart& d : sides[static_cast<std::size_t>(side)]) collapsible[static_cast<std::size_t>(d.arc)] = 1;
+    }
+  }
+  return collapsible;
+}
+
 Quantization quantize_skeleton(const Skeleton& skeleton, double target_size, const QuantizeOptions& options) {
   if (!(target_size > 0) || !std::isfinite(target_size))
     throw InputError("quantize: target size " + std::to_string(target_size) +
@@ -126,6 +157,8 @@ Quantization quantize_skeleton(const Skeleton& skeleton, double target_size, con
   result.target_size = target_size;
   if (arcs == 0) return result;
 
+  const std::vector<char> collapsible = collapsible_arcs(skeleton, target_size);
+  result.may_be_zero.assign(static_cast<std::size_t>(arcs), 0);
   Problem lp(glp_create_prob());
   glp_set_obj_dir(lp.get(), GLP_MIN);
   glp_add_cols(lp.get(), 3 * arcs);
@@ -141,7 +174,9 @@ Quantization quantize_skeleton(const Skeleton& skeleton, double target_size, con
     const int n = length_column(a);
     glp_set_col_kind(lp.get(), n, GLP_IV);
     const SkeletonArc& arc = skeleton.arcs[static_cast<std::size_t>(a)];
-    const int lowest = may_vanish(skeleton, a) ? 0 : options.min_segments;
+    const bool zero = may_vanish(skeleton, a) || collapsible[static_cast<std::size_t>(a)];
+    result.may_be_zero[static_cast<std::size_t>(a)] = zero;
+    const int lowest = zero ? 0 : options.min_segments;
     // An arc from a node back to itself closes a loop, which takes 3 quad edges to be a polygon.
     glp_set_col_bnds(lp.get(), n, GLP_LO, arc.from == arc.to ? std::max(lowest, 3) : lowest, 0);
     for (int dev = n + 1; dev <= n + 2; ++dev) {
@@ -177,11 +212,11 @@ Quantization quantize_skeleton(const Skeleton& skeleton, double target_size, con
   parm.fp_heur = GLP_OFF;
   parm.mip_gap = options.relative_gap;
   parm.tm_lim = static_cast<int>(std::min(options.time_limit_seconds * 1000, 2.0e9));
-  SearchDeadline deadline;
-  deadline.end = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long long>(parm.tm_lim));
-  deadline.stall = std::chrono::milliseconds(static_cast<long long>(std::max(0.0, options.stall_seconds) * 1000));
-  parm.cb_func = stop_after_deadline;
-  parm.cb_info = &deadline;
+  SearchLimits limits;
+  limits.end = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long long>(parm.tm_lim));
+  limits.stall_nodes = std::max(0, options.stall_nodes);
+  parm.cb_func = stop_search;
+  parm.cb_info = &limits;
   const int code = glp_intopt(lp.get(), &parm);
   const int status = glp_mip_status(lp.get());
   if (code == GLP_ENOPFS || code == GLP_ENODFS || status == GLP_NOFEAS)
@@ -201,6 +236,14 @@ Quantization quantize_skeleton(const Skeleton& skeleton, double target_size, con
     const double relative = std::abs(n - t) / std::max(t, 1.0);
     result.objective += relative;
     result.max_relative_error = std::max(result.max_relative_error, relative);
+  }
+  for (int p = 0; p < static_cast<int>(skeleton.patches.size()); ++p) {
+    const PatchSides sides = patch_sides(skeleton.patches[static_cast<std::size_t>(p)], p);
+    for (int side = 0; side < 2; ++side) {
+      int n = 0;
+      for (const SideDart& d : sides[static_cast<std::size_t>(side)]) n += result.segments[static_cast<std::size_t>(d.arc)];
+      result.collapsed_patches += n == 0;
+    }
   }
   return result;
 }

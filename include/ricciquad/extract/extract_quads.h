@@ -25,7 +25,9 @@ struct QuadMesh {
 /// (Coons) interpolation of the border points in the patch's uv rectangle, located on the
 /// surface in the patch developed from `seamless_uv` and placed on V by barycentric coordinates.
 /// Departure from the issue: the map is not re-solved with integer constraints; each patch's
-/// real uv rectangle is mapped affinely (per axis) onto its integer grid. Throws InputError
+/// real uv rectangle is mapped affinely (per axis) onto its integer grid. A patch with 0 segments
+/// across (collapsed, collapsible_arcs) gets no quads: the points of its two long sides are
+/// glued into one vertex each, kept at a cone or corner. Throws InputError
 /// when the skeleton has no patches or `quantization` does not fit it (sizes, zero arcs,
 /// unequal opposite sides), NumericalError when a grid point cannot be located on the surface.
 QuadMesh extract_quads(const Mesh& mesh, const Eigen::MatrixXd& V, const Layout& seamless_uv,
