@@ -107,29 +107,13 @@ QuadResult quad_pipeline(const LoadedInput& input, const ConeSpec& cones, const 
   r.quantization = quantize_skeleton(r.skeleton, h);
   clock.done("quantize");
 
-  auto extract_and_measure = [&] {
-    if (progress) progress("extract: quad grids of " + std::to_string(r.skeleton.patches.size()) + " patches");
-    r.quads = extract_quads(mesh, r.flat.V, r.flat.seamless_layout, r.skeleton, r.quantization);
-    r.topology = quad_topology(r.quads.V, r.quads.Q);
-    r.quality = quad_quality(r.quads.V, r.quads.Q, surface_normals_at_quads(r.quads, mesh, r.flat.V, r.flat.F));
-  };
-  extract_and_measure();
-  // Folded quads: a longer integer search (a closer quantization often unfolds a sliver next to
-  // a thin patch). Doubling every count instead was tried and folded more quads on robot.obj.
-  if (r.quality.inverted > 0) {
-    const int folded = r.quality.inverted;
-    QuantizeOptions longer;
-    longer.stall_nodes *= 10;
-    if (progress) progress("quantize: " + std::to_string(folded) + " quads fold; searching the integer lengths longer");
-    r.quantization = quantize_skeleton(r.skeleton, h, longer);
-    extract_and_measure();
-    if (r.quality.inverted == 0)
-      r.flat.warnings.add("quad: " + std::to_string(folded) + " quads folded with the first integer lengths; a longer "
-                          "search of the integer program unfolded them");
-  }
+  if (progress) progress("extract: quad grids of " + std::to_string(r.skeleton.patches.size()) + " patches");
+  r.quads = extract_quads(mesh, r.flat.V, r.flat.seamless_layout, r.skeleton, r.quantization);
   clock.done("extract");
 
-  if (progress) progress("metrics: Hausdorff distance of " + std::to_string(r.quads.Q.rows()) + " quads to the input");
+  if (progress) progress("metrics: topology, quality and Hausdorff distance of " + std::to_string(r.quads.Q.rows()) + " quads");
+  r.topology = quad_topology(r.quads.V, r.quads.Q);
+  r.quality = quad_quality(r.quads.V, r.quads.Q, surface_normals_at_quads(r.quads, mesh, r.flat.V, r.flat.F));
   r.hausdorff = hausdorff_distance(r.quads.V, r.quads.Q, input.V, input.F);
   clock.done("metrics");
 

@@ -47,8 +47,7 @@ double uv_scale(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, const Eigen:
 /// Runs flatten (seamless), trace_skeleton, quantize_skeleton with the target size from
 /// `options` (size·uv_scale, target_size_for_faces, or default_target_size), extract_quads,
 /// quad_topology, quad_quality and hausdorff_distance to the input, then
-/// require_valid_quad_mesh. When quads fold, the integer program is searched ten times longer
-/// (with a warning in the report when that unfolds them). Throws InputError for bad options (both or a non-positive size or
+/// require_valid_quad_mesh. Throws InputError for bad options (both or a non-positive size or
 /// face count, or a size giving more than kMaxQuads quads), NumericalError when the skeleton
 /// is not all rectangles or a stage fails.
 QuadResult quad_pipeline(const LoadedInput& input, const ConeSpec& cones, const QuadOptions& options = {});
