@@ -22,7 +22,7 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // The refinement's Ricci flows only measure the spread of u: a loose tolerance suffices.
-constexpr double kSpreadFlowTolerance = 1e-7;
+constexpr double kSpreadFlowTolerance = 1e-5;
 
 /// One unit of interior curvature, +1 (valence 3) or −1 (valence 5), at a vertex.
 struct Charge {
