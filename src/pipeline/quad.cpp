@@ -4,6 +4,8 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <filesystem>
+#include <map>
+#include <stdexcept>
 
 #include "ricciquad/core/error.h"
 #include "ricciquad/io/write_mesh.h"
@@ -138,6 +140,21 @@ void require_valid_quad_mesh(const QuadResult& r) {
     throw NumericalError(what + "its Euler characteristic " + std::to_string(t.euler) + " and " +
                          std::to_string(t.boundary_loops) + " boundary loops differ from the input's " +
                          std::to_string(r.flat.input.euler) + " and " + std::to_string(loops));
+  // Singular vertices: one per irregular cone of valence k (k quad edges inside; k + 1 at a
+  // boundary corner, whose two boundary edges count too) and no other. A mismatch is a bug of
+  // the tracer or the extractor, not of the input.
+  std::map<int, int> interior, boundary;
+  for (const Cone& c : r.flat.cones.cones)
+    if (c.valence != (c.boundary ? 2 : 4)) ++(c.boundary ? boundary[c.valence + 1] : interior[c.valence]);
+  auto irregular = [](const std::map<int, int>& histogram, int regular) {
+    std::map<int, int> out;
+    for (const auto& [valence, count] : histogram)
+      if (valence != regular) out[valence] = count;
+    return out;
+  };
+  if (irregular(r.quality.interior_valence, 4) != interior || irregular(r.quality.boundary_valence, 3) != boundary)
+    throw std::logic_error("internal error: quad: the quad mesh's singular vertices are not the " +
+                           std::to_string(r.flat.cones.cones.size()) + " cones and corners it was made for");
   if (r.quality.inverted > 0)
     throw NumericalError(what + std::to_string(r.quality.inverted) + " of " + std::to_string(r.quads.Q.rows()) +
                          " quads are inverted (scaled Jacobian <= 0, minimum " +

@@ -53,7 +53,8 @@ double uv_scale(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, const Eigen:
 QuadResult quad_pipeline(const LoadedInput& input, const ConeSpec& cones, const QuadOptions& options = {});
 
 /// Throws NumericalError saying what is wrong unless the quad mesh is conforming and manifold,
-/// has the input's Euler characteristic and boundary-loop count and no inverted quad.
+/// has the input's Euler characteristic and boundary-loop count and no inverted quad;
+/// std::logic_error (a bug) when its singular vertices are not exactly the cones and corners.
 void require_valid_quad_mesh(const QuadResult& result);
 
 /// Writes the quad mesh (by extension: .obj .off .ply) and, when the paths are not empty, the
