@@ -93,36 +93,6 @@ class Placement {
     return cancelled;
   }
 
-  /// Removes pairs of boundary corners of opposite turning (valence below and above 2) closer than
-  /// one target edge, nearest first: each steps one unit toward 2 (a 90° and a 270° corner a hair
-  /// apart, a jag of the boundary, become straight), so no two corners sit closer than a quad.
-  int cancel_corner_pairs() {
-    struct Pair {
-      double distance;
-      int low, high;
-    };
-    std::vector<int> corners;
-    for (int v = 0; v < mesh_.nVertices(); ++v)
-      if (mesh_.isBoundary(Vertex{v}) && boundary_valence_[v] != 2) corners.push_back(v);
-    std::vector<Pair> pairs;
-    for (int low : corners) {
-      if (boundary_valence_[low] > 2) continue;
-      const VertexData<double> d = edge_distance(mesh_, lengths_, {low}, h_);
-      for (int high : corners)
-        if (boundary_valence_[high] > 2 && d[high] < h_) pairs.push_back({d[high], low, high});
-    }
-    std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.distance < b.distance; });
-    int cancelled = 0;
-    for (const Pair& p : pairs) {
-      if (boundary_valence_[p.low] >= 2 || boundary_valence_[p.high] <= 2) continue;
-      ++boundary_valence_[p.low];
-      --boundary_valence_[p.high];
-      ++cancelled;
-    }
-    check_gauss_bonnet();
-    return cancelled;
-  }
-
   /// Moves every charge within one target edge of the boundary or of an earlier charge to the
   /// nearest vertex that is at least that far from both (or, on a surface too small for that,
   /// to the vertex farthest from both). Returns how many moved.
@@ -273,7 +243,7 @@ AutoCones auto_cones(const Mesh& mesh, const Eigen::MatrixXd& V, const AutoConeO
   AutoCones result;
   Placement placement(mesh, V, options);
   result.field_singularities = placement.read_field(field);
-  result.cancelled_pairs = placement.cancel_pairs() + placement.cancel_corner_pairs();
+  result.cancelled_pairs = placement.cancel_pairs();
   result.moved = placement.separate();
   result.boundary_corners = placement.boundary_corners();
 

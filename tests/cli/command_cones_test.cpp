@@ -100,22 +100,6 @@ TEST(CommandCones, PolygonsWithCornersFarFromRightAnglesGiveValidQuads) {
   }
 }
 
-TEST(CommandCones, ATinyStepInTheBoundaryIsNoPairOfCorners) {
-  // A 2×1 rectangle whose top edge steps up by 0.01 at x = 1.01: a 270° and a 90° corner far
-  // closer than a quad, which cancel; the four real corners keep valence 1.
-  const std::string dir = test::temp_dir();
-  const std::string domain = test::put_file(
-      dir, "step.json", R"({"outer": {"polygon": [[0,0],[2,0],[2,1],[1.01,1],[1.01,1.01],[0,1.01]]}, "mesh_size": 0.05})");
-  const std::string spec = dir + "/step.cones.json", report = dir + "/step.report.json";
-  const test::CliResult r = test::run_cli({"cones", domain, "-o", spec, "--faces", "800", "--report", report, "--quiet"});
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const nlohmann::json cones = nlohmann::json::parse(test::read_text(spec));
-  ASSERT_EQ(cones["corners"].size(), 4u);
-  for (const auto& c : cones["corners"]) EXPECT_EQ(c["valence"], 1);
-  EXPECT_TRUE(cones["cones"].empty());
-  EXPECT_GE(nlohmann::json::parse(test::read_text(report))["auto_cones"]["cancelled_pairs"].get<int>(), 1);
-}
-
 TEST(CommandCones, BadInputsFailCleanlyWithoutOutput) {
   const std::string dir = test::temp_dir();
   const std::string out = dir + "/c.json";

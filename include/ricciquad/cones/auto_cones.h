@@ -22,8 +22,7 @@ struct AutoConeOptions {
 struct AutoCones {
   ConeSpec spec;                   // vertex indices; every boundary corner listed ("corners" list)
   int field_singularities = 0;     // vertices where the raw field's valence is not regular
-  int cancelled_pairs = 0;         // (+,−) pairs closer than two target edges removed, and pairs of
-                                   // boundary corners of opposite turning closer than one
+  int cancelled_pairs = 0;         // (+,−) pairs closer than two target edges removed
   int moved = 0;                   // cones moved away from the boundary or another cone
   int boundary_corners = 0;        // boundary vertices of valence ≠ 2 (rounded turning)
   int added_pairs = 0;             // (valence 3, valence 5) pairs added for distortion
@@ -38,9 +37,10 @@ struct AutoCones {
 ///     θ_v rounded to k·π/2 (k ≥ 1) and what the field disagrees by becomes interior charge
 ///     near v, so Gauss–Bonnet holds exactly by construction (checked; a failure is a bug);
 ///  3. interior charges as unit cones (valence 3 or 5): (+,−) pairs closer than 2·target_edge
-///     cancel, boundary corners of opposite turning (valence below and above 2) closer than one
-///     target edge step toward 2 together, and a cone closer than one target edge (edge-graph
-///     distance) to the boundary or to another cone moves to the nearest vertex that is not;
+///     cancel, and a cone closer than one target edge (edge-graph distance) to the boundary or
+///     to another cone moves to the nearest vertex that is not (boundary corners stay where the
+///     turning puts them, however close: cancelling close corners of opposite turning was tried
+///     and folded quads on mouth.obj without helping robot.obj);
 ///  4. while the Ricci flow's log scale factor u spreads more than max_log_scale_spread (over the
 ///     vertices farther than one target edge from every cone, as u is singular at a cone), a
 ///     valence-3 cone where u is smallest and a valence-5 cone where it is largest (Ben-Chen,
