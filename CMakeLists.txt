@@ -23,11 +23,11 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
-# The core library: every algorithm lives here (DESIGN.md §2); one folder per stage.
+# The core library: every algorithm lives here (docs/design.md §1); one folder per stage.
 file(GLOB_RECURSE RICCIQUAD_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
 
 # The 3D HTML view's script: web/src bundled with three.js by esbuild, compiled into the library
-# as a string constant (issue 6), so the binary carries the viewer. scripts/setup installs web/node_modules.
+# as a string constant (docs/design.md §11), so the binary carries the viewer. scripts/setup installs web/node_modules.
 find_program(NODE_EXECUTABLE node)
 if(NOT NODE_EXECUTABLE)
   message(FATAL_ERROR "Node.js not found: it bundles the 3D viewer in web/. Install Debian's nodejs and npm (scripts/setup does).")

@@ -10,7 +10,7 @@
 
 namespace rq::cli {
 
-/// Exit codes of DESIGN.md §4.
+/// Exit codes (docs/design.md §12).
 enum ExitCode { kOk = 0, kInternal = 1, kUsage = 2, kBadInput = 3, kNumerical = 4 };
 
 /// A subcommand: its CLI11 parser and the action to run once it parsed (returns the exit code).

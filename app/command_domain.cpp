@@ -1,4 +1,4 @@
-// `ricciquad domain SPEC.json -o MESH`: triangulate a planar domain (issue 2 §6).
+// `ricciquad domain SPEC.json -o MESH`: triangulate a planar domain (docs/design.md §2).
 #include <iostream>
 #include <memory>
 

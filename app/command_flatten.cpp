@@ -1,5 +1,5 @@
 // `ricciquad flatten INPUT [--cones C.json] -o OUT.obj [--report R.json] [--svg S] [--png P] [--draw L]`:
-// the flat cone metric (issue 3 §4) and its pictures (issue 6).
+// the flat cone metric (docs/design.md §1) and its pictures (§11).
 #include <iostream>
 #include <memory>
 

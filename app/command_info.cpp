@@ -1,4 +1,4 @@
-// `ricciquad info MESH [--json]`: validation findings and topology (issue 2 §7).
+// `ricciquad info MESH [--json]`: validation findings and topology (docs/design.md §2).
 #include <iostream>
 #include <memory>
 

@@ -1,6 +1,6 @@
 // `ricciquad quad INPUT [--cones C.json] -o QUAD.obj [--size H | --faces N] [--report R.json]
-// [--skeleton S.obj] [--svg S] [--png P] [--draw L]`: the conforming quad mesh (issue 5 §5) and its
-// pictures (issue 6).
+// [--skeleton S.obj] [--svg S] [--png P] [--draw L]`: the conforming quad mesh (docs/design.md §1) and its
+// pictures (§11).
 #include <iostream>
 #include <memory>
 

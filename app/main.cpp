@@ -1,4 +1,4 @@
-// ricciquad command-line front end (DESIGN.md §4); each subcommand lives in app/command_*.cpp.
+// ricciquad command-line front end (docs/design.md §12); each subcommand lives in app/command_*.cpp.
 #include <iostream>
 
 #include "cli_common.h"

@@ -1,4 +1,4 @@
-// The picture options of `flatten` and `quad` (issue 6): --svg, --png, --png-width, --draw.
+// The picture options of `flatten` and `quad` (docs/design.md §11): --svg, --png, --png-width, --draw.
 #pragma once
 #include <CLI/CLI.hpp>
 #include <functional>

@@ -1,4 +1,4 @@
-// Quad-mesh metrics throughput (issue 5 §4: Hausdorff distance of 100k × 100k faces well under 1 s).
+// Quad-mesh metrics throughput (goal: the Hausdorff distance of 100k × 100k faces well under 1 s).
 #include <benchmark/benchmark.h>
 
 #include "ricciquad/mesh/generators.h"

@@ -1,4 +1,4 @@
-// Reader/writer speed on a 1M-vertex grid, 17-digit and 6-digit text (issue 2 §4: a 1M-vertex OBJ loads in well
+// Reader/writer speed on a 1M-vertex grid, 17-digit and 6-digit text (goal: a 1M-vertex OBJ loads in well
 // under a second).
 #include <benchmark/benchmark.h>
 

@@ -1,4 +1,4 @@
-// Ricci flow benchmark (issue 3 Done-when): time, Newton iterations and peak memory on generated
+// Ricci flow benchmark (the Ricci flow's speed goals): time, Newton iterations and peak memory on generated
 // meshes of about 10k, 100k and 1M vertices, against one factorization of the same Hessian.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>

@@ -1,4 +1,4 @@
-// Validation and Loop subdivision throughput on procedural meshes (issue 2: 1M faces well under 1 s).
+// Validation and Loop subdivision throughput on procedural meshes (goal: 1M faces well under 1 s).
 #include <benchmark/benchmark.h>
 
 #include "ricciquad/io/polygon_soup.h"

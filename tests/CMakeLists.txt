@@ -24,7 +24,7 @@ foreach(dir ${RQ_TEST_DIRS})
   endif()
 endforeach()
 
-# Browser test of the 3D HTML view (issue 6): rq_browser_pages writes a page and its PNG, node
+# Browser test of the 3D HTML view (docs/design.md §11): rq_browser_pages writes a page and its PNG, node
 # loads them in headless Chromium (playwright-core from web/node_modules, Debian's chromium);
 # exit code 77 (skipped) when chromium is not installed.
 add_executable(rq_browser_pages ${CMAKE_CURRENT_SOURCE_DIR}/browser/write_pages.cpp)

@@ -1,4 +1,4 @@
-// Automatic boundary corners: boundary angles that round to k·π/2 with k ≠ 2 (DESIGN.md §4).
+// Automatic boundary corners: boundary angles that round to k·π/2 with k ≠ 2 (docs/design.md §4).
 #include <cmath>
 
 #include "ricciquad/cones/cone_spec.h"

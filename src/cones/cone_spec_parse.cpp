@@ -1,4 +1,4 @@
-// Cone-spec files (DESIGN.md §4): {"cones": [...], "corners": "auto" | "none" | [...]}.
+// Cone-spec files (docs/design.md §4): {"cones": [...], "corners": "auto" | "none" | [...]}.
 #include "ricciquad/cones/cone_spec.h"
 
 #include "spec_json.h"

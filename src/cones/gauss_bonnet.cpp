@@ -1,4 +1,4 @@
-// Gauss–Bonnet check for quad-mesh cone metrics, in units of π/2 (the paper's §3, DESIGN.md §1).
+// Gauss–Bonnet check for quad-mesh cone metrics, in units of π/2 (the paper's §3, docs/design.md §4).
 #include <string>
 #include <vector>
 

@@ -25,7 +25,7 @@ double number(const nlohmann::json& value, const std::string& context);
 /// A 2D or 3D point ([x, y] means z = 0), or InputError naming `context`.
 Eigen::Vector3d point(const nlohmann::json& value, const std::string& context);
 
-/// Reads the "cones" and "corners" members of a cone or domain spec object (DESIGN.md §4).
+/// Reads the "cones" and "corners" members of a cone or domain spec object (docs/design.md §4).
 ConeSpec cone_members(const nlohmann::json& object, const std::string& where);
 
 /// A short human-readable form of a number (up to 6 significant digits) or of a point.

@@ -1,4 +1,4 @@
-// Fixed-pattern assembly of the cotan Laplacian (DESIGN.md §3.1).
+// Fixed-pattern assembly of the cotan Laplacian (docs/design.md §5).
 #include "ricciquad/conformal/cotan_laplacian.h"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Discrete Ricci flow: Newton's method on the convex discrete-conformal energy (DESIGN.md §3.1).
+// Discrete Ricci flow: Newton's method on the convex discrete-conformal energy (docs/design.md §5).
 #include "ricciquad/conformal/ricci_flow.h"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// CHOLMOD supernodal and Eigen SimplicialLDLT behind one interface (DESIGN.md §3.1).
+// CHOLMOD supernodal and Eigen SimplicialLDLT behind one interface (docs/design.md §5).
 #include "ricciquad/conformal/sparse_cholesky.h"
 
 #include <suitesparse/cholmod.h>

@@ -1,4 +1,4 @@
-// Planar domain specs (issue 2 §6, DESIGN.md §4): parsing and geometric validation.
+// Planar domain specs (docs/design.md §2): parsing and geometric validation.
 #include <cmath>
 #include <string>
 

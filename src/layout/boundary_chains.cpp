@@ -1,4 +1,4 @@
-// Splitting the boundary into chains between corners and cut points (issue 3 §3).
+// Splitting the boundary into chains between corners and cut points (docs/design.md §6).
 #include "ricciquad/cut/cut_graph.h"
 #include "ricciquad/layout/layout.h"
 

@@ -1,4 +1,4 @@
-// Splitting the cut graph into segments between its nodes (issue 3 §3).
+// Splitting the cut graph into segments between its nodes (docs/design.md §6).
 #include "ricciquad/cut/cut_graph.h"
 #include "ricciquad/layout/layout.h"
 

@@ -1,4 +1,4 @@
-// Holonomy report (issue 3 §3): rigid motion of every cut segment, alignment of every boundary chain.
+// Holonomy report (docs/design.md §6): rigid motion of every cut segment, alignment of every boundary chain.
 #include <algorithm>
 #include <cmath>
 #include <string>

@@ -1,4 +1,4 @@
-// Halfedge construction and traversal (DESIGN.md §5).
+// Halfedge construction and traversal (docs/design.md §3).
 #include "ricciquad/mesh/mesh.h"
 
 #include <algorithm>

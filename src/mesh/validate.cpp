@@ -1,4 +1,4 @@
-// Validation and repair of a polygon soup (issue 2 §3): element checks, STL welding, polygon
+// Validation and repair of a polygon soup (docs/design.md §2): element checks, STL welding, polygon
 // triangulation, unreferenced vertices, then manifoldness, orientation and connectivity on the
 // triangles. Every problem becomes a Finding that names the input element and the fix.
 #include "ricciquad/mesh/validate.h"

@@ -25,7 +25,7 @@ void require_size_options(const QuadOptions& o) {
     throw InputError("quad: the quad pipeline needs the seamless layout, not \"" + o.flatten.layout + "\"");
 }
 
-/// Target quad edge length in uv units from the options (DESIGN.md §3.3 quantization).
+/// Target quad edge length in uv units from the options (docs/design.md §9).
 double target_size(const QuadOptions& o, const Skeleton& skeleton, double uv_per_unit, int input_faces) {
   if (o.size > 0) return o.size * uv_per_unit;
   if (o.faces > 0) return target_size_for_faces(skeleton, o.faces);

@@ -1,4 +1,4 @@
-// The flatten report as JSON (DESIGN.md §4 stable keys; keys are only ever added).
+// The flatten report as JSON (docs/formats.md; keys are only ever added).
 #include "ricciquad/pipeline/report.h"
 
 #include <map>

@@ -1,4 +1,4 @@
-// Tree–cotree basis of handle loops and boundary-to-boundary dual paths (DESIGN.md §3.2).
+// Tree–cotree basis of handle loops and boundary-to-boundary dual paths (docs/design.md §7).
 #include "ricciquad/seamless/holonomy_loops.h"
 
 #include <numeric>

@@ -1,4 +1,4 @@
-// Browser test of the 3D HTML view (issue 6): the pages html_view writes for the quad pipeline on
+// Browser test of the 3D HTML view (docs/design.md §11): the pages html_view writes for the quad pipeline on
 // the paper's double torus (and on a planar square) load in headless Chromium (Debian's, through playwright-core; never a
 // downloaded browser) without a console error or a network request, sets viewerReady, draws a
 // non-empty picture, and every layer checkbox changes it; render_html_png's PNG is not blank.

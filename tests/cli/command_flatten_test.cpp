@@ -1,4 +1,4 @@
-// End-to-end `ricciquad flatten`: outputs on a small domain and a mesh, and every bad cone spec of issue 2 §5.
+// End-to-end `ricciquad flatten`: outputs on a small domain and a mesh, and every bad cone spec.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -178,7 +178,7 @@ TEST_P(CommandFlattenBadCones, ExitsThreeSaysWhyAndWritesNothing) {
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    Issue2Section5, CommandFlattenBadCones,
+    ConeSpecs, CommandFlattenBadCones,
     ::testing::Values(
         BadCones{"UnknownKey", R"({"cones": [{"vertex": 12, "valance": 5}]})", {"valance"}},
         BadCones{"ValenceZero", R"({"cones": [{"vertex": 12, "valence": 0}]})", {"valence"}},

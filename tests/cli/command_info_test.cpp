@@ -1,4 +1,4 @@
-// End-to-end `ricciquad info`: topology of every shared mesh, and every bad input of issue 2 §3.
+// End-to-end `ricciquad info`: topology of every shared mesh, and every bad input the validator names.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -112,9 +112,9 @@ TEST_P(CommandInfoBadInput, ExitsThreeAndSaysWhy) {
   EXPECT_FALSE(mentions(r.out + r.err, "nan") && std::string(bad.name) != "NanCoordinate") << r.out << r.err;
 }
 
-// Two triangles glued along an edge, plus the variations of issue 2 §3.
+// Two triangles glued along an edge, plus the variations the validator refuses.
 INSTANTIATE_TEST_SUITE_P(
-    Issue2Section3, CommandInfoBadInput,
+    Validation, CommandInfoBadInput,
     ::testing::Values(
         BadMesh{"MalformedObjLine", "bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 zero\nf 1 2 3\n", {"line 3"}},
         BadMesh{"NanCoordinate", "nan.obj", "v 0 0 0\nv 1 0 0\nv 0 nan 0\nf 1 2 3\n", {"vertex"}},
@@ -160,9 +160,9 @@ TEST_P(CommandInfoRepairs, AcceptsWithAWarning) {
   EXPECT_TRUE(warned) << r.out;
 }
 
-// The repairs of issue 2 §3: each keeps the mesh and says what it changed.
+// The validator's repairs: each keeps the mesh and says what it changed.
 INSTANTIATE_TEST_SUITE_P(
-    Issue2Section3, CommandInfoRepairs,
+    Validation, CommandInfoRepairs,
     ::testing::Values(
         RepairedMesh{"UnreferencedVertexDropped", "extra.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 9 9 9\nf 1 2 3\n", 3, 1,
                      "unreferenced"},

@@ -1,4 +1,4 @@
-// Ricci flow: the analytic cases of issue 3 (flat grids, flat cube, flat torus) and its failures.
+// Ricci flow: analytic cases (flat grids, flat cube, flat torus) and its failures.
 #include "ricciquad/conformal/ricci_flow.h"
 
 #include <gtest/gtest.h>

@@ -67,7 +67,7 @@ void expect_valid_quad_mesh(const test::TracedCase& c, const QuadMesh& q) {
   for (const auto& [v, valence] : t.valence) {
     const bool boundary = t.boundary_vertices.count(v) > 0;
     auto it = prescribed.find(v);
-    // valence = quads at the vertex (DESIGN.md: angle sum k·π/2): k edges inside, k + 1 on the boundary
+    // valence = quads at the vertex (docs/design.md §4: angle sum k·π/2): k edges inside, k + 1 on the boundary
     const int quads = it != prescribed.end() ? it->second : (boundary ? 2 : 4);
     const int expected = boundary ? quads + 1 : quads;
     EXPECT_EQ(valence, expected) << "vertex " << v << (boundary ? " (boundary)" : "");

@@ -60,7 +60,7 @@ void count_valences(const Eigen::MatrixXi& Q, std::map<int, int>& valence, std::
   }
 }
 
-/// Runs the pipeline, writes the OBJ, reads it back and checks every property of issue 5.
+/// Runs the pipeline, writes the OBJ, reads it back and checks every property the quad pipeline promises (docs/design.md §10).
 QuadResult expect_valid_quad_mesh(const LoadedInput& input, const ConeSpec& spec, const QuadOptions& options = {}) {
   const QuadResult r = quad_pipeline(input, spec, options);
   const std::string path = test::temp_dir() + "/quad.obj";

@@ -1,4 +1,4 @@
-// The 3D view of a ricciquad result (issue 6): reads the scene JSON embedded in the page and draws
+// The 3D view of a ricciquad result (docs/design.md §11): reads the scene JSON embedded in the page and draws
 // the surface with its checkerboard, the cones, the skeleton, the quad mesh and the cross field,
 // with orbit controls and a checkbox per layer. Sets window.viewerReady after the first frame and
 // counts frames in window.viewerFrames (the browser tests wait on both).

@@ -1,4 +1,4 @@
-// Cone spec (DESIGN.md §4): the user's singularities, resolved to per-vertex target angles.
+// Cone spec (docs/design.md §4): the user's singularities, resolved to per-vertex target angles.
 #pragma once
 #include <Eigen/Core>
 #include <optional>

@@ -1,4 +1,4 @@
-// Refinement that makes prescribed cone angles reachable on a fixed triangulation (issue 3 §1).
+// Refinement that makes prescribed cone angles reachable on a fixed triangulation (docs/design.md §5).
 #pragma once
 #include <Eigen/Core>
 #include <utility>

@@ -1,4 +1,4 @@
-// Detection of degenerate triangles in a converged discrete metric (issue 3 §1).
+// Detection of degenerate triangles in a converged discrete metric (docs/design.md §5).
 #pragma once
 #include <vector>
 

@@ -1,4 +1,4 @@
-// Input checks of the Ricci flow and its gauge (DESIGN.md §3.1).
+// Input checks of the Ricci flow and its gauge (docs/design.md §5).
 #pragma once
 #include <vector>
 

@@ -1,4 +1,4 @@
-// Discrete Ricci flow (DESIGN.md §3.1): a flat cone metric with prescribed angle sums.
+// Discrete Ricci flow (docs/design.md §5): a flat cone metric with prescribed angle sums.
 #pragma once
 #include <vector>
 

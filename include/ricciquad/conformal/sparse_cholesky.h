@@ -1,4 +1,4 @@
-// Sparse symmetric positive-definite solver with the symbolic analysis done once (DESIGN.md §3.1).
+// Sparse symmetric positive-definite solver with the symbolic analysis done once (docs/design.md §5).
 #pragma once
 #include <Eigen/Core>
 #include <memory>

@@ -1,4 +1,4 @@
-// Warnings and progress messages collected by a stage, without global state (DESIGN.md §2).
+// Warnings and progress messages collected by a stage, without global state (docs/design.md §12).
 #pragma once
 #include <functional>
 #include <string>

@@ -1,4 +1,4 @@
-// Error types shared by every stage (DESIGN.md §5): the CLI maps them to exit codes.
+// Error types shared by every stage (docs/design.md §12): the CLI maps them to exit codes.
 #pragma once
 #include <stdexcept>
 #include <string>

@@ -1,4 +1,4 @@
-// Cut graph (DESIGN.md §2 cut/): cutting along it turns the surface into a topological disk.
+// Cut graph (docs/design.md §6): cutting along it turns the surface into a topological disk.
 #pragma once
 #include <vector>
 

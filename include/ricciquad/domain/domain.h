@@ -1,4 +1,4 @@
-// Planar domains (DESIGN.md §4): outer polygon with polygon or circle holes, triangulated by Gmsh.
+// Planar domains (docs/design.md §2): outer polygon with polygon or circle holes, triangulated by Gmsh.
 #pragma once
 #include <Eigen/Core>
 #include <string>

@@ -1,4 +1,4 @@
-// Points along skeleton arcs at equal uv-length fractions (issue 5 §3): both patches beside an
+// Points along skeleton arcs at equal uv-length fractions (docs/design.md §10): both patches beside an
 // arc see the same grid points, so the quad mesh is conforming.
 #pragma once
 #include <Eigen/Core>

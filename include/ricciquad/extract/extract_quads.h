@@ -1,4 +1,4 @@
-// Quad extraction (DESIGN.md §3.3, issue 5 §3): every a×b integer patch becomes an a×b grid
+// Quad extraction (docs/design.md §10): every a×b integer patch becomes an a×b grid
 // of quads on the input surface, sharing the grid points on patch borders.
 #pragma once
 #include <Eigen/Core>

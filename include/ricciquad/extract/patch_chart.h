@@ -1,4 +1,4 @@
-// One rectangular skeleton patch developed into a single plane chart (issue 5 §3): the mesh
+// One rectangular skeleton patch developed into a single plane chart (docs/design.md §10): the mesh
 // faces over the patch unfolded edge by edge (across cuts too), so uv points of the patch's
 // rectangle can be located on the surface.
 #pragma once

@@ -93,7 +93,7 @@ std::vector<Eigen::Vector2d> path_uv(const Mesh& mesh, const Layout& layout, con
 /// the polyline closes up.
 double chord_direction(const std::vector<Eigen::Vector2d>& points);
 
-/// The holonomy report (issue 3 §3): every cut segment's rigid motion and every boundary
+/// The holonomy report (docs/design.md §6): every cut segment's rigid motion and every boundary
 /// chain's axis alignment, measured on a layout.
 struct Holonomy {
   std::vector<CutSegment> segments;

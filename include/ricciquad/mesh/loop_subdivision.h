@@ -1,4 +1,4 @@
-// Loop subdivision of triangle meshes (`ricciquad refine`, issue 2 §7).
+// Loop subdivision of triangle meshes (`ricciquad refine`, docs/design.md §2).
 #pragma once
 #include <Eigen/Core>
 

@@ -1,4 +1,4 @@
-// Halfedge mesh with typed handles and per-element data (DESIGN.md §5, after geometry-central).
+// Halfedge mesh with typed handles and per-element data (docs/design.md §3, after geometry-central).
 //
 // Layout: face f owns the interior halfedges 3f, 3f+1, 3f+2 in counter-clockwise order, so a
 // corner is the same index as its halfedge (the corner of halfedge h sits at tail(h) in face(h)).

@@ -1,4 +1,4 @@
-// Validation and repair of raw input (issue 2 §3): from a PolygonSoup to a clean triangle mesh.
+// Validation and repair of raw input (docs/design.md §2): from a PolygonSoup to a clean triangle mesh.
 #pragma once
 #include <Eigen/Core>
 #include <string>

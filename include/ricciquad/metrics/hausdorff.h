@@ -1,4 +1,4 @@
-// Hausdorff distance between two surface meshes (issue 5 §4: quad mesh vs. input surface).
+// Hausdorff distance between two surface meshes (docs/design.md §11: quad mesh vs. input surface).
 #pragma once
 #include <Eigen/Core>
 

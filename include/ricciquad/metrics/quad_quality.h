@@ -1,4 +1,4 @@
-// Element quality of a quad mesh (issue 5 §4): scaled Jacobian, angles, edge ratios, valences.
+// Element quality of a quad mesh (docs/design.md §11): scaled Jacobian, angles, edge ratios, valences.
 #pragma once
 #include <Eigen/Core>
 #include <map>

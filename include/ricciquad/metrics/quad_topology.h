@@ -1,4 +1,4 @@
-// Topology and conformity of a quad mesh (issue 5 §4), checked independently of the pipeline.
+// Topology and conformity of a quad mesh (docs/design.md §11), checked independently of the pipeline.
 #pragma once
 #include <Eigen/Core>
 

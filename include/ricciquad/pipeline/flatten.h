@@ -1,4 +1,4 @@
-// The flatten pipeline (issue 3; the paper's steps 2–4): cones → Ricci flow → cut → layout → holonomy.
+// The flatten pipeline (docs/design.md §1; the paper's steps 2–4): cones → Ricci flow → cut → layout → holonomy.
 #pragma once
 #include <Eigen/Core>
 #include <optional>

@@ -1,4 +1,4 @@
-// Loading what a front end is given (DESIGN.md §2): a mesh file or a planar domain spec.
+// Loading what a front end is given (docs/design.md §2): a mesh file or a planar domain spec.
 #pragma once
 #include <Eigen/Core>
 #include <string>

@@ -1,4 +1,4 @@
-// `ricciquad info`: validation findings and topology of a mesh file or domain spec (issue 2 §7).
+// `ricciquad info`: validation findings and topology of a mesh file or domain spec (docs/design.md §2).
 #pragma once
 #include <Eigen/Core>
 #include <optional>

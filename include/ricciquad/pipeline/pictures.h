@@ -1,4 +1,4 @@
-// Pictures of a result (issue 6): which files to draw, which layers, and writing them.
+// Pictures of a result (docs/design.md §11): which files to draw, which layers, and writing them.
 #pragma once
 #include <Eigen/Core>
 #include <string>

@@ -1,4 +1,4 @@
-// The quad pipeline (issue 5; the paper's steps 2–6): flatten → skeleton → quantization →
+// The quad pipeline (docs/design.md §1; the paper's steps 2–6): flatten → skeleton → quantization →
 // extraction → metrics, refusing a quad mesh that is not conforming or has inverted quads.
 #pragma once
 #include <Eigen/Core>

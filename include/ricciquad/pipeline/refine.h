@@ -1,4 +1,4 @@
-// `ricciquad refine`: Loop subdivision with a bound on the output size (issue 2 §7).
+// `ricciquad refine`: Loop subdivision with a bound on the output size (docs/design.md §2).
 #pragma once
 #include <Eigen/Core>
 

@@ -1,4 +1,4 @@
-// The flatten report (DESIGN.md §4 stable keys) as JSON text.
+// The flatten report (docs/formats.md) as JSON text.
 #pragma once
 #include <string>
 
@@ -15,7 +15,7 @@ std::string flatten_report_json(const FlattenResult& result);
 std::string flatten_summary_text(const FlattenResult& result);
 
 /// JSON report of the quad pipeline: the flatten report's keys plus skeleton, quantization,
-/// quad_mesh and hausdorff, with seconds of every stage (DESIGN.md §4); throws NumericalError
+/// quad_mesh and hausdorff, with seconds of every stage (docs/formats.md); throws NumericalError
 /// naming the key when a value is not finite.
 std::string quad_report_json(const QuadResult& result);
 

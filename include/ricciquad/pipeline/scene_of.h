@@ -1,4 +1,4 @@
-// Scenes of the pipeline's results for the pictures (issue 6).
+// Scenes of the pipeline's results for the pictures (docs/design.md §11).
 #pragma once
 #include "ricciquad/pipeline/flatten.h"
 #include "ricciquad/pipeline/place_cones.h"

@@ -1,4 +1,4 @@
-// The four sides of a rectangular skeleton patch (issue 5 §2): runs of darts between corners.
+// The four sides of a rectangular skeleton patch (docs/design.md §9): runs of darts between corners.
 #pragma once
 #include <array>
 #include <vector>

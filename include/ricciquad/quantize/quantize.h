@@ -1,4 +1,4 @@
-// Quantization of the skeleton (DESIGN.md §3.3, issue 5 §2): an integer length per arc so
+// Quantization of the skeleton (docs/design.md §9): an integer length per arc so
 // every rectangular patch becomes an integer rectangle.
 #pragma once
 #include <vector>

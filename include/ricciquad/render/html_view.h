@@ -1,4 +1,4 @@
-// The 3D view of a result (issue 6): one self-contained HTML page (the bundled three.js viewer
+// The 3D view of a result (docs/design.md §11): one self-contained HTML page (the bundled three.js viewer
 // of web/ inline, the scene as JSON) and a PNG of it taken by headless Chromium.
 #pragma once
 #include <optional>

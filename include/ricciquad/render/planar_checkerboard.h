@@ -1,4 +1,4 @@
-// The checkerboard of a seamless map, drawn on a planar surface (issue 6).
+// The checkerboard of a seamless map, drawn on a planar surface (docs/design.md §11).
 #pragma once
 #include "ricciquad/render/planar_frame.h"
 #include "ricciquad/render/scene.h"

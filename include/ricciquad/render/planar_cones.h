@@ -1,4 +1,4 @@
-// Cones and boundary corners drawn as dots coloured by valence on a planar picture (issue 6).
+// Cones and boundary corners drawn as dots coloured by valence on a planar picture (docs/design.md §11).
 #pragma once
 #include "ricciquad/render/planar_frame.h"
 #include "ricciquad/render/scene.h"

@@ -1,4 +1,4 @@
-// The cross field of a seamless map, drawn as short crosses on a planar picture (issue 6).
+// The cross field of a seamless map, drawn as short crosses on a planar picture (docs/design.md §11).
 #pragma once
 #include <Eigen/Core>
 #include <vector>

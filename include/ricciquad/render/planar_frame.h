@@ -1,5 +1,5 @@
 // Where a planar scene lands in a picture: its xy bounding box, scaled uniformly into the
-// picture with a margin, y pointing up (issue 6).
+// picture with a margin, y pointing up (docs/design.md §11).
 #pragma once
 #include <Eigen/Core>
 

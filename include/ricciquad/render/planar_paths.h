@@ -1,4 +1,4 @@
-// Path building and painting on a cairo context, shared by the planar layers (issue 6).
+// Path building and painting on a cairo context, shared by the planar layers (docs/design.md §11).
 #pragma once
 #include <Eigen/Core>
 #include <vector>

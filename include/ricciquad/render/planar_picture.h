@@ -1,4 +1,4 @@
-// Planar pictures of a scene as SVG or PNG files, drawn with cairo (issue 6).
+// Planar pictures of a scene as SVG or PNG files, drawn with cairo (docs/design.md §11).
 #pragma once
 #include <string>
 

@@ -1,4 +1,4 @@
-// Clipping a convex polygon to an axis-aligned box (the checkerboard's squares, issue 6).
+// Clipping a convex polygon to an axis-aligned box (the checkerboard's squares).
 #pragma once
 #include <Eigen/Core>
 #include <vector>

@@ -1,4 +1,4 @@
-// Preconditions of the planar pictures (issue 6): a consistent, finite scene in the xy plane.
+// Preconditions of the planar pictures (docs/design.md §11): a consistent, finite scene in the xy plane.
 #pragma once
 #include <Eigen/Core>
 #include <string>

@@ -1,4 +1,4 @@
-// The line layers of a planar picture: quad edges, skeleton separatrices, input boundary (issue 6).
+// The line layers of a planar picture: quad edges, skeleton separatrices, input boundary (docs/design.md §11).
 #pragma once
 #include "ricciquad/render/planar_frame.h"
 #include "ricciquad/render/scene.h"

@@ -1,4 +1,4 @@
-// Colours and line widths of the planar pictures (issue 6): one palette for SVG and PNG.
+// Colours and line widths of the planar pictures (docs/design.md §11): one palette for SVG and PNG.
 #pragma once
 
 namespace rq {

@@ -1,4 +1,4 @@
-// What a picture shows (issue 6): the surface with its seamless map, the cones, the skeleton
+// What a picture shows (docs/design.md §11): the surface with its seamless map, the cones, the skeleton
 // and the quad mesh, each an optional layer, shared by the planar (cairo) and 3D (HTML) views.
 #pragma once
 #include <Eigen/Core>

@@ -1,4 +1,4 @@
-// Dual loops whose rotations the seamless stage constrains (DESIGN.md §3.2): 2g handle loops
+// Dual loops whose rotations the seamless stage constrains (docs/design.md §7): 2g handle loops
 // and, for b boundary loops, b−1 dual paths from boundary loop 0 to loop j.
 #pragma once
 #include <vector>

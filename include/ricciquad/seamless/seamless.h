@@ -1,4 +1,4 @@
-// The paper's "conformal structure deformation" (DESIGN.md §3.2) done at the metric level: edge
+// The paper's "conformal structure deformation" (docs/design.md §7) done at the metric level: edge
 // lengths whose layout is seamless (quarter-turn transitions) and boundary-aligned.
 #pragma once
 #include <optional>

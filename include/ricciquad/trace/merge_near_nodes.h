@@ -1,4 +1,4 @@
-// Near-coincident skeleton nodes merged (issue 5 §1): a discrete seamless map meets the
+// Near-coincident skeleton nodes merged (docs/design.md §8): a discrete seamless map meets the
 // critical trajectories that symmetry or trivial holonomy force (a separatrix from a cone back
 // to a cone, two prongs on one line) only up to round-off and discretisation error, so exact
 // tracing leaves T-junctions a hair's breadth from a cone and pairs of parallel arcs that are

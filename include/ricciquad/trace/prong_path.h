@@ -1,5 +1,5 @@
 // One separatrix prong traced as a straight axis-parallel line through the uv charts of a
-// seamless map, up to a length horizon (DESIGN.md §3.3); collisions are handled elsewhere.
+// seamless map, up to a length horizon (docs/design.md §8); collisions are handled elsewhere.
 #pragma once
 #include <Eigen/Core>
 #include <vector>

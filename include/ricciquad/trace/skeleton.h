@@ -1,4 +1,4 @@
-// Skeleton of separatrices (DESIGN.md §3.3, issue 5 §1): the motorcycle graph of the prongs of
+// Skeleton of separatrices (docs/design.md §8): the motorcycle graph of the prongs of
 // every cone and boundary corner in a seamless map, as a T-mesh of rectangular patches.
 #pragma once
 #include <Eigen/Core>

@@ -1,4 +1,4 @@
-// Nodes and arcs of the skeleton from the resolved motorcycle graph (issue 5 §1).
+// Nodes and arcs of the skeleton from the resolved motorcycle graph (docs/design.md §8).
 #pragma once
 #include "ricciquad/trace/motorcycle_graph.h"
 #include "ricciquad/trace/skeleton.h"

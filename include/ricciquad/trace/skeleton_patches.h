@@ -1,4 +1,4 @@
-// Patches of the skeleton: faces of the arc graph embedded in the surface (issue 5 §1).
+// Patches of the skeleton: faces of the arc graph embedded in the surface (docs/design.md §8).
 #pragma once
 #include "ricciquad/trace/skeleton.h"
 

@@ -1,4 +1,4 @@
-// A point on a triangle mesh: a vertex or a face with barycentric coordinates (DESIGN.md §5,
+// A point on a triangle mesh: a vertex or a face with barycentric coordinates (docs/design.md §3,
 // after geometry-central's SurfacePoint); edge points are face points with one zero coordinate.
 #pragma once
 #include <Eigen/Core>
