@@ -98,12 +98,14 @@ class Placement {
   /// to the vertex farthest from both). Returns how many moved.
   int separate() {
     to_cones_ = VertexData<double>(static_cast<std::size_t>(mesh_.nVertices()), kInfinity);
+    std::vector<int> units(static_cast<std::size_t>(mesh_.nVertices()), 0);
     int moved = 0;
     for (Charge& c : charges_) {
       if (!allowed(c.vertex)) {
-        c.vertex = nearest_allowed(c.vertex);
+        c.vertex = nearest_allowed(c.vertex, c.sign, units);
         ++moved;
       }
+      units[static_cast<std::size_t>(c.vertex)] += c.sign;
       lower_edge_distance(mesh_, lengths_, c.vertex, h_, to_cones_);
     }
     return moved;
@@ -169,7 +171,10 @@ class Placement {
     return !mesh_.isBoundary(Vertex{v}) && to_boundary_[v] >= h_ && to_cones_[v] >= h_;
   }
 
-  int nearest_allowed(int from) const {
+  /// The nearest allowed vertex; on a surface too small for the spacing, the roomiest interior
+  /// vertex where one more unit of `sign` keeps the valence ≥ 2 (`units` holds the charges
+  /// placed so far).
+  int nearest_allowed(int from, int sign, const std::vector<int>& units) const {
     const VertexData<double> d = edge_distance(mesh_, lengths_, {from});
     int best = -1, roomiest = -1;
     double roomiest_clearance = -1;
@@ -177,11 +182,13 @@ class Placement {
       if (mesh_.isBoundary(Vertex{v})) continue;
       if (allowed(v) && (best < 0 || d[v] < d[best])) best = v;
       const double clearance = std::min(to_boundary_[v], to_cones_[v]);
-      if (clearance > roomiest_clearance) roomiest_clearance = clearance, roomiest = v;
+      if (units[static_cast<std::size_t>(v)] + sign <= 2 && clearance > roomiest_clearance)
+        roomiest_clearance = clearance, roomiest = v;
     }
     if (best >= 0) return best;
     if (roomiest >= 0) return roomiest;
-    throw InputError("cones: the mesh has no interior vertex to put a cone on; refine it (ricciquad refine)");
+    throw InputError("cones: the mesh has too few interior vertices for the " + std::to_string(charges_.size()) +
+                     " cones its curvature needs; refine it (ricciquad refine)");
   }
 
   /// Per singular vertex its valence: 4 − Σ charges inside, the rounded turning on the boundary.

@@ -36,6 +36,33 @@ TEST(AutoCones, CubeGetsEightConesOfValenceThree) {
   EXPECT_EQ(a.added_pairs, 0);
 }
 
+TEST(AutoCones, ATetrahedronHasNoRoomToSpreadItsConesYetNoValenceBelowTwo) {
+  // Four vertices, 8 quarter turns of curvature: the spacing cannot hold, so the cones stack,
+  // but never beyond valence 2 (two units) at a vertex.
+  TriangleArrays tet;
+  tet.V.resize(4, 3);
+  tet.V << 1, 1, 1, -1, -1, 1, -1, 1, -1, 1, -1, -1;
+  tet.F.resize(4, 3);
+  tet.F << 0, 1, 2, 0, 3, 1, 0, 2, 3, 1, 3, 2;
+  const AutoCones a = place(tet, 0.5);
+  int units = 0;
+  for (const ConeEntry& c : a.spec.cones) {
+    EXPECT_GE(c.valence, 2);
+    units += 4 - c.valence;
+  }
+  EXPECT_EQ(units, 8);
+}
+
+TEST(AutoCones, ATriangleHasNoInteriorVertexForItsConeAndSaysSo) {
+  TriangleArrays triangle;
+  triangle.V.resize(3, 3);
+  triangle.V << 0, 0, 0, 1, 0, 0, 0, 1, 0;
+  triangle.F.resize(1, 3);
+  triangle.F << 0, 1, 2;
+  const std::string message = test::input_error_message([&] { place(triangle, 0.1); });
+  EXPECT_NE(message.find("refine it"), std::string::npos) << message;
+}
+
 TEST(AutoCones, NonPositiveTargetEdgeIsAnInputError) {
   EXPECT_THROW(place(grid_rectangle(2, 2, 1.0, 1.0), 0.0), InputError);
   EXPECT_THROW(place(grid_rectangle(2, 2, 1.0, 1.0), -1.0), InputError);
