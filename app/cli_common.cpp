@@ -74,6 +74,13 @@ void add_quiet_flag(CLI::App& app, bool& quiet) {
   app.add_flag("-q,--quiet", quiet, "Do not print progress on stderr (warnings and errors still are)");
 }
 
+void add_size_flags(CLI::App& app, double& size, int& faces) {
+  CLI::Option* by_size =
+      app.add_option("--size", size, "Target quad edge length in input units")->check(CLI::PositiveNumber);
+  CLI::Option* by_faces = app.add_option("--faces", faces, "Approximate number of quads")->check(CLI::PositiveNumber);
+  by_size->excludes(by_faces);
+}
+
 void AutoConeFlags::apply(AutoConeOptions& options) const {
   options.align_curvature = align == "curvature";
   if (max_spread > 0) options.max_log_scale_spread = max_spread;

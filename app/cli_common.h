@@ -35,6 +35,9 @@ void print_warnings(const std::string& command, const std::vector<std::string>& 
 /// Adds the --quiet flag every long-running command has.
 void add_quiet_flag(CLI::App& app, bool& quiet);
 
+/// Adds --size H (quad edge in input units) and --faces N (approximate quad count), exclusive.
+void add_size_flags(CLI::App& app, double& size, int& faces);
+
 /// The choices of automatic cone placement on the command line.
 struct AutoConeFlags {
   std::string align = "boundary";

@@ -29,10 +29,7 @@ Command add_cones_command(CLI::App& root) {
   app->add_option("-o,--output", opt->out,
                   "Output cone spec (.json): vertex indices of the file for a mesh, positions for a domain spec")
       ->required();
-  CLI::Option* size = app->add_option("--size", opt->size, "Target quad edge length in input units")
-                          ->check(CLI::PositiveNumber);
-  CLI::Option* faces = app->add_option("--faces", opt->faces, "Approximate number of quads")->check(CLI::PositiveNumber);
-  size->excludes(faces);
+  add_size_flags(*app, opt->size, opt->faces);
   app->add_option("--report", opt->report, "JSON report (docs/formats.md), written atomically");
   add_picture_options(*app, opt->pictures, "cones");
   add_auto_cone_flags(*app, opt->auto_cones);
@@ -48,7 +45,7 @@ Command add_cones_command(CLI::App& root) {
             const PictureRequest pictures = checked_picture_request(opt->pictures, input.V);
             const PlacedCones placed = place_cones(input, options);
             write_cones_outputs(placed, opt->out, opt->report);
-            write_pictures_after([&] { return scene_of(placed); }, pictures, {opt->out, opt->report});
+            write_pictures_after([&] { return scene_of(input, placed); }, pictures, {opt->out, opt->report});
             std::cout << "cones: " << placed.cones.spec.cones.size() << " interior, " << placed.cones.spec.corner_list.size()
                       << " boundary corners (field singularities " << placed.cones.field_singularities << ", cancelled pairs "
                       << placed.cones.cancelled_pairs << ", moved " << placed.cones.moved << ", added pairs "

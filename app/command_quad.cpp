@@ -30,11 +30,7 @@ Command add_quad_command(CLI::App& root) {
       ->required();
   app->add_option("--cones", opt->cones, kConesOptionHelp);
   app->add_option("-o,--output", opt->out, "Output quad mesh (.obj .off .ply), written atomically")->required();
-  CLI::Option* size = app->add_option("--size", opt->size, "Target quad edge length in input units")
-                          ->check(CLI::PositiveNumber);
-  CLI::Option* faces = app->add_option("--faces", opt->faces, "Approximate number of quads")
-                           ->check(CLI::PositiveNumber);
-  size->excludes(faces);
+  add_size_flags(*app, opt->size, opt->faces);
   app->add_option("--report", opt->report, "JSON report (docs/formats.md), written atomically");
   app->add_option("--skeleton", opt->skeleton, "Skeleton separatrices as OBJ polylines, written atomically");
   add_picture_options(*app, opt->pictures, "quads,skeleton,cones");

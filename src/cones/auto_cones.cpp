@@ -61,7 +61,6 @@ class Placement {
       }
       for (int i = 0; i < std::abs(units); ++i) charges_.push_back({v, units > 0 ? 1 : -1});
     }
-    check_gauss_bonnet();
     return irregular;
   }
 
@@ -95,7 +94,7 @@ class Placement {
 
   /// Moves every charge within one target edge of the boundary or of an earlier charge to the
   /// nearest vertex that is at least that far from both (or, on a surface too small for that,
-  /// to the vertex farthest from both). Returns how many moved.
+  /// to the roomiest vertex, stacking charges there up to valence 2). Returns how many moved.
   int separate() {
     to_cones_ = VertexData<double>(static_cast<std::size_t>(mesh_.nVertices()), kInfinity);
     std::vector<int> units(static_cast<std::size_t>(mesh_.nVertices()), 0);
@@ -160,12 +159,6 @@ class Placement {
     return s;
   }
 
-  int boundary_corners() const {
-    int n = 0;
-    for (int v = 0; v < mesh_.nVertices(); ++v) n += mesh_.isBoundary(Vertex{v}) && boundary_valence_[v] != 2;
-    return n;
-  }
-
  private:
   bool allowed(int v) const {
     return !mesh_.isBoundary(Vertex{v}) && to_boundary_[v] >= h_ && to_cones_[v] >= h_;
@@ -201,18 +194,6 @@ class Placement {
       if (k != (mesh_.isBoundary(Vertex{v}) ? 2 : 4)) out.emplace_back(v, k);
     }
     return out;
-  }
-
-  /// Σ_inside (4 − k) + Σ_boundary (2 − k) = 4χ; field_valences makes it exact.
-  void check_gauss_bonnet() const {
-    int total = 0;
-    for (const Charge& c : charges_) total += c.sign;
-    for (int v = 0; v < mesh_.nVertices(); ++v)
-      if (mesh_.isBoundary(Vertex{v})) total += 2 - boundary_valence_[v];
-    const int chi = mesh_.nVertices() - mesh_.nEdges() + mesh_.nFaces();
-    if (total != 4 * chi)
-      throw std::logic_error("internal error: automatic cones: the cross field's valences give " + std::to_string(total) +
-                             " quarter turns of curvature, Gauss–Bonnet needs 4χ = " + std::to_string(4 * chi));
   }
 
   const Mesh& mesh_;
@@ -252,7 +233,6 @@ AutoCones auto_cones(const Mesh& mesh, const Eigen::MatrixXd& V, const AutoConeO
   result.field_singularities = placement.read_field(field);
   result.cancelled_pairs = placement.cancel_pairs();
   result.moved = placement.separate();
-  result.boundary_corners = placement.boundary_corners();
 
   const Eigen::MatrixXi F = mesh.faces();
   VertexData<double> u;
@@ -290,6 +270,12 @@ AutoCones auto_cones(const Mesh& mesh, const Eigen::MatrixXd& V, const AutoConeO
   }
   result.spread_bound_met = result.log_scale_spread <= options.max_log_scale_spread;
   result.spec = placement.spec();
+  // Σ_inside (4 − k) + Σ_boundary (2 − k) = 4χ holds by construction (field_valences; every
+  // clean-up step keeps the total): a failure is a bug.
+  const GaussBonnet gb = gauss_bonnet(mesh, resolve_cones(result.spec, mesh, V));
+  if (!gb.ok())
+    throw std::logic_error("internal error: automatic cones: the cone set prescribes " + std::to_string(gb.prescribed) +
+                           " quarter turns of curvature, Gauss–Bonnet needs " + std::to_string(gb.required));
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

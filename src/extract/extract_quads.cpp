@@ -14,17 +14,23 @@
 namespace rq {
 namespace {
 
-/// Quad vertices created so far, with the shared ones (nodes, arc points) indexed once.
+/// Quad vertices created so far, with the shared ones (nodes, arc points) indexed once, and how
+/// strongly each keeps its place when glued to another (glue_vertices).
 struct VertexPool {
   const Eigen::MatrixXd& V;
   std::vector<Eigen::Vector3d> positions;
   std::vector<SurfacePoint> points;
-  int add(const SurfacePoint& p) {
+  std::vector<int> rank;
+  int add(const SurfacePoint& p, int keep_rank = 1) {
     positions.push_back(surface_position(p, V));
     points.push_back(p);
+    rank.push_back(keep_rank);
     return static_cast<int>(positions.size()) - 1;
   }
 };
+
+/// Glue rank of a singular quad vertex: two of them may never become one.
+constexpr int kSingularRank = 2;
 
 /// Quad-vertex ids and patch-frame positions (along the side, from its start) of one side.
 struct SideGrid {
@@ -32,21 +38,24 @@ struct SideGrid {
   std::vector<double> along;
 };
 
-/// How strongly a node keeps its place when a vanished arc joins it to another: a cone or corner
-/// over any other node, a boundary feature last.
+/// How strongly a node keeps its place when glued to another: a cone or corner over any other
+/// point, a boundary feature last.
 int node_rank(NodeKind kind) {
-  if (kind == NodeKind::Cone || kind == NodeKind::Corner) return 2;
+  if (kind == NodeKind::Cone || kind == NodeKind::Corner) return kSingularRank;
   return kind == NodeKind::Feature ? 0 : 1;
 }
 
-/// One quad vertex per node, shared by the nodes that vanished arcs join (Quantization::may_be_zero:
-/// a boundary feature and its neighbour, or the short sides of a collapsed thin patch; placed at
-/// the node of highest node_rank); the cones' and corners' vertices are appended to `singular`.
-/// Throws InputError for a zero count elsewhere.
+/// One quad vertex per node (the cones' and corners' appended to `singular`); the two ends of
+/// every arc with 0 segments are added to `glued` (Quantization::may_be_zero: a boundary feature
+/// and its neighbour, or the short sides of a collapsed thin patch). Throws InputError for a
+/// zero count elsewhere.
 std::vector<int> node_vertices(const Skeleton& skeleton, const Quantization& quantization, VertexPool& pool,
-                               std::vector<int>& singular) {
-  const int nodes = static_cast<int>(skeleton.nodes.size());
-  DisjointSets joined(nodes);
+                               std::vector<int>& singular, std::vector<std::pair<int, int>>& glued) {
+  std::vector<int> id;
+  for (const SkeletonNode& node : skeleton.nodes) {
+    id.push_back(pool.add(node.point, node_rank(node.kind)));
+    if (node_rank(node.kind) == kSingularRank) singular.push_back(id.back());
+  }
   for (int a = 0; a < static_cast<int>(skeleton.arcs.size()); ++a) {
     const int n = quantization.segments[static_cast<std::size_t>(a)];
     if (n > 0) continue;
@@ -54,67 +63,43 @@ std::vector<int> node_vertices(const Skeleton& skeleton, const Quantization& qua
       throw InputError("extract: skeleton arc " + std::to_string(a) + " has " + std::to_string(n) +
                        " segments; only boundary arcs at a boundary feature and the short sides of a thin patch "
                        "may have none (quantize_skeleton)");
-    joined.unite(skeleton.arcs[static_cast<std::size_t>(a)].from, skeleton.arcs[static_cast<std::size_t>(a)].to);
+    const SkeletonArc& arc = skeleton.arcs[static_cast<std::size_t>(a)];
+    glued.emplace_back(id[static_cast<std::size_t>(arc.from)], id[static_cast<std::size_t>(arc.to)]);
   }
-  std::vector<int> placed_at(static_cast<std::size_t>(nodes), -1);   // per root: the node its vertex sits at
-  for (int i = 0; i < nodes; ++i) {
-    int& at = placed_at[static_cast<std::size_t>(joined.find(i))];
-    if (at < 0 || node_rank(skeleton.nodes[static_cast<std::size_t>(i)].kind) >
-                      node_rank(skeleton.nodes[static_cast<std::size_t>(at)].kind))
-      at = i;
-  }
-  std::vector<int> root_vertex(static_cast<std::size_t>(nodes), -1), id(static_cast<std::size_t>(nodes));
-  for (int i = 0; i < nodes; ++i) {
-    const int root = joined.find(i);
-    int& vertex = root_vertex[static_cast<std::size_t>(root)];
-    if (vertex < 0) {
-      const int at = placed_at[static_cast<std::size_t>(root)];
-      vertex = pool.add(skeleton.nodes[static_cast<std::size_t>(at)].point);
-      const NodeKind kind = skeleton.nodes[static_cast<std::size_t>(at)].kind;
-      if (kind == NodeKind::Cone || kind == NodeKind::Corner) singular.push_back(vertex);
-    }
-    id[static_cast<std::size_t>(i)] = vertex;
-  }
-  std::vector<int> singular_nodes(static_cast<std::size_t>(nodes), 0);   // per root
-  for (int i = 0; i < nodes; ++i)
-    if (node_rank(skeleton.nodes[static_cast<std::size_t>(i)].kind) == 2 &&
-        ++singular_nodes[static_cast<std::size_t>(joined.find(i))] > 1)
-      throw NumericalError("extract: vanished skeleton arcs join two cones or corners into one quad vertex (node " +
-                           std::to_string(i) + "); use a smaller --size or more --faces");
   return id;
 }
 
-/// Merges the glued pairs of quad vertices into one each (kept at a singular one), compacts the
-/// pool, renumbers `singular` and returns the new index of every old vertex. Throws
-/// NumericalError when two singular vertices would become one.
+/// Merges the glued pairs of quad vertices into one each, kept at the vertex of highest rank,
+/// compacts the pool, renumbers `singular` and returns the new index of every old vertex.
+/// Throws NumericalError when two singular vertices would become one.
 std::vector<int> glue_vertices(VertexPool& pool, const std::vector<std::pair<int, int>>& glued, std::vector<int>& singular) {
   const int n = static_cast<int>(pool.positions.size());
   DisjointSets sets(n);
   for (const auto& [x, y] : glued) sets.unite(x, y);
-  std::vector<char> is_singular(static_cast<std::size_t>(n), 0);
-  for (int v : singular) is_singular[static_cast<std::size_t>(v)] = 1;
   std::vector<int> keep(static_cast<std::size_t>(n), -1);   // per root: the vertex kept
   for (int v = 0; v < n; ++v) {
     int& k = keep[static_cast<std::size_t>(sets.find(v))];
-    if (k >= 0 && is_singular[static_cast<std::size_t>(k)] && is_singular[static_cast<std::size_t>(v)])
-      throw NumericalError("extract: a collapsed thin patch would join two cones or corners into one quad vertex; "
-                           "use a smaller --size or more --faces");
-    if (k < 0 || is_singular[static_cast<std::size_t>(v)]) k = v;
+    const int rank = pool.rank[static_cast<std::size_t>(v)];
+    if (k >= 0 && rank == kSingularRank && pool.rank[static_cast<std::size_t>(k)] == kSingularRank)
+      throw NumericalError("extract: vanished skeleton arcs or a collapsed thin patch would join two cones or corners "
+                           "into one quad vertex; use a smaller --size or more --faces");
+    if (k < 0 || rank > pool.rank[static_cast<std::size_t>(k)]) k = v;
   }
   std::vector<int> index(static_cast<std::size_t>(n), -1), new_of_kept(static_cast<std::size_t>(n), -1);
-  std::vector<Eigen::Vector3d> positions;
-  std::vector<SurfacePoint> points;
+  VertexPool kept{pool.V, {}, {}, {}};
   for (int v = 0; v < n; ++v) {
-    const int k = keep[static_cast<std::size_t>(sets.find(v))];
-    if (new_of_kept[static_cast<std::size_t>(k)] < 0) {
-      new_of_kept[static_cast<std::size_t>(k)] = static_cast<int>(positions.size());
-      positions.push_back(pool.positions[static_cast<std::size_t>(k)]);
-      points.push_back(pool.points[static_cast<std::size_t>(k)]);
+    const std::size_t k = static_cast<std::size_t>(keep[static_cast<std::size_t>(sets.find(v))]);
+    if (new_of_kept[k] < 0) {
+      new_of_kept[k] = static_cast<int>(kept.positions.size());
+      kept.positions.push_back(pool.positions[k]);
+      kept.points.push_back(pool.points[k]);
+      kept.rank.push_back(pool.rank[k]);
     }
-    index[static_cast<std::size_t>(v)] = new_of_kept[static_cast<std::size_t>(k)];
+    index[static_cast<std::size_t>(v)] = new_of_kept[k];
   }
-  pool.positions = std::move(positions);
-  pool.points = std::move(points);
+  pool.positions = std::move(kept.positions);
+  pool.points = std::move(kept.points);
+  pool.rank = std::move(kept.rank);
   for (int& v : singular) v = index[static_cast<std::size_t>(v)];
   return index;
 }
@@ -172,9 +157,10 @@ QuadMesh extract_quads(const Mesh& mesh, const Eigen::MatrixXd& V, const Layout&
   if (skeleton.patches.empty())
     throw InputError("extract: the skeleton has no patches (a closed surface without cones has no separatrices); "
                      "prescribe cones so the surface splits into rectangles");
-  VertexPool pool{V, {}, {}};
+  VertexPool pool{V, {}, {}, {}};
   QuadMesh out;
-  const std::vector<int> node_id = node_vertices(skeleton, quantization, pool, out.singular_vertices);
+  std::vector<std::pair<int, int>> glued;   // quad vertices that are one: vanished arcs, collapsed patches
+  const std::vector<int> node_id = node_vertices(skeleton, quantization, pool, out.singular_vertices, glued);
   std::vector<std::vector<int>> arc_ids(skeleton.arcs.size());   // from node .. to node
   for (int a = 0; a < static_cast<int>(skeleton.arcs.size()); ++a) {
     const int n = quantization.segments[static_cast<std::size_t>(a)];
@@ -191,7 +177,6 @@ QuadMesh extract_quads(const Mesh& mesh, const Eigen::MatrixXd& V, const Layout&
   for (const SkeletonNode& n : skeleton.nodes)
     if (n.kind == NodeKind::Cone && n.point.vertex >= 0) cone[n.point.vertex] = 1;
   std::vector<Eigen::Vector4i> quads;
-  std::vector<std::pair<int, int>> glued;   // quad vertices that are one (across collapsed patches)
   for (int p = 0; p < static_cast<int>(skeleton.patches.size()); ++p) {
     const PatchSides sides = patch_sides(skeleton.patches[static_cast<std::size_t>(p)], p);
     const PatchFrame frame = patch_frame(mesh, uv, skeleton, sides, p);

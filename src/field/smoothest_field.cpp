@@ -28,10 +28,8 @@ constexpr double kBoundaryEdgeWeight = 100;
 FaceData<double> face_areas(const Mesh& mesh, const EdgeData<double>& lengths) {
   FaceData<double> area(static_cast<std::size_t>(mesh.nFaces()));
   for (int f = 0; f < mesh.nFaces(); ++f) {
-    const double a = lengths[mesh.edge(Halfedge{3 * f})], b = lengths[mesh.edge(Halfedge{3 * f + 1})],
-                 c = lengths[mesh.edge(Halfedge{3 * f + 2})];
-    const double s = 0.5 * (a + b + c);
-    area[f] = std::sqrt(std::max(0.0, s * (s - a) * (s - b) * (s - c)));
+    area[f] = triangle_area(lengths[mesh.edge(Halfedge{3 * f})], lengths[mesh.edge(Halfedge{3 * f + 1})],
+                            lengths[mesh.edge(Halfedge{3 * f + 2})]);
   }
   return area;
 }

@@ -22,10 +22,14 @@ double triangle_angle(double a, double b, double c) {
   return 2.0 * std::atan2(std::sqrt(sb * sc), std::sqrt(s * sa));
 }
 
-double triangle_cotan(double a, double b, double c) {
+double triangle_area(double a, double b, double c) {
   if (a >= b + c || b >= a + c || c >= a + b) return 0.0;
   const double sa = (b + c - a), sb = (a + c - b), sc = (a + b - c), s = a + b + c;
-  const double area4 = std::sqrt(s * sa * sb * sc);   // 4·area (Heron)
+  return 0.25 * std::sqrt(s * sa * sb * sc);
+}
+
+double triangle_cotan(double a, double b, double c) {
+  const double area4 = 4 * triangle_area(a, b, c);
   if (!(area4 > 0)) return 0.0;
   return (b * b + c * c - a * a) / area4;
 }

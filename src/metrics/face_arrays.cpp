@@ -1,6 +1,8 @@
 // Checks and conversions of the face arrays the metrics read.
 #include "ricciquad/metrics/face_arrays.h"
 
+#include <Eigen/Geometry>
+
 #include "ricciquad/core/error.h"
 
 namespace rq {
@@ -44,6 +46,15 @@ double referenced_bbox_diagonal(const Eigen::MatrixXd& V, const Eigen::MatrixXi&
       hi = hi.cwiseMax(V.row(F(f, k)).transpose());
     }
   return (hi - lo).norm();
+}
+
+double surface_area(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F) {
+  double area = 0;
+  for (int f = 0; f < F.rows(); ++f) {
+    const Eigen::Vector3d a = V.row(F(f, 0)).transpose(), b = V.row(F(f, 1)).transpose(), c = V.row(F(f, 2)).transpose();
+    area += 0.5 * (b - a).cross(c - a).norm();
+  }
+  return area;
 }
 
 }  // namespace rq

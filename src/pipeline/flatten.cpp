@@ -1,7 +1,6 @@
 // The flatten pipeline: cones → (adaptively refined) Ricci flow → cut graph → layout → holonomy.
 #include "ricciquad/pipeline/flatten.h"
 
-#include <Eigen/Geometry>
 #include <filesystem>
 
 #include "ricciquad/conformal/adaptive_ricci_flow.h"
@@ -9,6 +8,7 @@
 #include "ricciquad/cut/cut_graph.h"
 #include "ricciquad/field/smoothest_field.h"
 #include "ricciquad/io/write_mesh.h"
+#include "ricciquad/metrics/face_arrays.h"
 #include "ricciquad/mesh/intrinsic_geometry.h"
 #include "ricciquad/pipeline/report.h"
 #include "stage_clock.h"
@@ -54,15 +54,15 @@ Eigen::MatrixXd corner_uv_matrix(const Mesh& mesh, const Layout& layout) {
 
 double default_quad_edge(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, double quads) {
   if (!(quads >= 1)) throw InputError("quad size: the quad count must be at least 1, got " + std::to_string(quads));
-  double area = 0;
-  for (int f = 0; f < F.rows(); ++f) {
-    const Eigen::Vector3d a = V.row(F(f, 0)).transpose(), b = V.row(F(f, 1)).transpose(), c = V.row(F(f, 2)).transpose();
-    area += 0.5 * (b - a).cross(c - a).norm();
-  }
-  return std::sqrt(area / quads);
+  return std::sqrt(surface_area(V, F) / quads);
 }
 
 double target_quad_edge(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, double size, int faces) {
+  if (size != 0 && faces != 0)
+    throw InputError("quad size: both a size and a face count were given; pass only one of --size and --faces");
+  if (!std::isfinite(size) || size < 0)
+    throw InputError("quad size: --size must be a positive number (quad edge length in input units)");
+  if (faces < 0) throw InputError("quad size: --faces must be a positive integer (approximate quad count)");
   if (size > 0) return size;
   return default_quad_edge(V, F, faces > 0 ? faces : std::max(1.0, 0.5 * static_cast<double>(F.rows())));
 }

@@ -29,7 +29,7 @@ void require_finite_json(const nlohmann::json& value, const std::string& where) 
 nlohmann::json auto_cones_json(const AutoCones& a) {
   return {{"field_singularities", a.field_singularities}, {"cancelled_pairs", a.cancelled_pairs},
           {"moved", a.moved},
-          {"boundary_corners", a.boundary_corners},
+          {"boundary_corners", a.spec.corner_list.size()},
           {"added_pairs", a.added_pairs},
           {"log_scale_spread", a.log_scale_spread},
           {"spread_bound_met", a.spread_bound_met},

@@ -11,14 +11,7 @@
 namespace rq {
 
 PlacedCones place_cones(const LoadedInput& input, const PlaceConesOptions& options) {
-  if (options.size != 0 && options.faces != 0)
-    throw InputError("cones: both a size and a face count were given; pass only one of --size and --faces");
-  if (!std::isfinite(options.size) || options.size < 0)
-    throw InputError("cones: --size must be a positive number (quad edge length in input units)");
-  if (options.faces < 0) throw InputError("cones: --faces must be a positive integer (approximate quad count)");
   PlacedCones placed;
-  placed.V = input.V;
-  placed.F = input.F;
   placed.target_edge = target_quad_edge(input.V, input.F, options.size, options.faces);
   AutoConeOptions automatic = options.auto_cones;
   automatic.target_edge = placed.target_edge;

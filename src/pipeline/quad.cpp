@@ -9,18 +9,14 @@
 
 #include "ricciquad/core/error.h"
 #include "ricciquad/io/write_mesh.h"
+#include "ricciquad/metrics/face_arrays.h"
 #include "ricciquad/pipeline/report.h"
 #include "stage_clock.h"
 
 namespace rq {
 namespace {
 
-void require_size_options(const QuadOptions& o) {
-  if (o.size != 0 && o.faces != 0)
-    throw InputError("quad: both a size and a face count were given; pass only one of --size and --faces");
-  if (!std::isfinite(o.size) || o.size < 0)
-    throw InputError("quad: --size must be a positive number (quad edge length in input units)");
-  if (o.faces < 0) throw InputError("quad: --faces must be a positive integer (approximate quad count)");
+void require_seamless_layout(const QuadOptions& o) {
   if (o.flatten.layout != "seamless")
     throw InputError("quad: the quad pipeline needs the seamless layout, not \"" + o.flatten.layout + "\"");
 }
@@ -60,10 +56,9 @@ Eigen::MatrixXd surface_normals_at_quads(const QuadMesh& quads, const Mesh& mesh
 }  // namespace
 
 double uv_scale(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, const Eigen::MatrixXd& uv) {
-  double surface = 0, flat = 0;
+  const double surface = surface_area(V, F);
+  double flat = 0;
   for (int f = 0; f < F.rows(); ++f) {
-    const Eigen::Vector3d a = V.row(F(f, 0)), b = V.row(F(f, 1)), c = V.row(F(f, 2));
-    surface += 0.5 * (b - a).cross(c - a).norm();
     const Eigen::Vector2d p = uv.row(3 * f), q = uv.row(3 * f + 1), r = uv.row(3 * f + 2);
     const Eigen::Vector2d e1 = q - p, e2 = r - p;
     flat += 0.5 * std::abs(e1.x() * e2.y() - e1.y() * e2.x());
@@ -74,12 +69,13 @@ double uv_scale(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, const Eigen:
 }
 
 QuadResult quad_pipeline(const LoadedInput& input, const ConeSpec& cones, const QuadOptions& options) {
-  require_size_options(options);
+  const double quad_edge = target_quad_edge(input.V, input.F, options.size, options.faces);   // checks the sizes
+  require_seamless_layout(options);
   const ProgressSink& progress = options.flatten.progress;
   QuadResult r;
   FlattenOptions flatten_options = options.flatten;
   if (!(flatten_options.auto_cones.target_edge > 0))   // automatic cones at the scale of the quads
-    flatten_options.auto_cones.target_edge = target_quad_edge(input.V, input.F, options.size, options.faces);
+    flatten_options.auto_cones.target_edge = quad_edge;
   r.flat = flatten(input, cones, flatten_options);
   r.seconds = r.flat.seconds;
   StageClock clock(r.seconds);

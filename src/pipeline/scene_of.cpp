@@ -42,14 +42,14 @@ Scene scene_of(const QuadResult& result) {
   return scene;
 }
 
-Scene scene_of(const PlacedCones& placed) {
+Scene scene_of(const LoadedInput& input, const PlacedCones& placed) {
   Scene scene;
-  scene.V = placed.V;
-  scene.F = placed.F;
+  scene.V = input.V;
+  scene.F = input.F;
   const ConeSpec& spec = placed.cones.spec;
   for (const auto* list : {&spec.cones, &spec.corner_list})
     for (const ConeEntry& e : *list)
-      scene.cones.push_back({placed.V.row(*e.vertex).transpose(), e.valence, list == &spec.corner_list});
+      scene.cones.push_back({input.V.row(*e.vertex).transpose(), e.valence, list == &spec.corner_list});
   return scene;
 }
 

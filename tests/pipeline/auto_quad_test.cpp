@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <stdexcept>
 
 #include "ricciquad/pipeline/load_input.h"
 #include "ricciquad/pipeline/quad.h"
@@ -33,6 +34,17 @@ TEST_P(AutoConesQuad, GivesAValidQuadMeshWithExactlyTheAutomaticCones) {
   EXPECT_EQ(singular, interior_cones) << GetParam();
   EXPECT_EQ(static_cast<int>(r.quads.singular_vertices.size()),
             static_cast<int>(r.flat.cones.cones.size()));
+}
+
+TEST(AutoConesQuad, AQuadMeshWhoseSingularitiesAreNotTheConesIsAnInternalError) {
+  const LoadedInput input = load_input(test::shared_mesh("torus.obj"));
+  QuadOptions options;
+  options.faces = 2000;
+  QuadResult r = quad_pipeline(input, cone_spec_for(input, ""), options);
+  ASSERT_FALSE(r.flat.cones.cones.empty());
+  EXPECT_NO_THROW(require_valid_quad_mesh(r));
+  r.flat.cones.cones.pop_back();   // the mesh now has a singular vertex no cone accounts for
+  EXPECT_THROW(require_valid_quad_mesh(r), std::logic_error);
 }
 
 // kitten: a patch winds helically around the handle, so its development overlaps itself

@@ -24,7 +24,6 @@ struct AutoCones {
   int field_singularities = 0;     // vertices where the raw field's valence is not regular
   int cancelled_pairs = 0;         // (+,−) pairs closer than two target edges removed
   int moved = 0;                   // cones moved away from the boundary or another cone
-  int boundary_corners = 0;        // boundary vertices of valence ≠ 2 (rounded turning)
   int added_pairs = 0;             // (valence 3, valence 5) pairs added for distortion
   double log_scale_spread = 0;     // max u − min u of the final cone set's Ricci flow, away from the cones
   bool spread_bound_met = true;    // log_scale_spread ≤ max_log_scale_spread
@@ -38,14 +37,17 @@ struct AutoCones {
 ///     near v, so Gauss–Bonnet holds exactly by construction (checked; a failure is a bug);
 ///  3. interior charges as unit cones (valence 3 or 5): (+,−) pairs closer than 2·target_edge
 ///     cancel, and a cone closer than one target edge (edge-graph distance) to the boundary or
-///     to another cone moves to the nearest vertex that is not (boundary corners stay where the
+///     to another cone moves to the nearest vertex that is not (on a surface too small for the
+///     spacing, e.g. a tetrahedron, to the roomiest one, where units stack up to valence 2) (boundary corners stay where the
 ///     turning puts them, however close: cancelling close corners of opposite turning was tried
 ///     and folded quads on mouth.obj without helping robot.obj);
 ///  4. while the Ricci flow's log scale factor u spreads more than max_log_scale_spread (over the
 ///     vertices farther than one target edge from every cone, as u is singular at a cone), a
 ///     valence-3 cone where u is smallest and a valence-5 cone where it is largest (Ben-Chen,
 ///     Gotsman, Bunin 2008), at most max_refinement_rounds times, kept only while they help.
-/// Throws InputError for a non-positive target edge or a mesh the field cannot be built on.
+/// Throws InputError for a non-positive target edge, a mesh the field cannot be built on, or one
+/// with too few interior vertices for its cones; std::logic_error when the result breaks
+/// Gauss–Bonnet (a bug).
 AutoCones auto_cones(const Mesh& mesh, const Eigen::MatrixXd& V, const AutoConeOptions& options);
 
 }  // namespace rq

@@ -14,6 +14,10 @@ EdgeData<double> edge_lengths(const Mesh& mesh, const Eigen::MatrixXd& V);
 /// (Bobenko–Pinkall–Springborn 2015), never NaN.
 double triangle_angle(double a, double b, double c);
 
+/// Area of the triangle with sides a, b, c (Heron, with every factor free of cancellation); 0
+/// for a triangle breaking the triangle inequality.
+double triangle_area(double a, double b, double c);
+
 /// Cotangent of the angle opposite a; 0 for a degenerate triangle (extended energy, BPS 2015).
 double triangle_cotan(double a, double b, double c);
 

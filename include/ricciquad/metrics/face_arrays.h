@@ -14,6 +14,9 @@ void check_face_arrays(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, int c
 /// diagonal into (a,b,c) and (a,c,d), so quad q becomes triangles 2q and 2q+1.
 Eigen::MatrixXi triangles_of_faces(const Eigen::MatrixXi& F);
 
+/// Total area of the triangles F (#F×3) on V (#V×3).
+double surface_area(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F);
+
 /// Length of the diagonal of the axis-aligned bounding box of the vertices F references.
 double referenced_bbox_diagonal(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F);
 

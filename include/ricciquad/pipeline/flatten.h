@@ -35,7 +35,7 @@ double default_quad_edge(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, dou
 
 /// The target quad edge (input units) automatic cones are spaced by: `size` when > 0, else the
 /// edge of `faces` quads when > 0, else of half as many quads as there are triangles (the quad
-/// pipeline's default count).
+/// pipeline's default count). Throws InputError when both are given or one is negative.
 double target_quad_edge(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, double size, int faces);
 
 /// Everything flatten computed: the (possibly refined) mesh with per-corner uv and the facts

@@ -17,13 +17,11 @@ struct PlaceConesOptions {
 struct PlacedCones {
   AutoCones cones;
   ConeSpec file_spec;   // for a mesh file: vertex indices of the file; for a domain: positions
-  Eigen::MatrixXd V;    // the validated mesh the cones were placed on
-  Eigen::MatrixXi F;
   double target_edge = 0;
 };
 
-/// auto_cones on the input's mesh at the target quad edge of `options`. Throws InputError for
-/// both or non-positive size / faces.
+/// auto_cones on the input's mesh at the target quad edge of `options` (target_quad_edge, which
+/// refuses both or a negative size / faces with an InputError).
 PlacedCones place_cones(const LoadedInput& input, const PlaceConesOptions& options);
 
 /// Writes the cone spec (JSON) and, when `report_path` is not empty, a report with the cones'

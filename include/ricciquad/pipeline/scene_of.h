@@ -14,8 +14,8 @@ Scene scene_of(const FlattenResult& flat);
 /// scene_of(result.flat) plus the skeleton and the quad mesh; the checker size is the
 /// quantization's target quad size, so one square is about one quad.
 Scene scene_of(const QuadResult& result);
-/// The input surface and its automatic cones.
-Scene scene_of(const PlacedCones& placed);
+/// The input surface and the automatic cones placed on it.
+Scene scene_of(const LoadedInput& input, const PlacedCones& placed);
 
 /// Per-face unit 3D direction along which the map `uv` (#F·3×2) increases in u only
 /// (the u axis of the cross field the map induces, Chen et al. 2017 §4).
