@@ -46,6 +46,7 @@ Command add_quad_command(CLI::App& root) {
             print_warnings("quad", input.warnings.messages);   // before a later stage may fail
             const PictureRequest pictures = checked_picture_request(opt->pictures, input.V);
             const QuadResult result = quad_pipeline(input, cone_spec_for(input, opt->cones), options);
+            print_warnings("quad", result.warnings.messages);
             write_quad_outputs(result, opt->out, opt->report, opt->skeleton);
             write_pictures_after([&] { return scene_of(result); }, pictures, {opt->out, opt->report, opt->skeleton});
             std::cout << quad_summary_text(result) << "wrote " << opt->out

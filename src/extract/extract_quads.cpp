@@ -7,6 +7,7 @@
 
 #include "ricciquad/core/error.h"
 #include "ricciquad/extract/arc_samples.h"
+#include "ricciquad/extract/grid_embedding.h"
 #include "ricciquad/extract/patch_chart.h"
 #include "ricciquad/mesh/disjoint_sets.h"
 #include "ricciquad/quantize/patch_sides.h"
@@ -198,6 +199,8 @@ QuadMesh extract_quads(const Mesh& mesh, const Eigen::MatrixXd& V, const Layout&
         }
         offset += length;
       }
+      // When the side's last arc vanished, its last point is glued to the corner: it stands there.
+      g.along.back() = s % 2 == 0 ? frame.width : frame.height;
     }
     const int a = static_cast<int>(grid[0].ids.size()) - 1, b = static_cast<int>(grid[1].ids.size()) - 1;
     if (static_cast<int>(grid[2].ids.size()) - 1 != a || static_cast<int>(grid[3].ids.size()) - 1 != b)
@@ -212,21 +215,27 @@ QuadMesh extract_quads(const Mesh& mesh, const Eigen::MatrixXd& V, const Layout&
       for (std::size_t k = 0; k < side.size(); ++k) glued.emplace_back(side[k], opposite[side.size() - 1 - k]);
       continue;
     }
-    // Border positions in the frame: x of the bottom/top points, y of the right/left points.
-    auto bottom_x = [&](int i) { return grid[0].along[static_cast<std::size_t>(i)]; };
-    auto top_x = [&](int i) { return frame.width - grid[2].along[static_cast<std::size_t>(a - i)]; };
-    auto right_y = [&](int j) { return grid[1].along[static_cast<std::size_t>(j)]; };
-    auto left_y = [&](int j) { return frame.height - grid[3].along[static_cast<std::size_t>(b - j)]; };
+    // Border positions in the frame: x of the bottom/top points, y of the right/left points;
+    // sides 2 and 3 run backwards.
+    GridBorder border{frame.width, frame.height, {}, {}, {}, {}};
+    for (int i = 0; i <= a; ++i) {
+      border.bottom_x.push_back(grid[0].along[static_cast<std::size_t>(i)]);
+      border.top_x.push_back(frame.width - grid[2].along[static_cast<std::size_t>(a - i)]);
+    }
+    for (int j = 0; j <= b; ++j) {
+      border.right_y.push_back(grid[1].along[static_cast<std::size_t>(j)]);
+      border.left_y.push_back(frame.height - grid[3].along[static_cast<std::size_t>(b - j)]);
+    }
     std::vector<int> id(static_cast<std::size_t>((a + 1) * (b + 1)), -1);
     auto at = [&](int i, int j) -> int& { return id[static_cast<std::size_t>(j * (a + 1) + i)]; };
     for (int i = 0; i <= a; ++i) at(i, 0) = grid[0].ids[static_cast<std::size_t>(i)], at(i, b) = grid[2].ids[static_cast<std::size_t>(a - i)];
     for (int j = 0; j <= b; ++j) at(a, j) = grid[1].ids[static_cast<std::size_t>(j)], at(0, j) = grid[3].ids[static_cast<std::size_t>(b - j)];
     if (a > 1 && b > 1) {
+      const Eigen::MatrixX2d position = embed_grid(border);
       const PatchChart chart = develop_patch(mesh, uv, frame, 1e-9 * std::min(frame.width, frame.height), cone);
       for (int j = 1; j < b; ++j)
         for (int i = 1; i < a; ++i) {
-          const double xi = double(i) / a, eta = double(j) / b;
-          const Eigen::Vector2d q((1 - eta) * bottom_x(i) + eta * top_x(i), (1 - xi) * left_y(j) + xi * right_y(j));
+          const Eigen::Vector2d q = position.row(j * (a + 1) + i).transpose();
           // Between the grid points on its left and below (border points at i = 1, j = 1): on
           // the sheet the patch continues on.
           const Eigen::Vector3d near = (pool.positions[static_cast<std::size_t>(at(i - 1, j))] +

@@ -3,11 +3,14 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 
 #include "ricciquad/core/error.h"
+#include "ricciquad/extract/untangle.h"
 #include "ricciquad/io/write_mesh.h"
 #include "ricciquad/metrics/face_arrays.h"
 #include "ricciquad/pipeline/report.h"
@@ -28,29 +31,49 @@ double target_size(const QuadOptions& o, const Skeleton& skeleton, double uv_per
   return default_target_size(skeleton, input_faces);
 }
 
-/// Per-quad unit normal of the input surface where the quad lies: the sum of the normals of
-/// the input faces holding its four vertices (a vertex on a mesh vertex counts the area-weighted
-/// normals around it). Exact where a nearest-triangle lookup is not: across thin walls.
-Eigen::MatrixXd surface_normals_at_quads(const QuadMesh& quads, const Mesh& mesh, const Eigen::MatrixXd& V,
-                                         const Eigen::MatrixXi& F) {
-  auto face_normal = [&](int f) {
-    const Eigen::Vector3d a = V.row(F(f, 0)), b = V.row(F(f, 1)), c = V.row(F(f, 2));
-    return Eigen::Vector3d((b - a).cross(c - a));
-  };
-  auto point_normal = [&](const SurfacePoint& p) {
-    if (p.vertex < 0) return face_normal(p.face).normalized();
-    Eigen::Vector3d n = Eigen::Vector3d::Zero();
+/// A density factor as text with two decimals ("1.41").
+std::string format_factor(double factor) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f", factor);
+  return text;
+}
+
+/// Where the inverted quads fold worst: the one on the input faces the seamless map distorts
+/// most (σ1/σ2, face_distortion), its position and the cone nearest to it, as a sentence with what
+/// to change. Strong distortion comes from cones far from where the surface's own holonomy puts
+/// them; it is scale-free at a cone, so a finer grid does not unfold the quads there.
+std::string fold_site(const QuadResult& r) {
+  const Mesh mesh(static_cast<int>(r.flat.V.rows()), r.flat.F);
+  const std::vector<FaceDistortion> distortion = face_distortion(mesh, r.flat.V, r.flat.seamless_layout);
+  auto point_distortion = [&](const SurfacePoint& p) {
+    if (p.vertex < 0) return distortion[static_cast<std::size_t>(p.face)].ratio;
+    double worst = 1;
     for (Halfedge h : mesh.outgoingHalfedges(Vertex{p.vertex}))
-      if (!mesh.isBoundary(h)) n += face_normal(mesh.face(h).idx);
-    return n.normalized();
+      if (!mesh.isBoundary(h)) worst = std::max(worst, distortion[static_cast<std::size_t>(mesh.face(h).idx)].ratio);
+    return worst;
   };
-  Eigen::MatrixXd normals(quads.Q.rows(), 3);
-  for (int q = 0; q < quads.Q.rows(); ++q) {
-    Eigen::Vector3d n = Eigen::Vector3d::Zero();
-    for (int j = 0; j < 4; ++j) n += point_normal(quads.points[static_cast<std::size_t>(quads.Q(q, j))]);
-    normals.row(q) = n.normalized().transpose();
+  int worst = -1;
+  double worst_distortion = 0;
+  for (int q = 0; q < r.quads.Q.rows(); ++q) {
+    if (r.quality.scaled_jacobian[q] > 0) continue;
+    double d = 1;
+    for (int j = 0; j < 4; ++j) d = std::max(d, point_distortion(r.quads.points[static_cast<std::size_t>(r.quads.Q(q, j))]));
+    if (worst < 0 || d > worst_distortion) worst = q, worst_distortion = d;
   }
-  return normals;
+  if (worst < 0) return "";
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (int j = 0; j < 4; ++j) centre += r.quads.V.row(r.quads.Q(worst, j)).transpose() / 4;
+  std::ostringstream out;
+  out << "; the worst folds at (" << centre.x() << ", " << centre.y() << ", " << centre.z()
+      << "), where the seamless map distorts squares by sigma1/sigma2 = " << format_factor(worst_distortion)
+      << " (mean " << format_factor(r.flat.distortion.mean) << ")";
+  const Cone* nearest = nullptr;
+  for (const Cone& c : r.flat.cones.cones)
+    if (!nearest || (c.position - centre).norm() < (nearest->position - centre).norm()) nearest = &c;
+  if (nearest) out << ", nearest cone: vertex " << nearest->vertex << " (valence " << nearest->valence << ")";
+  out << ". Strong distortion comes from cones far from where the surface's holonomy puts them: move or add cones "
+         "there, or let ricciquad place them (--cones auto)";
+  return out.str();
 }
 
 }  // namespace
@@ -95,23 +118,41 @@ QuadResult quad_pipeline(const LoadedInput& input, const ConeSpec& cones, const 
   clock.done("skeleton");
 
   r.uv_per_input_unit = uv_scale(r.flat.V, r.flat.F, r.flat.uv);
-  const double h = target_size(options, r.skeleton, r.uv_per_input_unit, static_cast<int>(input.F.rows()));
-  const double expected_quads = skeleton_uv_area(r.skeleton) / (h * h);
-  if (expected_quads > kMaxQuads)
-    throw InputError("quad: the requested size gives about " + std::to_string(static_cast<long long>(expected_quads)) +
-                     " quads, more than " + std::to_string(static_cast<long long>(kMaxQuads)) +
-                     "; use a larger --size or a smaller --faces");
-  if (progress) progress("quantize: integer lengths of " + std::to_string(r.skeleton.arcs.size()) + " arcs");
-  r.quantization = quantize_skeleton(r.skeleton, h);
-  clock.done("quantize");
+  const double requested = target_size(options, r.skeleton, r.uv_per_input_unit, static_cast<int>(input.F.rows()));
+  const double area = skeleton_uv_area(r.skeleton);
+  if (area / (requested * requested) > kMaxQuads)
+    throw InputError("quad: the requested size gives about " +
+                     std::to_string(static_cast<long long>(area / (requested * requested))) + " quads, more than " +
+                     std::to_string(static_cast<long long>(kMaxQuads)) + "; use a larger --size or a smaller --faces");
+  for (const double raise : kDensityRaises) {
+    const double h = requested / raise;
+    if (area / (h * h) > kMaxQuads) break;   // the last grid within the limit stands
+    if (raise > 1 && progress)
+      progress(std::to_string(r.quality.inverted) + " of " + std::to_string(r.quads.Q.rows()) +
+               " quads folded; raising the density " + format_factor(raise) + "x in length");
+    if (progress) progress("quantize: integer lengths of " + std::to_string(r.skeleton.arcs.size()) + " arcs");
+    r.quantization = quantize_skeleton(r.skeleton, h);
+    clock.done("quantize");
 
-  if (progress) progress("extract: quad grids of " + std::to_string(r.skeleton.patches.size()) + " patches");
-  r.quads = extract_quads(mesh, r.flat.V, r.flat.seamless_layout, r.skeleton, r.quantization);
-  clock.done("extract");
+    if (progress) progress("extract: quad grids of " + std::to_string(r.skeleton.patches.size()) + " patches");
+    r.quads = extract_quads(mesh, r.flat.V, r.flat.seamless_layout, r.skeleton, r.quantization);
+    clock.done("extract");
 
-  if (progress) progress("metrics: topology, quality and Hausdorff distance of " + std::to_string(r.quads.Q.rows()) + " quads");
+    r.untangling = untangle_quads(r.quads, mesh, r.flat.V, r.flat.F);
+    clock.done("untangle");
+    r.quality = quad_quality(r.quads.V, r.quads.Q, quad_surface_normals(r.quads, mesh, r.flat.V));
+    clock.done("metrics");
+    if (raise == 1) r.inverted_at_requested_size = r.untangling.inverted_before;
+    r.density_raise = raise;
+    if (r.quality.inverted == 0) break;
+  }
+  if (r.density_raise > 1 && r.quality.inverted == 0)
+    r.warnings.add(std::to_string(r.inverted_at_requested_size) +
+                   " quads folded at the requested size; raised the density " + format_factor(r.density_raise) +
+                   "x in length to " + std::to_string(r.quads.Q.rows()) + " quads");
+
+  if (progress) progress("metrics: topology and Hausdorff distance of " + std::to_string(r.quads.Q.rows()) + " quads");
   r.topology = quad_topology(r.quads.V, r.quads.Q);
-  r.quality = quad_quality(r.quads.V, r.quads.Q, surface_normals_at_quads(r.quads, mesh, r.flat.V, r.flat.F));
   r.hausdorff = hausdorff_distance(r.quads.V, r.quads.Q, input.V, input.F);
   clock.done("metrics");
 
@@ -154,7 +195,9 @@ void require_valid_quad_mesh(const QuadResult& r) {
   if (r.quality.inverted > 0)
     throw NumericalError(what + std::to_string(r.quality.inverted) + " of " + std::to_string(r.quads.Q.rows()) +
                          " quads are inverted (scaled Jacobian <= 0, minimum " +
-                         std::to_string(r.quality.min_scaled_jacobian) + ")");
+                         std::to_string(r.quality.min_scaled_jacobian) + ")" +
+                         (r.density_raise > 1 ? " even at " + format_factor(r.density_raise) + "x the density" : "") +
+                         fold_site(r));
 }
 
 void write_quad_outputs(const QuadResult& result, const std::string& quad_path, const std::string& report_path,

@@ -129,6 +129,7 @@ std::string flatten_report_json(const FlattenResult& r) {
 
 std::string quad_report_json(const QuadResult& r) {
   nlohmann::json report = flatten_report(r.flat);
+  for (const std::string& w : r.warnings.messages) report["warnings"].push_back(w);
   const Skeleton& s = r.skeleton;
   report["skeleton"] = {{"patches", s.patches.size()}, {"arcs", s.arcs.size()}, {"nodes", s.nodes.size()},
                         {"t_junctions", s.t_junctions}, {"critical_arcs", s.critical_arcs}, {"prongs", s.prongs},
@@ -141,8 +142,13 @@ std::string quad_report_json(const QuadResult& r) {
                             {"max_relative_error", q.max_relative_error},
                             {"proven_optimal", q.proven_optimal},
                             {"collapsed_patches", q.collapsed_patches},
+                            {"density_raise", r.density_raise},
+                            {"inverted_at_requested_size", r.inverted_at_requested_size},
                             {"seconds", stage_seconds(r, "quantize")}};
   report["quad_mesh"] = quad_mesh_json(r);
+  report["untangle"] = {{"inverted_before", r.untangling.inverted_before},
+                        {"inverted_after", r.untangling.inverted_after},
+                        {"moved_vertices", r.untangling.moved_vertices}};
   const Hausdorff& h = r.hausdorff;
   report["hausdorff"] = {{"one_sided_to_input", h.a_to_b},
                          {"one_sided_from_input", h.b_to_a},

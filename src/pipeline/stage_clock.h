@@ -11,11 +11,18 @@ namespace rq {
 class StageClock {
  public:
   explicit StageClock(std::vector<std::pair<std::string, double>>& out) : out_(out) {}
-  /// Appends (stage, seconds since the previous stage ended or the clock started).
+  /// Appends (stage, seconds since the previous stage ended or the clock started), or adds the
+  /// seconds to the stage's entry when it ran before (a stage repeated, as on a density raise).
   void done(const std::string& stage) {
     const auto now = std::chrono::steady_clock::now();
-    out_.emplace_back(stage, std::chrono::duration<double>(now - last_).count());
+    const double seconds = std::chrono::duration<double>(now - last_).count();
     last_ = now;
+    for (auto& [name, s] : out_)
+      if (name == stage) {
+        s += seconds;
+        return;
+      }
+    out_.emplace_back(stage, seconds);
   }
   /// Seconds since the clock started.
   double total() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }

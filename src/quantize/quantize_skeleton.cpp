@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "ricciquad/core/error.h"
@@ -204,8 +205,9 @@ Quantization quantize_skeleton(const Skeleton& skeleton, double target_size, con
   glp_init_smcp(&simplex);
   simplex.msg_lev = GLP_MSG_OFF;
   if (glp_simplex(lp.get(), &simplex) != 0 || glp_get_status(lp.get()) != GLP_OPT)
-    throw NumericalError("quantize: the LP relaxation of the arc-length problem has no optimum (" +
-                         std::to_string(skeleton.patches.size()) + " patches)");
+    throw std::logic_error("internal error: quantize: the LP relaxation of the arc-length problem has no optimum (" +
+                           std::to_string(skeleton.patches.size()) +
+                           " patches); every arc's deviations are free, so GLPK itself failed");
   parm.msg_lev = GLP_MSG_OFF;
   parm.mir_cuts = GLP_ON;    // mixed-integer rounding and Gomory cuts tighten the L1 relaxation
   parm.gmi_cuts = GLP_OFF;   // Gomory cut generation ignores tm_lim and ran for minutes on 100-patch skeletons
@@ -220,9 +222,11 @@ Quantization quantize_skeleton(const Skeleton& skeleton, double target_size, con
   const int code = glp_intopt(lp.get(), &parm);
   const int status = glp_mip_status(lp.get());
   if (code == GLP_ENOPFS || code == GLP_ENODFS || status == GLP_NOFEAS)
-    throw NumericalError("quantize: no integer arc lengths ≥ " + std::to_string(options.min_segments) +
-                         " make opposite sides of every patch equal (" + std::to_string(skeleton.patches.size()) +
-                         " patches, " + std::to_string(arcs) + " arcs)");
+    throw std::logic_error("internal error: quantize: no integer arc lengths ≥ " + std::to_string(options.min_segments) +
+                           " make opposite sides of every patch equal (" + std::to_string(skeleton.patches.size()) +
+                           " patches, " + std::to_string(arcs) +
+                           " arcs): the skeleton is inconsistent, since a seamless map's arc lengths are a positive "
+                           "solution of the same equations and a multiple of a positive rational one is integral");
   if (status != GLP_OPT && status != GLP_FEAS)
     throw NumericalError("quantize: GLPK branch-and-bound failed (glp_intopt code " + std::to_string(code) +
                          ") within " + std::to_string(options.time_limit_seconds) + " s");

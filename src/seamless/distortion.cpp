@@ -23,9 +23,8 @@ SingularRatio singular_ratio(const Eigen::Matrix2d& J) {
 
 }  // namespace
 
-Distortion conformal_distortion(const Mesh& mesh, const Eigen::MatrixXd& V, const Layout& layout) {
-  Distortion d;
-  double weighted = 0, area_total = 0, worst = 1;
+std::vector<FaceDistortion> face_distortion(const Mesh& mesh, const Eigen::MatrixXd& V, const Layout& layout) {
+  std::vector<FaceDistortion> faces(static_cast<std::size_t>(mesh.nFaces()));
   for (int f = 0; f < mesh.nFaces(); ++f) {
     const Eigen::VectorXd p0 = V.row(mesh.vertex(Face{f}, 0).idx), p1 = V.row(mesh.vertex(Face{f}, 1).idx),
                           p2 = V.row(mesh.vertex(Face{f}, 2).idx);
@@ -34,9 +33,10 @@ Distortion conformal_distortion(const Mesh& mesh, const Eigen::MatrixXd& V, cons
     const double len1 = e1.norm();
     const double x2 = len1 > 0 ? e1.dot(e2) / len1 : 0.0;
     const double y2 = std::sqrt(std::max(0.0, e2.squaredNorm() - x2 * x2));
-    const double area = 0.5 * len1 * y2;
-    if (!(area > 0)) {
-      ++d.degenerate;
+    FaceDistortion& d = faces[static_cast<std::size_t>(f)];
+    d.area = 0.5 * len1 * y2;
+    if (!(d.area > 0)) {
+      d.area = 0;
       continue;
     }
     Eigen::Matrix2d P, U;
@@ -46,13 +46,27 @@ Distortion conformal_distortion(const Mesh& mesh, const Eigen::MatrixXd& V, cons
     U.col(0) = u1 - u0;
     U.col(1) = u2 - u0;
     const SingularRatio r = singular_ratio(U * P.inverse());
-    if (!(r.det > 0)) {
+    d.inverted = !(r.det > 0);
+    d.ratio = d.inverted ? HUGE_VAL : r.ratio;
+  }
+  return faces;
+}
+
+Distortion conformal_distortion(const Mesh& mesh, const Eigen::MatrixXd& V, const Layout& layout) {
+  Distortion d;
+  double weighted = 0, area_total = 0, worst = 1;
+  for (const FaceDistortion& f : face_distortion(mesh, V, layout)) {
+    if (!(f.area > 0)) {
+      ++d.degenerate;
+      continue;
+    }
+    if (f.inverted) {
       ++d.inverted;
       continue;
     }
-    weighted += area * r.ratio;
-    area_total += area;
-    worst = std::max(worst, r.ratio);
+    weighted += f.area * f.ratio;
+    area_total += f.area;
+    worst = std::max(worst, f.ratio);
   }
   if (area_total > 0) d.mean = weighted / area_total;
   d.max = worst;

@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <map>
+#include <stdexcept>
+#include <string>
 
 #include "quantize_cases.h"
 #include "ricciquad/core/error.h"
@@ -113,6 +115,30 @@ TEST(QuantizeSkeleton, RejectsBadTargetSizesAndNonRectangles) {
   Skeleton broken = c.skeleton;
   broken.patches[0].rectangle = false;
   EXPECT_THROW(quantize_skeleton(broken, 0.5), InputError);
+}
+
+TEST(QuantizeSkeleton, AnInconsistentSkeletonIsABugNotBadInput) {
+  // Side 2 of one patch gets side 0's arc as well: then its other arcs must sum to 0, which no
+  // lengths ≥ 1 do. A traced skeleton never does this (its real lengths solve the equations),
+  // so the solver's "infeasible" is reported as an internal error.
+  test::TracedCase c = test::traced("rectangle", test::cell_domain(3, 2, 4, [](int, int) { return true; }));
+  SkeletonPatch& patch = c.skeleton.patches[0];
+  ASSERT_EQ(patch.sides.size(), 4u);
+  const int first = patch.sides[0].front();
+  patch.arcs.push_back(patch.arcs[static_cast<std::size_t>(first)]);
+  patch.forward.push_back(!patch.forward[static_cast<std::size_t>(first)]);
+  patch.sides[2] = std::vector<int>(patch.sides[0].begin(), patch.sides[0].end());
+  patch.sides[2].push_back(static_cast<int>(patch.arcs.size()) - 1);
+  try {
+    quantize_skeleton(c.skeleton, 0.5);
+    FAIL() << "an infeasible program was solved";
+  } catch (const InputError&) {
+    FAIL() << "reported as bad input";
+  } catch (const NumericalError&) {
+    FAIL() << "reported as a numerical failure";
+  } catch (const std::logic_error& e) {
+    EXPECT_NE(std::string(e.what()).find("internal error"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

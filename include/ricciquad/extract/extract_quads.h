@@ -21,11 +21,12 @@ struct QuadMesh {
 };
 
 /// Builds the quad mesh of a quantized skeleton: arc grid points at equal uv-length fractions
-/// along each arc (shared by both neighbouring patches), patch interior points by transfinite
-/// (Coons) interpolation of the border points in the patch's uv rectangle, located on the
-/// surface in the patch developed from `seamless_uv` and placed on V by barycentric coordinates.
-/// Departure from the issue: the map is not re-solved with integer constraints; each patch's
-/// real uv rectangle is mapped affinely (per axis) onto its integer grid. A patch with 0 segments
+/// along each arc (shared by both neighbouring patches), patch interior points by the Tutte
+/// embedding of the patch's integer grid in its uv rectangle with those border points
+/// (embed_grid: every grid quad convex in uv), located on the surface in the patch developed from
+/// `seamless_uv` and placed on V by barycentric coordinates. The map is not re-solved as a whole
+/// with integer constraints: each patch's grid is embedded in its own real rectangle, sharing
+/// the border points with its neighbours. A patch with 0 segments
 /// across (collapsed, collapsible_arcs) gets no quads: the points of its two long sides are
 /// glued into one vertex each, kept at a cone or corner. Throws InputError
 /// when the skeleton has no patches or `quantization` does not fit it (sizes, zero arcs,

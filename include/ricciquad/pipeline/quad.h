@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "ricciquad/extract/extract_quads.h"
+#include "ricciquad/extract/untangle.h"
 #include "ricciquad/metrics/hausdorff.h"
 #include "ricciquad/metrics/quad_quality.h"
 #include "ricciquad/metrics/quad_topology.h"
@@ -18,6 +19,11 @@ namespace rq {
 
 /// Largest quad count the pipeline makes (a --size that would give more is refused up front).
 constexpr double kMaxQuads = 20e6;
+
+/// The factors the quad edge is divided by, in turn, while quads fold in 3D (docs/design.md §10):
+/// a quad larger than the surface's curvature where the metric shrinks it folds, and a finer grid
+/// of the same skeleton unfolds it. At most 2× in length (4× the quads), within kMaxQuads.
+constexpr double kDensityRaises[] = {1.0, 1.4142135623730951, 2.0};
 
 /// Choices of the quad pipeline; at most one of `size` and `faces` is set (> 0).
 struct QuadOptions {
@@ -36,6 +42,11 @@ struct QuadResult {
   QuadQuality quality;            // signed against the input surface normal at each quad
   QuadTopology topology;
   Hausdorff hausdorff;            // A = quad mesh, B = input surface
+  /// The quad edge was divided by this to unfold the quads (1, √2 or 2: kDensityRaises).
+  double density_raise = 1;
+  int inverted_at_requested_size = 0;   // folded quads as extracted at the requested size
+  Untangling untangling;                // of the final grid's folded quads (untangle_quads)
+  Warnings warnings;                    // of the quad stages (a density raise)
   std::vector<std::pair<std::string, double>> seconds;   // flatten's stages, then the quad stages
   double total_seconds = 0;
 };
@@ -47,14 +58,19 @@ double uv_scale(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, const Eigen:
 /// Runs flatten (seamless), trace_skeleton, quantize_skeleton with the target size from
 /// `options` (size·uv_scale, target_size_for_faces, or default_target_size), extract_quads,
 /// quad_topology, quad_quality and hausdorff_distance to the input, then
-/// require_valid_quad_mesh. Throws InputError for bad options (both or a non-positive size or
+/// require_valid_quad_mesh. Folded quads are first unfolded by untangle_quads; while some stay
+/// inverted it quantizes, extracts and untangles again with the
+/// quad edge divided by the next of kDensityRaises (a warning gives the new count); when the
+/// last still folds, the error names the inverted quad the metric stretches most and the cone
+/// nearest to it. Throws InputError for bad options (both or a non-positive size or
 /// face count, or a size giving more than kMaxQuads quads), NumericalError when the skeleton
 /// is not all rectangles or a stage fails.
 QuadResult quad_pipeline(const LoadedInput& input, const ConeSpec& cones, const QuadOptions& options = {});
 
 /// Throws NumericalError saying what is wrong unless the quad mesh is conforming and manifold,
-/// has the input's Euler characteristic and boundary-loop count and no inverted quad;
-/// std::logic_error (a bug) when its singular vertices are not exactly the cones and corners.
+/// has the input's Euler characteristic and boundary-loop count and no inverted quad (naming
+/// where they fold and what to change); std::logic_error (a bug) when its singular vertices
+/// are not exactly the cones and corners.
 void require_valid_quad_mesh(const QuadResult& result);
 
 /// Writes the quad mesh (by extension: .obj .off .ply) and, when the paths are not empty, the

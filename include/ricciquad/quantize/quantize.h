@@ -43,8 +43,9 @@ struct Quantization {
 /// whenever the uv lengths satisfy the side equations (a seamless map): the equations are
 /// homogeneous with integer coefficients and have the positive real solution len_a, so they have
 /// a positive rational one, and a multiple of it is integral and ≥ 1. Throws InputError for a
-/// non-rectangular patch, a non-positive/non-finite arc length or target size, NumericalError
-/// when the program has no solution or GLPK finds none within the time limit.
+/// non-rectangular patch, a non-positive/non-finite arc length or target size; std::logic_error
+/// (a bug of the skeleton, exit 1) when the program has no solution; NumericalError when GLPK
+/// finds none within the time limit.
 Quantization quantize_skeleton(const Skeleton& skeleton, double target_size, const QuantizeOptions& options = {});
 
 /// Whether arc a may get 0 segments: a boundary arc at a boundary feature (NodeKind::Feature),
