@@ -26,6 +26,63 @@ void require_side(const std::vector<double>& values, std::size_t count, double l
 
 double cross(const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); }
 
+/// Whether every quad of the (a+1)×(b+1) row-major grid p turns left at all four corners.
+bool all_quads_convex(const Eigen::MatrixX2d& p, int a, int b) {
+  auto index = [&](int i, int j) { return j * (a + 1) + i; };
+  for (int j = 0; j < b; ++j)
+    for (int i = 0; i < a; ++i) {
+      const Eigen::Vector2d q[4] = {p.row(index(i, j)), p.row(index(i + 1, j)), p.row(index(i + 1, j + 1)),
+                                    p.row(index(i, j + 1))};
+      for (int k = 0; k < 4; ++k)
+        if (!(cross(q[(k + 1) % 4] - q[k], q[(k + 3) % 4] - q[k]) > 0)) return false;
+    }
+  return true;
+}
+
+/// The transfinite (Coons) blend of the border: x between the bottom and top points of the
+/// column, y between the left and right points of the row.
+void coons_interior(const GridBorder& border, int a, int b, Eigen::MatrixX2d& p) {
+  for (int j = 1; j < b; ++j)
+    for (int i = 1; i < a; ++i) {
+      const double xi = double(i) / a, eta = double(j) / b;
+      p.row(j * (a + 1) + i) << (1 - eta) * border.bottom_x[static_cast<std::size_t>(i)] +
+                                    eta * border.top_x[static_cast<std::size_t>(i)],
+          (1 - xi) * border.left_y[static_cast<std::size_t>(j)] + xi * border.right_y[static_cast<std::size_t>(j)];
+    }
+}
+
+/// The Tutte embedding of the interior: the weighted graph Laplacian restricted to the interior
+/// points (symmetric positive definite), the border as right-hand side.
+void tutte_interior(const GridBorder& border, int a, int b, Eigen::MatrixX2d& p) {
+  auto index = [&](int i, int j) { return j * (a + 1) + i; };
+  const double wx = std::pow(a / border.width, 2), wy = std::pow(b / border.height, 2);
+  auto unknown = [&](int i, int j) { return (j - 1) * (a - 1) + (i - 1); };
+  const int n = (a - 1) * (b - 1);
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(static_cast<std::size_t>(5 * n));
+  Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(n, 2);
+  for (int j = 1; j < b; ++j)
+    for (int i = 1; i < a; ++i) {
+      const int row = unknown(i, j);
+      entries.emplace_back(row, row, 2 * wx + 2 * wy);
+      const int di[] = {-1, 1, 0, 0}, dj[] = {0, 0, -1, 1};
+      for (int k = 0; k < 4; ++k) {
+        const int ni = i + di[k], nj = j + dj[k];
+        const double w = k < 2 ? wx : wy;
+        if (ni > 0 && ni < a && nj > 0 && nj < b) entries.emplace_back(row, unknown(ni, nj), -w);
+        else rhs.row(row) += w * p.row(index(ni, nj));
+      }
+    }
+  Eigen::SparseMatrix<double> laplacian(n, n);
+  laplacian.setFromTriplets(entries.begin(), entries.end());
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(laplacian);
+  if (solver.info() != Eigen::Success)
+    throw std::logic_error("internal error: extract: the grid Laplacian of a patch did not factorize");
+  const Eigen::MatrixX2d interior = solver.solve(rhs);
+  for (int j = 1; j < b; ++j)
+    for (int i = 1; i < a; ++i) p.row(index(i, j)) = interior.row(unknown(i, j));
+}
+
 }  // namespace
 
 Eigen::MatrixX2d embed_grid(const GridBorder& border) {
@@ -50,45 +107,12 @@ Eigen::MatrixX2d embed_grid(const GridBorder& border) {
   p.row(index(a, 0)) << border.width, 0;
   p.row(index(0, b)) << 0, border.height;
   p.row(index(a, b)) << border.width, border.height;
-  if (a > 1 && b > 1) {
-    // Unknowns: the interior points, (i, j) ↦ (j − 1)(a − 1) + i − 1. The system is the
-    // weighted graph Laplacian restricted to them (symmetric positive definite).
-    const double wx = std::pow(a / border.width, 2), wy = std::pow(b / border.height, 2);
-    auto unknown = [&](int i, int j) { return (j - 1) * (a - 1) + (i - 1); };
-    const int n = (a - 1) * (b - 1);
-    std::vector<Eigen::Triplet<double>> entries;
-    entries.reserve(static_cast<std::size_t>(5 * n));
-    Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(n, 2);
-    for (int j = 1; j < b; ++j)
-      for (int i = 1; i < a; ++i) {
-        const int row = unknown(i, j);
-        entries.emplace_back(row, row, 2 * wx + 2 * wy);
-        const int di[] = {-1, 1, 0, 0}, dj[] = {0, 0, -1, 1};
-        for (int k = 0; k < 4; ++k) {
-          const int ni = i + di[k], nj = j + dj[k];
-          const double w = k < 2 ? wx : wy;
-          if (ni > 0 && ni < a && nj > 0 && nj < b) entries.emplace_back(row, unknown(ni, nj), -w);
-          else rhs.row(row) += w * p.row(index(ni, nj));
-        }
-      }
-    Eigen::SparseMatrix<double> laplacian(n, n);
-    laplacian.setFromTriplets(entries.begin(), entries.end());
-    const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(laplacian);
-    if (solver.info() != Eigen::Success)
-      throw std::logic_error("internal error: extract: the grid Laplacian of a patch did not factorize");
-    const Eigen::MatrixX2d interior = solver.solve(rhs);
-    for (int j = 1; j < b; ++j)
-      for (int i = 1; i < a; ++i) p.row(index(i, j)) = interior.row(unknown(i, j));
-  }
-  for (int j = 0; j < b; ++j)
-    for (int i = 0; i < a; ++i) {
-      const Eigen::Vector2d q[4] = {p.row(index(i, j)), p.row(index(i + 1, j)), p.row(index(i + 1, j + 1)),
-                                    p.row(index(i, j + 1))};
-      for (int k = 0; k < 4; ++k)
-        if (!(cross(q[(k + 1) % 4] - q[k], q[(k + 3) % 4] - q[k]) > 0))
-          throw std::logic_error("internal error: extract: grid quad (" + std::to_string(i) + ", " + std::to_string(j) +
-                                 ") of a Tutte embedding is not convex");
-    }
+  if (a < 2 || b < 2) return p;   // no interior point: the quads between monotone sides are convex
+  coons_interior(border, a, b, p);
+  if (all_quads_convex(p, a, b)) return p;
+  tutte_interior(border, a, b, p);
+  if (!all_quads_convex(p, a, b))
+    throw std::logic_error("internal error: extract: the Tutte embedding of a patch grid has a quad that is not convex");
   return p;
 }
 

@@ -11,6 +11,7 @@
 
 #include "ricciquad/core/error.h"
 #include "ricciquad/extract/untangle.h"
+#include "ricciquad/mesh/intrinsic_geometry.h"
 #include "ricciquad/io/write_mesh.h"
 #include "ricciquad/metrics/face_arrays.h"
 #include "ricciquad/pipeline/report.h"
@@ -71,6 +72,21 @@ std::string fold_site(const QuadResult& r) {
   for (const Cone& c : r.flat.cones.cones)
     if (!nearest || (c.position - centre).norm() < (nearest->position - centre).norm()) nearest = &c;
   if (nearest) out << ", nearest cone: vertex " << nearest->vertex << " (valence " << nearest->valence << ")";
+  // A boundary corner whose prescribed angle is far from the input's: its quad must take the
+  // input's angle there, whatever the map does.
+  const VertexData<double> angle = angle_sums(mesh, corner_angles(mesh, edge_lengths(mesh, r.flat.V)));
+  for (const Cone& c : r.flat.cones.cones) {
+    if (!c.boundary) continue;
+    bool at_fold = false;
+    for (int q = 0; q < r.quads.Q.rows() && !at_fold; ++q)
+      for (int j = 0; j < 4 && r.quality.scaled_jacobian[q] <= 0; ++j)
+        at_fold = at_fold || r.quads.points[static_cast<std::size_t>(r.quads.Q(q, j))].vertex == c.vertex;
+    const double degrees = angle[c.vertex] * 180 / M_PI;
+    if (at_fold && std::abs(degrees - 90.0 * c.valence) > 45)
+      out << "; a folded quad has boundary corner vertex " << c.vertex << " of valence " << c.valence << " ("
+          << 90 * c.valence << " degrees) where the boundary turns through " << std::lround(degrees)
+          << " degrees: give that corner the valence nearest to its angle, or put the corner elsewhere";
+  }
   out << ". Strong distortion comes from cones far from where the surface's holonomy puts them: move or add cones "
          "there, or let ricciquad place them (--cones auto)";
   return out.str();

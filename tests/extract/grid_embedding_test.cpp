@@ -1,5 +1,5 @@
-// Tests of embed_grid: the evenly spaced grid exactly, convex quads where a Coons blend folds,
-// bad borders refused.
+// Tests of embed_grid: the evenly spaced grid exactly, a valid Coons blend kept, convex quads
+// where the Coons blend folds, bad borders refused.
 #include "ricciquad/extract/grid_embedding.h"
 
 #include <gtest/gtest.h>
@@ -70,6 +70,19 @@ TEST(EmbedGrid, BordersParametrizedAtOppositeRatesGiveConvexQuads) {
           (1 - xi) * border.left_y[j] + xi * border.right_y[j];
     }
   EXPECT_LT(smallest_corner(coons, a, b), 0);
+}
+
+TEST(EmbedGrid, AValidCoonsBlendIsKept) {
+  // One pair of sides evenly spaced, the other crowded alike on both sides: the blend is convex
+  // and carries the crowding straight across (x of column i is the bottom's, y of row j the left's).
+  const int a = 5, b = 4;
+  const GridBorder border{2.0, 1.0, even(a, 2), even(a, 2), crowded(b, 1, 2), crowded(b, 1, 2)};
+  const Eigen::MatrixX2d p = embed_grid(border);
+  for (int j = 0; j <= b; ++j)
+    for (int i = 0; i <= a; ++i) {
+      EXPECT_DOUBLE_EQ(p(j * (a + 1) + i, 0), border.bottom_x[i]);
+      EXPECT_DOUBLE_EQ(p(j * (a + 1) + i, 1), border.left_y[j]);
+    }
 }
 
 TEST(EmbedGrid, RandomMonotoneBordersGiveConvexQuads) {

@@ -1,5 +1,5 @@
-// The integer grid of one patch placed in its flat rectangle (docs/design.md §10): a Tutte
-// embedding, so every quad of the grid is convex whatever the border points are.
+// The integer grid of one patch placed in its flat rectangle (docs/design.md §10): a Coons blend
+// of its sides, or a Tutte embedding where that folds, so every quad is convex whatever the border.
 #pragma once
 #include <Eigen/Core>
 #include <vector>
@@ -14,15 +14,18 @@ struct GridBorder {
   std::vector<double> bottom_x, top_x, left_y, right_y;
 };
 
-/// Positions of the (a+1)×(b+1) grid points, row-major (point (i, j) at row j·(a+1) + i): the
-/// border points on the sides, every interior point the weighted mean of its four neighbours
-/// (weight (a/width)² along rows, (b/height)² along columns, so an evenly spaced border gives
-/// the evenly spaced grid exactly). That is Tutte's barycentric embedding (Tutte 1963) with
+/// Positions of the (a+1)×(b+1) grid points, row-major (point (i, j) at row j·(a+1) + i), the
+/// border points on the sides. Inside, the transfinite (Coons) blend of the sides — x between
+/// the bottom and top points of the column, y between the left and right points of the row,
+/// which carries each side's spacing across — when all its quads are convex; it folds when both
+/// pairs of opposite sides are parametrized at different rates (its Jacobian is
+/// x_ξ·y_η − (top − bottom)(right − left)), and then every interior point is the weighted mean of
+/// its four neighbours (weight (a/width)² along rows, (b/height)² along columns; an evenly spaced
+/// border gives the evenly spaced grid exactly): Tutte's barycentric embedding (Tutte 1963) with
 /// positive weights and the border on a convex polygon, whose faces are convex (Floater 2003;
-/// Gortler, Gotsman, Thurston 2006): no quad folds, unlike a transfinite (Coons) blend of
-/// sides parametrized at different rates. Throws InputError for a border that is not strictly
-/// increasing from 0 to the side lengths or sizes that do not match; std::logic_error (a bug)
-/// when round-off leaves a quad not positively oriented.
+/// Gortler, Gotsman, Thurston 2006). Either way no quad folds. Throws InputError for a border
+/// that is not strictly increasing from 0 to the side lengths or sizes that do not match;
+/// std::logic_error (a bug) when round-off leaves a Tutte quad not convex.
 Eigen::MatrixX2d embed_grid(const GridBorder& border);
 
 }  // namespace rq
