@@ -89,7 +89,8 @@ Eigen::MatrixXd quad_surface_normals(const QuadMesh& quads, const Mesh& mesh, co
   return normals;
 }
 
-Untangling untangle_quads(QuadMesh& m, const Mesh& mesh, const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, int sweeps) {
+Untangling untangle_quads(QuadMesh& m, const Mesh& mesh, const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+                          const UntangleOptions& options) {
   Untangling result;
   auto jacobian = [&](int q) {
     Eigen::Vector3d n = Eigen::Vector3d::Zero();
@@ -97,11 +98,22 @@ Untangling untangle_quads(QuadMesh& m, const Mesh& mesh, const Eigen::MatrixXd& 
     return quad_scaled_jacobian(m.V.row(m.Q(q, 0)), m.V.row(m.Q(q, 1)), m.V.row(m.Q(q, 2)), m.V.row(m.Q(q, 3)),
                                 n.normalized());
   };
-  std::vector<int> inverted;
-  for (int q = 0; q < m.Q.rows(); ++q)
-    if (!(jacobian(q) > 0)) inverted.push_back(q);
-  result.inverted_before = result.inverted_after = static_cast<int>(inverted.size());
-  if (inverted.empty()) return result;
+  // The quads to improve (below the target), counting the inverted ones among them.
+  std::vector<int> low;
+  auto find_low = [&](int& inverted) {
+    low.clear();
+    inverted = 0;
+    for (int q = 0; q < m.Q.rows(); ++q) {
+      const double j = jacobian(q);
+      inverted += !(j > 0);
+      if (!(j > options.target_jacobian)) low.push_back(q);
+    }
+  };
+  find_low(result.inverted_before);
+  result.below_target_before = static_cast<int>(low.size());
+  result.inverted_after = result.inverted_before;
+  result.below_target_after = result.below_target_before;
+  if (low.empty()) return result;
   const QuadStar star = quad_star(m);
   const TriangleTree tree(V, F);
   std::set<int> moved;
@@ -110,10 +122,10 @@ Untangling untangle_quads(QuadMesh& m, const Mesh& mesh, const Eigen::MatrixXd& 
     for (int q : star.quads[static_cast<std::size_t>(v)]) worst = std::min(worst, jacobian(q));
     return worst;
   };
-  for (int sweep = 0; sweep < sweeps && !inverted.empty(); ++sweep) {
-    // The free vertices of the inverted quads and of the quads around them.
+  for (int sweep = 0; sweep < options.sweeps && !low.empty(); ++sweep) {
+    // The free vertices of the quads below the target and of the quads around them.
     std::set<int> active;
-    for (int q : inverted)
+    for (int q : low)
       for (int k = 0; k < 4; ++k) {
         const int v = m.Q(q, k);
         active.insert(v);
@@ -163,12 +175,10 @@ Untangling untangle_quads(QuadMesh& m, const Mesh& mesh, const Eigen::MatrixXd& 
         any = true;
       }
     }
-    inverted.clear();
-    for (int q = 0; q < m.Q.rows(); ++q)
-      if (!(jacobian(q) > 0)) inverted.push_back(q);
+    find_low(result.inverted_after);
     if (!any) break;
   }
-  result.inverted_after = static_cast<int>(inverted.size());
+  result.below_target_after = static_cast<int>(low.size());
   result.moved_vertices = static_cast<int>(moved.size());
   return result;
 }

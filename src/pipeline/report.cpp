@@ -148,6 +148,9 @@ std::string quad_report_json(const QuadResult& r) {
   report["quad_mesh"] = quad_mesh_json(r);
   report["untangle"] = {{"inverted_before", r.untangling.inverted_before},
                         {"inverted_after", r.untangling.inverted_after},
+                        {"target_jacobian", UntangleOptions().target_jacobian},
+                        {"below_target_before", r.untangling.below_target_before},
+                        {"below_target_after", r.untangling.below_target_after},
                         {"moved_vertices", r.untangling.moved_vertices}};
   const Hausdorff& h = r.hausdorff;
   report["hausdorff"] = {{"one_sided_to_input", h.a_to_b},

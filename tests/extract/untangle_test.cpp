@@ -78,7 +78,22 @@ TEST(UntangleQuads, LeavesSingularVerticesWhereTheyAre) {
   EXPECT_EQ(u.inverted_after, f.inverted());
 }
 
-TEST(UntangleQuads, AValidMeshIsLeftExactlyAsItIs) {
+TEST(UntangleQuads, RaisesSliversAboveTheTarget) {
+  Fixture f(4);
+  f.move(1 * 5 + 1, 0.37, 0.36);   // quad (1, 1) gets a corner of almost 180°, not folded
+  const auto min_jacobian = [&] {
+    return quad_quality(f.quads.V, f.quads.Q, quad_surface_normals(f.quads, f.mesh, f.surface.V)).min_scaled_jacobian;
+  };
+  ASSERT_EQ(f.inverted(), 0);
+  ASSERT_LT(min_jacobian(), 0.3);
+  const Untangling u = untangle_quads(f.quads, f.mesh, f.surface.V, f.surface.F);
+  EXPECT_EQ(u.inverted_before, 0);
+  EXPECT_GT(u.below_target_before, 0);
+  EXPECT_EQ(u.below_target_after, 0);
+  EXPECT_GT(min_jacobian(), 0.3);
+}
+
+TEST(UntangleQuads, AMeshAboveTheTargetIsLeftExactlyAsItIs) {
   Fixture f(4);
   f.move(1 * 5 + 1, 0.3, 0.2);   // distorted but not folded
   ASSERT_EQ(f.inverted(), 0);
