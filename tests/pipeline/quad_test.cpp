@@ -1,4 +1,4 @@
-// Issue 5, done when: the quad mesh `quad_pipeline` writes for the paper's experiments, read back
+// The quad mesh `quad_pipeline` writes for the paper's experiments, read back
 // from the OBJ and counted here (independently of the report): all quads, manifold, conforming,
 // the input's χ and boundary loops, singular vertices exactly the prescribed cones with their
 // valences, no inverted quad, Hausdorff distance below 1% of the diagonal; --faces and --size.
@@ -134,6 +134,31 @@ TEST_P(QuadDomainExample, IsAValidQuadMeshWithThePrescribedSingularities) {
 INSTANTIATE_TEST_SUITE_P(Paper, QuadDomainExample,
                          testing::Values("rect-holes-1.json", "rect-holes-2.json", "rect-holes-4.json",
                                          "rect-holes-12.json"));
+
+TEST(QuadPipeline, QuadsFoldedNextToARandomlyPlacedConeAreUntangled) {
+  // The rectangle with holes, its four corners and 8 valence-5 cones at random points (from
+  // bench/cone_sweep): the seamless map distorts squares by σ1/σ2 up to 11 next to the cone at
+  // (0.74, 1.72), and as extracted 6 quads fold there.
+  const char* spec = R"({"outer": {"polygon": [[0, 0], [4, 0], [4, 2], [0, 2]]},
+    "holes": [{"circle": {"center": [1, 1], "radius": 0.4}}, {"circle": {"center": [3, 1], "radius": 0.4}}],
+    "target_vertices": 10500, "corners": "auto", "cones": [
+    {"position": [1.8883337024739189, 0.6683704414531195], "valence": 5},
+    {"position": [3.4552071986788517, 0.4974003999650834], "valence": 5},
+    {"position": [2.307615856564233, 0.7988305830764905], "valence": 5},
+    {"position": [3.14464894866269, 1.735034909565189], "valence": 5},
+    {"position": [0.3290196340286951, 0.5094054948429485], "valence": 5},
+    {"position": [0.8379715241760443, 0.3155119929484632], "valence": 5},
+    {"position": [3.602114189134964, 1.578799683020954], "valence": 5},
+    {"position": [0.7404572114368538, 1.7197671390733285], "valence": 5}]})";
+  const LoadedInput input = load_domain(parse_domain_spec(spec, "test"));
+  QuadOptions options;
+  options.faces = 2000;
+  const QuadResult r = expect_valid_quad_mesh(input, input.cones, options);
+  EXPECT_GT(r.untangling.inverted_before, 0);
+  EXPECT_EQ(r.untangling.inverted_after, 0);
+  EXPECT_GT(r.untangling.moved_vertices, 0);
+  EXPECT_EQ(r.density_raise, 1);
+}
 
 class QuadEightExample : public testing::TestWithParam<const char*> {};
 
