@@ -65,10 +65,23 @@ void add_equal_sides(glp_prob* lp, const std::vector<SideDart>& side_a, const st
   glp_set_mat_row(lp, row, static_cast<int>(index.size()) - 1, index.data(), value.data());
 }
 
+/// Adds the row Σ n ≥ 1 over the length columns of `run_arcs`.
+void add_at_least_one_row(glp_prob* lp, const std::vector<int>& run_arcs) {
+  std::vector<int> index{0};
+  std::vector<double> value{0};
+  for (int b : run_arcs) index.push_back(length_column(b)), value.push_back(1);
+  const int row = glp_add_rows(lp, 1);
+  glp_set_row_bnds(lp, row, GLP_LO, 1, 0);
+  glp_set_mat_row(lp, row, static_cast<int>(index.size()) - 1, index.data(), value.data());
+}
+
 /// For every run of boundary arcs through boundary features between two other nodes (corners,
 /// prong ends, seeds; possibly the same one around a loop): the row Σ n ≥ 1, so vanishing
-/// arcs never join two such nodes.
-void add_feature_run_rows(glp_prob* lp, const Skeleton& skeleton) {
+/// arcs never join two such nodes; and the same row for every stretch of the run at least half
+/// a target size long in uv (the shortest from each arc on), so vanishing arcs never glue a
+/// whole quad edge of boundary into one vertex — where the metric shrinks a bent boundary, such a
+/// stretch can be many quads long on the surface.
+void add_feature_run_rows(glp_prob* lp, const Skeleton& skeleton, double target_size) {
   const int arcs = static_cast<int>(skeleton.arcs.size());
   std::vector<int> next_boundary_arc(skeleton.nodes.size(), -1);   // the boundary arc leaving each node
   for (int a = 0; a < arcs; ++a)
@@ -78,17 +91,22 @@ void add_feature_run_rows(glp_prob* lp, const Skeleton& skeleton) {
   for (int a = 0; a < arcs; ++a) {
     const SkeletonArc& first = skeleton.arcs[static_cast<std::size_t>(a)];
     if (first.kind != ArcKind::Boundary || feature(first.from) || !may_vanish(skeleton, a)) continue;
-    std::vector<int> index{0};
-    std::vector<double> value{0};
-    for (int b = a; b >= 0 && static_cast<int>(index.size()) <= arcs;) {
-      index.push_back(length_column(b));
-      value.push_back(1);
+    std::vector<int> run;
+    for (int b = a; b >= 0 && static_cast<int>(run.size()) < arcs;) {
+      run.push_back(b);
       const int to = skeleton.arcs[static_cast<std::size_t>(b)].to;
       b = feature(to) ? next_boundary_arc[static_cast<std::size_t>(to)] : -1;
     }
-    const int row = glp_add_rows(lp, 1);
-    glp_set_row_bnds(lp, row, GLP_LO, 1, 0);
-    glp_set_mat_row(lp, row, static_cast<int>(index.size()) - 1, index.data(), value.data());
+    add_at_least_one_row(lp, run);
+    std::size_t end = 0;
+    double length = 0;   // uv length of run[i, end)
+    for (std::size_t i = 0; i < run.size(); ++i) {
+      while (end < run.size() && length < target_size / 2)
+        length += skeleton.arcs[static_cast<std::size_t>(run[end++])].uv_length;
+      if (length < target_size / 2) break;
+      if (end - i > 1) add_at_least_one_row(lp, std::vector<int>(run.begin() + static_cast<long>(i), run.begin() + static_cast<long>(end)));
+      length -= skeleton.arcs[static_cast<std::size_t>(run[i])].uv_length;
+    }
   }
 }
 
@@ -190,7 +208,7 @@ Quantization quantize_skeleton(const Skeleton& skeleton, double target_size, con
     const double value[] = {0, 1, -1, 1};
     glp_set_mat_row(lp.get(), row, 3, index, value);
   }
-  add_feature_run_rows(lp.get(), skeleton);
+  add_feature_run_rows(lp.get(), skeleton, target_size);
   add_bigon_rows(lp.get(), skeleton);
   for (int p = 0; p < static_cast<int>(skeleton.patches.size()); ++p) {
     const PatchSides sides = patch_sides(skeleton.patches[static_cast<std::size_t>(p)], p);
