@@ -65,6 +65,10 @@ void add_equal_sides(glp_prob* lp, const std::vector<SideDart>& side_a, const st
   glp_set_mat_row(lp, row, static_cast<int>(index.size()) - 1, index.data(), value.data());
 }
 
+/// The longest stretch of boundary, in target sizes, that vanishing arcs may glue into one quad
+/// vertex: features half a quad apart may share one, a whole quad edge may not.
+constexpr double kLongestGluedStretch = 0.75;
+
 /// Adds the row Σ n ≥ 1 over the length columns of `run_arcs`.
 void add_at_least_one_row(glp_prob* lp, const std::vector<int>& run_arcs) {
   std::vector<int> index{0};
@@ -77,11 +81,12 @@ void add_at_least_one_row(glp_prob* lp, const std::vector<int>& run_arcs) {
 
 /// For every run of boundary arcs through boundary features between two other nodes (corners,
 /// prong ends, seeds; possibly the same one around a loop): the row Σ n ≥ 1, so vanishing
-/// arcs never join two such nodes; and the same row for every stretch of the run at least half
-/// a target size long in uv (the shortest from each arc on), so vanishing arcs never glue a
-/// whole quad edge of boundary into one vertex — where the metric shrinks a bent boundary, such a
-/// stretch can be many quads long on the surface.
+/// arcs never join two such nodes; and the same row for every stretch of the run at least
+/// kLongestGluedStretch target sizes long in uv (the shortest from each arc on), so vanishing
+/// arcs never glue most of a quad edge of boundary into one vertex — where the metric shrinks a
+/// bent boundary, such a stretch can be many quads long on the surface.
 void add_feature_run_rows(glp_prob* lp, const Skeleton& skeleton, double target_size) {
+  const double longest = kLongestGluedStretch * target_size;
   const int arcs = static_cast<int>(skeleton.arcs.size());
   std::vector<int> next_boundary_arc(skeleton.nodes.size(), -1);   // the boundary arc leaving each node
   for (int a = 0; a < arcs; ++a)
@@ -101,9 +106,9 @@ void add_feature_run_rows(glp_prob* lp, const Skeleton& skeleton, double target_
     std::size_t end = 0;
     double length = 0;   // uv length of run[i, end)
     for (std::size_t i = 0; i < run.size(); ++i) {
-      while (end < run.size() && length < target_size / 2)
+      while (end < run.size() && length < longest)
         length += skeleton.arcs[static_cast<std::size_t>(run[end++])].uv_length;
-      if (length < target_size / 2) break;
+      if (length < longest) break;
       if (end - i > 1) add_at_least_one_row(lp, std::vector<int>(run.begin() + static_cast<long>(i), run.begin() + static_cast<long>(end)));
       length -= skeleton.arcs[static_cast<std::size_t>(run[i])].uv_length;
     }

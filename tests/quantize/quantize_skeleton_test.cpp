@@ -162,6 +162,18 @@ TEST(QuantizeSkeleton, ArcsAtBoundaryFeaturesMayVanish) {
   EXPECT_EQ(vanished, 2);   // both short arcs; the long one keeps the side's 3 quads
 }
 
+TEST(QuantizeSkeleton, VanishingArcsNeverGlueMostOfAQuadEdge) {
+  // The two short arcs (a quarter of a unit each) are 0.5 long together: at h = 1 both vanish
+  // (above), at h = 0.6 they make 0.83 h of boundary, more than three quarters of a quad edge,
+  // so one of them keeps a segment although rounding would give both 0.
+  const test::TracedCase c = test::rectangle_with_features_near_a_corner();
+  const Quantization q = quantize_skeleton(c.skeleton, 0.6);
+  expect_consistent(c.skeleton, q, 0);
+  int vanished = 0;
+  for (int a = 0; a < static_cast<int>(c.skeleton.arcs.size()); ++a) vanished += q.segments[static_cast<std::size_t>(a)] == 0;
+  EXPECT_EQ(vanished, 1);
+}
+
 TEST(QuantizeSkeleton, VanishingArcsNeverJoinTwoCorners) {
   const test::TracedCase c = test::rectangle_with_features_near_a_corner();
   const Quantization q = quantize_skeleton(c.skeleton, 100.0);   // every target ≪ 1
