@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "ricciquad/conformal/adaptive_ricci_flow.h"
+#include "ricciquad/conformal/linear_scale_factor.h"
 #include "ricciquad/core/error.h"
 #include "ricciquad/field/cross_field.h"
 #include "ricciquad/field/smoothest_field.h"
@@ -21,8 +21,6 @@ namespace rq {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-// The refinement's Ricci flows only measure the spread of u: a loose tolerance suffices.
-constexpr double kSpreadFlowTolerance = 1e-5;
 
 /// One unit of interior curvature, +1 (valence 3) or −1 (valence 5), at a vertex.
 struct Charge {
@@ -204,17 +202,6 @@ class Placement {
   std::vector<Charge> charges_;
 };
 
-/// The log scale factor u of the flat metric with these targets, on the input's vertices.
-VertexData<double> log_scale_factor(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
-                                    const std::vector<std::pair<int, double>>& targets) {
-  RicciFlowOptions flow;
-  flow.tolerance = kSpreadFlowTolerance;
-  const AdaptiveConeMetric metric = adaptive_ricci_flow(V, F, targets, flow);
-  VertexData<double> u(static_cast<std::size_t>(V.rows()));
-  for (int v = 0; v < V.rows(); ++v) u[v] = metric.metric.u[v];
-  return u;
-}
-
 }  // namespace
 
 AutoCones auto_cones(const Mesh& mesh, const Eigen::MatrixXd& V, const AutoConeOptions& options) {
@@ -234,11 +221,11 @@ AutoCones auto_cones(const Mesh& mesh, const Eigen::MatrixXd& V, const AutoConeO
   result.cancelled_pairs = placement.cancel_pairs();
   result.moved = placement.separate();
 
-  const Eigen::MatrixXi F = mesh.faces();
   VertexData<double> u;
-  if (progress) progress("cones: Ricci flow to measure the area distortion");
+  if (progress) progress("cones: linearized conformal factor to measure the area distortion");
   try {
-    u = log_scale_factor(V, F, placement.targets());
+    const LinearScaleFactor scale(mesh, edge_lengths(mesh, V));
+    u = scale.solve(placement.targets());
     result.log_scale_spread = placement.spread(u);
     while (result.log_scale_spread > options.max_log_scale_spread && result.added_pairs < options.max_refinement_rounds) {
       // Positive curvature where the metric shrinks most, negative where it grows most; the
@@ -252,7 +239,7 @@ AutoCones auto_cones(const Mesh& mesh, const Eigen::MatrixXd& V, const AutoConeO
         break;
       }
       placement.add_charge({high, -1});
-      VertexData<double> trial_u = log_scale_factor(V, F, placement.targets());
+      VertexData<double> trial_u = scale.solve(placement.targets());
       const double spread = placement.spread(trial_u);
       if (!(spread < result.log_scale_spread)) {   // kept only while it helps
         placement.remove_last_charges(2);
@@ -264,8 +251,8 @@ AutoCones auto_cones(const Mesh& mesh, const Eigen::MatrixXd& V, const AutoConeO
       if (progress) progress("cones: added a (3, 5) pair; log scale spread " + std::to_string(spread));
     }
   } catch (const NumericalError& e) {
-    // The flow is only a measurement here: a cone set whose flow fails is left as it is and
-    // the pipeline's own flow reports the failure with its full diagnosis.
+    // The factor is only a measurement here: a mesh whose Laplacian is singular keeps its cone
+    // set, and the pipeline's own flow reports the degeneracy with its full diagnosis.
     if (progress) progress(std::string("cones: distortion refinement skipped: ") + e.what());
   }
   result.spread_bound_met = result.log_scale_spread <= options.max_log_scale_spread;

@@ -74,8 +74,6 @@ constexpr double energy_roundoff = 1e-13;
 /// residual at least this much, and kept when it shrinks ‖Θ̂ − Θ‖₂ at least chord_contraction.
 constexpr double reuse_after_contraction = 0.1;
 constexpr double chord_contraction = 0.25;
-/// Largest diagonal shift (relative to the mean diagonal) tried on a singular Hessian.
-constexpr double max_shift = 1e-2;
 
 /// The Newton iteration with its solver state.
 class NewtonFlow {
@@ -131,19 +129,13 @@ class NewtonFlow {
   /// (Levenberg–Marquardt), which keeps the step a descent direction of E.
   void factorize_hessian(const FlowState& s, int iteration) {
     assemble_cotan_laplacian(mesh_, pattern_, corner_cotans(mesh_, s.lengths), hessian_);
-    double mean_diagonal = 0;
-    for (int slot : pattern_.diagonal_slot) mean_diagonal += hessian_[slot] / pattern_.size;
-    for (double shift = max_shift * 1e-12; !solver_.factorize(hessian_); shift *= 100) {
-      ++factorizations_;
-      if (shift > max_shift)
-        throw NumericalError("conformal: at iteration " + std::to_string(iteration) +
-                             " the Hessian is singular at vertex " + std::to_string(solver_.failed_row()) +
-                             " (every triangle around it has degenerated); refine the mesh near that vertex "
-                             "(refine_around_cones) or move the cone away from it");
-      for (int v = 0; v < pattern_.size; ++v)
-        if (!pattern_.pinned[v]) hessian_[pattern_.diagonal_slot[v]] += shift * mean_diagonal;
-    }
-    ++factorizations_;
+    const int done = factorize_with_shift(solver_, pattern_, hessian_);
+    if (done < 0)
+      throw NumericalError("conformal: at iteration " + std::to_string(iteration) +
+                           " the Hessian is singular at vertex " + std::to_string(solver_.failed_row()) +
+                           " (every triangle around it has degenerated); refine the mesh near that vertex "
+                           "(refine_around_cones) or move the cone away from it");
+    factorizations_ += done;
   }
 
   /// Newton direction H⁻¹(Θ − Θ̂) with the current factorization; gauge vertices stay fixed.

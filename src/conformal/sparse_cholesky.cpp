@@ -127,4 +127,17 @@ bool SparseCholesky::factorize(const std::vector<double>& values) {
 
 Eigen::VectorXd SparseCholesky::solve(const Eigen::VectorXd& b) const { return impl_->solve(b); }
 
+int factorize_with_shift(SparseCholesky& solver, const LaplacianPattern& pattern, std::vector<double>& values) {
+  constexpr double max_shift = 1e-2;
+  double mean_diagonal = 0;
+  for (int slot : pattern.diagonal_slot) mean_diagonal += values[static_cast<std::size_t>(slot)] / pattern.size;
+  int factorizations = 1;
+  for (double shift = max_shift * 1e-12; !solver.factorize(values); shift *= 100, ++factorizations) {
+    if (shift > max_shift) return -1;
+    for (int v = 0; v < pattern.size; ++v)
+      if (!pattern.pinned[static_cast<std::size_t>(v)]) values[static_cast<std::size_t>(pattern.diagonal_slot[static_cast<std::size_t>(v)])] += shift * mean_diagonal;
+  }
+  return factorizations;
+}
+
 }  // namespace rq

@@ -46,4 +46,11 @@ class SparseCholesky {
   std::unique_ptr<Backend> impl_;
 };
 
+/// Factorizes the pattern's matrix `values`, and while it is not positive definite adds a
+/// growing multiple of its mean diagonal (1e-14, 1e-12, … up to 1e-2 of it) to the diagonal of
+/// the unpinned rows (Levenberg–Marquardt: a cotan Laplacian with negative weights may be only
+/// semi-definite). Returns the number of factorizations, or −1 when even the largest shift
+/// fails (solver.failed_row() says where).
+int factorize_with_shift(SparseCholesky& solver, const LaplacianPattern& pattern, std::vector<double>& values);
+
 }  // namespace rq
