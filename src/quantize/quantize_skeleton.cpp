@@ -162,6 +162,24 @@ std::vector<char> collapsible_arcs(const Skeleton& skeleton, double target_size)
           const SkeletonArc& arc = skeleton.arcs[static_cast<std::size_t>(d.arc)];
           ok = ok && arc.kind != ArcKind::Boundary && !(singular(arc.from) && singular(arc.to)) && arc.from != arc.to;
         }
+      // Collapsing glues the long sides point by point: never a cone or corner onto the
+      // boundary (it would become a boundary vertex, pinched), nor two boundary runs together.
+      auto touches_boundary = [&](const std::vector<SideDart>& side) {
+        for (const SideDart& d : side)
+          if (skeleton.arcs[static_cast<std::size_t>(d.arc)].kind == ArcKind::Boundary) return true;
+        return false;
+      };
+      auto has_singular = [&](const std::vector<SideDart>& side) {
+        for (const SideDart& d : side) {
+          const SkeletonArc& arc = skeleton.arcs[static_cast<std::size_t>(d.arc)];
+          if (singular(arc.from) || singular(arc.to)) return true;
+        }
+        return false;
+      };
+      const std::vector<SideDart>& side_a = sides[static_cast<std::size_t>(s + 1)];
+      const std::vector<SideDart>& side_b = sides[static_cast<std::size_t>((s + 3) % 4)];
+      if (touches_boundary(side_a) && (has_singular(side_b) || touches_boundary(side_b))) continue;
+      if (touches_boundary(side_b) && has_singular(side_a)) continue;
       if (!ok) continue;
       for (const int side : {s, s + 2})
         for (const SideDart& d : sides[static_cast<std::size_t>(side)]) collapsible[static_cast<std::size_t>(d.arc)] = 1;

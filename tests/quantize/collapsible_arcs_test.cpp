@@ -64,5 +64,18 @@ TEST(CollapsibleArcs, NeverJoinsTwoConesOrCollapsesABoundaryArc) {
   EXPECT_EQ(collapsible_arcs(boundary, 1.0), (std::vector<char>(4, 0)));
 }
 
+TEST(CollapsibleArcs, NeverGluesAConeOntoTheBoundary) {
+  // Long side 0 is a boundary run, long side 2 starts at a cone (node 2): collapsing would glue
+  // the cone onto the boundary, a pinched vertex; with a T-junction there it may collapse.
+  Skeleton s = thin_rectangle(3.0, 0.01, {NodeKind::BoundaryHit, NodeKind::BoundaryHit, NodeKind::Cone, NodeKind::TJunction});
+  s.arcs[0].kind = ArcKind::Boundary;
+  EXPECT_EQ(collapsible_arcs(s, 1.0), (std::vector<char>(4, 0)));
+  s.nodes[2].kind = NodeKind::TJunction;
+  EXPECT_EQ(collapsible_arcs(s, 1.0), (std::vector<char>{0, 1, 0, 1}));
+  // Two boundary runs are never glued together either.
+  s.arcs[2].kind = ArcKind::Boundary;
+  EXPECT_EQ(collapsible_arcs(s, 1.0), (std::vector<char>(4, 0)));
+}
+
 }  // namespace
 }  // namespace rq
