@@ -21,6 +21,11 @@ void print_error(const std::string& command, const std::string& message) {
 
 }  // namespace
 
+std::string internal_error_text(const std::exception& e) {
+  const std::string what = e.what(), prefix = "internal error: ";
+  return (what.rfind(prefix, 0) == 0 ? what : prefix + what) + " (please report this input)";
+}
+
 int run_guarded(const std::string& command, const std::function<int()>& action) {
   try {
     return action();
@@ -31,7 +36,7 @@ int run_guarded(const std::string& command, const std::function<int()>& action) 
     print_error(command, e.what());
     return kNumerical;
   } catch (const std::exception& e) {
-    print_error(command, std::string("internal error: ") + e.what() + " (please report this input)");
+    print_error(command, internal_error_text(e));
     return kInternal;
   } catch (...) {
     print_error(command, "internal error of unknown type (please report this input)");

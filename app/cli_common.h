@@ -1,6 +1,7 @@
 // Shared pieces of the ricciquad subcommands: exit codes, error mapping, progress on stderr.
 #pragma once
 #include <CLI/CLI.hpp>
+#include <exception>
 #include <functional>
 #include <string>
 #include <vector>
@@ -18,6 +19,10 @@ struct Command {
   CLI::App* app = nullptr;
   std::function<int()> run;
 };
+
+/// The message of an unexpected exception (a bug): "internal error: …" once, whether or not the
+/// thrower said it, and a request to report the input.
+std::string internal_error_text(const std::exception& e);
 
 /// Runs `action`, mapping InputError → 3, NumericalError → 4, any other exception → 1, each
 /// with a one-line "ricciquad <command>: error: …" on stderr.

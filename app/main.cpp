@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
       if (c.app->parsed()) return run_guarded(c.app->get_name(), c.run);
     return kUsage;
   } catch (const std::exception& e) {
-    std::cerr << "ricciquad: error: internal error: " << e.what() << " (please report this)" << std::endl;
+    std::cerr << "ricciquad: error: " << internal_error_text(e) << std::endl;
     return kInternal;
   } catch (...) {
     std::cerr << "ricciquad: error: internal error of unknown type (please report this)" << std::endl;

@@ -148,6 +148,11 @@ std::vector<char> collapsible_arcs(const Skeleton& skeleton, double target_size)
     const NodeKind k = skeleton.nodes[static_cast<std::size_t>(node)].kind;
     return k == NodeKind::Cone || k == NodeKind::Corner;
   };
+  auto on_boundary = [&](int node) {
+    const SkeletonNode& n = skeleton.nodes[static_cast<std::size_t>(node)];
+    return n.kind == NodeKind::BoundaryHit || n.kind == NodeKind::Corner || n.kind == NodeKind::LoopPoint ||
+           n.kind == NodeKind::Feature || (n.kind == NodeKind::Seed && n.total_angle < 1.5 * M_PI);
+  };
   for (int p = 0; p < static_cast<int>(skeleton.patches.size()); ++p) {
     const SkeletonPatch& patch = skeleton.patches[static_cast<std::size_t>(p)];
     if (!patch.rectangle) continue;
@@ -160,7 +165,8 @@ std::vector<char> collapsible_arcs(const Skeleton& skeleton, double target_size)
       for (const int side : {s, s + 2})
         for (const SideDart& d : sides[static_cast<std::size_t>(side)]) {
           const SkeletonArc& arc = skeleton.arcs[static_cast<std::size_t>(d.arc)];
-          ok = ok && arc.kind != ArcKind::Boundary && !(singular(arc.from) && singular(arc.to)) && arc.from != arc.to;
+          ok = ok && arc.kind != ArcKind::Boundary && !(singular(arc.from) && singular(arc.to)) && arc.from != arc.to &&
+               !(singular(arc.from) && on_boundary(arc.to)) && !(singular(arc.to) && on_boundary(arc.from));
         }
       // Collapsing glues the long sides point by point: never a cone or corner onto the
       // boundary (it would become a boundary vertex, pinched), nor two boundary runs together.

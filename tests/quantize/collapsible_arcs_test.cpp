@@ -72,6 +72,9 @@ TEST(CollapsibleArcs, NeverGluesAConeOntoTheBoundary) {
   EXPECT_EQ(collapsible_arcs(s, 1.0), (std::vector<char>(4, 0)));
   s.nodes[2].kind = NodeKind::TJunction;
   EXPECT_EQ(collapsible_arcs(s, 1.0), (std::vector<char>{0, 1, 0, 1}));
+  // Nor a short side from a cone to a boundary node.
+  Skeleton corner = thin_rectangle(3.0, 0.01, {NodeKind::TJunction, NodeKind::Cone, NodeKind::Feature, NodeKind::TJunction});
+  EXPECT_EQ(collapsible_arcs(corner, 1.0), (std::vector<char>(4, 0)));
   // Two boundary runs are never glued together either.
   s.arcs[2].kind = ArcKind::Boundary;
   EXPECT_EQ(collapsible_arcs(s, 1.0), (std::vector<char>(4, 0)));

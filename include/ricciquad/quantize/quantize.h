@@ -58,7 +58,8 @@ bool may_vanish(const Skeleton& skeleton, int arc);
 /// whose two opposite sides are both shorter than a quarter of `target_size` while the other two
 /// are at least half of it (a near-saddle connection: two cones whose separatrices run a hair
 /// apart, which no merge distance separates from a real thin patch). Only interior arcs whose
-/// two ends are not both cones or corners qualify, so no two singularities ever collapse, and
+/// two ends are not both cones or corners, nor a cone or corner and a boundary node, qualify, so
+/// no two singularities ever collapse and no cone moves onto the boundary, and
 /// only patches whose long sides, glued, put no cone or corner onto the boundary and join no
 /// two boundary runs. One
 /// row of quads across such a patch would be a sliver that folds; with 0 segments its two long
