@@ -128,6 +128,28 @@ class Placement {
     return high >= low ? high - low : 0.0;
   }
 
+  /// The (+, −) pairs of charges, each + with its nearest − (3D distance), as charge indices.
+  std::vector<std::pair<int, int>> nearest_pairs(const Eigen::MatrixXd& V) const {
+    std::vector<std::pair<int, int>> pairs;
+    for (int i = 0; i < static_cast<int>(charges_.size()); ++i) {
+      if (charges_[static_cast<std::size_t>(i)].sign < 0) continue;
+      int best = -1;
+      for (int j = 0; j < static_cast<int>(charges_.size()); ++j)
+        if (charges_[static_cast<std::size_t>(j)].sign < 0 &&
+            (best < 0 || (V.row(charges_[static_cast<std::size_t>(j)].vertex) - V.row(charges_[static_cast<std::size_t>(i)].vertex)).norm() <
+                             (V.row(charges_[static_cast<std::size_t>(best)].vertex) - V.row(charges_[static_cast<std::size_t>(i)].vertex)).norm()))
+          best = j;
+      if (best >= 0) pairs.emplace_back(i, best);
+    }
+    return pairs;
+  }
+  const std::vector<Charge>& charges() const { return charges_; }
+  void set_charges(std::vector<Charge> charges) {
+    charges_ = std::move(charges);
+    to_cones_ = VertexData<double>(static_cast<std::size_t>(mesh_.nVertices()), kInfinity);
+    for (const Charge& c : charges_) lower_edge_distance(mesh_, lengths_, c.vertex, h_, to_cones_);
+  }
+
   void add_charge(Charge c) {
     charges_.push_back(c);
     lower_edge_distance(mesh_, lengths_, c.vertex, h_, to_cones_);
@@ -226,7 +248,36 @@ AutoCones auto_cones(const Mesh& mesh, const Eigen::MatrixXd& V, const AutoConeO
   try {
     const LinearScaleFactor scale(mesh, edge_lengths(mesh, V));
     u = scale.solve(placement.targets());
-    result.log_scale_spread = placement.spread(u);
+    result.log_scale_spread = result.field_log_scale_spread = placement.spread(u);
+    // Fewest cones within the distortion budget (the bound, or the field's own spread when that
+    // is larger): while removing some (+, −) pair keeps the spread within it, remove the pair
+    // that leaves the smallest spread.
+    const double budget = std::max(options.max_log_scale_spread, result.log_scale_spread);
+    for (bool removed = true; removed;) {
+      removed = false;
+      const std::vector<Charge> before = placement.charges();
+      double best_spread = budget;
+      bool found = false;
+      std::vector<Charge> best;
+      VertexData<double> best_u;
+      for (const auto& [plus, minus] : placement.nearest_pairs(V)) {
+        std::vector<Charge> fewer;
+        for (int i = 0; i < static_cast<int>(before.size()); ++i)
+          if (i != plus && i != minus) fewer.push_back(before[static_cast<std::size_t>(i)]);
+        placement.set_charges(fewer);
+        VertexData<double> trial = scale.solve(placement.targets());
+        const double spread = placement.spread(trial);
+        if (spread <= best_spread) best_spread = spread, best = std::move(fewer), best_u = std::move(trial), found = true;
+      }
+      placement.set_charges(before);
+      if (found) {
+        placement.set_charges(best);
+        u = std::move(best_u);
+        result.log_scale_spread = best_spread;
+        ++result.removed_pairs;
+        removed = true;
+      }
+    }
     while (result.log_scale_spread > options.max_log_scale_spread && result.added_pairs < options.max_refinement_rounds) {
       // Positive curvature where the metric shrinks most, negative where it grows most; the
       // second cone is chosen after the first so the two keep their distance.

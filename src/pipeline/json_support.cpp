@@ -30,6 +30,8 @@ nlohmann::json auto_cones_json(const AutoCones& a) {
   return {{"field_singularities", a.field_singularities}, {"cancelled_pairs", a.cancelled_pairs},
           {"moved", a.moved},
           {"boundary_corners", a.spec.corner_list.size()},
+          {"field_log_scale_spread", a.field_log_scale_spread},
+          {"removed_pairs", a.removed_pairs},
           {"added_pairs", a.added_pairs},
           {"log_scale_spread", a.log_scale_spread},
           {"spread_bound_met", a.spread_bound_met},

@@ -77,7 +77,7 @@ int curvature_units(const ConeSpec& spec) {
 }
 
 TEST(AutoCones, SharedMeshesBalanceGaussBonnetAndKeepTheirDistances) {
-  int checked = 0;
+  int checked = 0, removed = 0;
   for (const std::string& name : test::shared_mesh_names()) {
     const ValidatedMesh m = validate(read_mesh(test::shared_mesh(name)));
     if (!m.ok()) continue;
@@ -105,9 +105,14 @@ TEST(AutoCones, SharedMeshesBalanceGaussBonnetAndKeepTheirDistances) {
       for (std::size_t j = 0; j < i; ++j) EXPECT_GE(d[*a.spec.cones[j].vertex], options.target_edge) << name;
     }
     for (const ConeEntry& c : a.spec.corner_list) EXPECT_TRUE(mesh.isBoundary(Vertex{*c.vertex})) << name;
+    // Pairs go only while the spread stays within budget, and pairs are added only to lower it.
+    if (a.removed_pairs > 0 && a.added_pairs == 0)
+      EXPECT_LE(a.log_scale_spread, std::max(options.max_log_scale_spread, a.field_log_scale_spread) + 1e-12) << name;
+    removed += a.removed_pairs;
     ++checked;
   }
   EXPECT_GE(checked, 10);
+  EXPECT_GT(removed, 0);   // the field's singularities include pairs that do not lower the distortion
 }
 
 }  // namespace

@@ -24,6 +24,8 @@ struct AutoCones {
   int field_singularities = 0;     // vertices where the raw field's valence is not regular
   int cancelled_pairs = 0;         // (+,−) pairs closer than two target edges removed
   int moved = 0;                   // cones moved away from the boundary or another cone
+  double field_log_scale_spread = 0;   // the spread with the field's cones, after clean-up
+  int removed_pairs = 0;           // (+,−) pairs removed because the spread stayed within budget
   int added_pairs = 0;             // (valence 3, valence 5) pairs added for distortion
   double log_scale_spread = 0;     // max u − min u of the final cone set's linearized conformal factor, away from the cones
   bool spread_bound_met = true;    // log_scale_spread ≤ max_log_scale_spread
@@ -41,7 +43,10 @@ struct AutoCones {
 ///     spacing, e.g. a tetrahedron, to the roomiest one, where units stack up to valence 2) (boundary corners stay where the
 ///     turning puts them, however close: cancelling close corners of opposite turning was tried
 ///     and folded quads on mouth.obj without helping robot.obj);
-///  4. while the log scale factor u (LinearScaleFactor: the first Newton step of the Ricci flow,
+///  4. (+, −) pairs are removed, each + with its nearest −, the one leaving the smallest spread
+///     first, while the spread of u (below) stays within max(max_log_scale_spread, the spread
+///     with the field's cones): fewer cones for no more distortion;
+///  5. while the log scale factor u (LinearScaleFactor: the first Newton step of the Ricci flow,
 ///     one back substitution per cone set) spreads more than max_log_scale_spread (over the
 ///     vertices farther than one target edge from every cone, as u is singular at a cone), a
 ///     valence-3 cone where u is smallest and a valence-5 cone where it is largest (Ben-Chen,
