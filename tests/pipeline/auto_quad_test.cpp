@@ -37,7 +37,7 @@ TEST_P(AutoConesQuad, GivesAValidQuadMeshWithExactlyTheAutomaticCones) {
 }
 
 TEST(AutoConesQuad, AQuadMeshWhoseSingularitiesAreNotTheConesIsAnInternalError) {
-  const LoadedInput input = load_input(test::shared_mesh("torus.obj"));
+  const LoadedInput input = load_input(test::shared_mesh("bunny.off"));   // a sphere always has cones
   QuadOptions options;
   options.faces = 2000;
   QuadResult r = quad_pipeline(input, cone_spec_for(input, ""), options);
