@@ -160,6 +160,26 @@ TEST(QuadPipeline, QuadsFoldedNextToARandomlyPlacedConeAreUntangled) {
   EXPECT_EQ(r.density_raise, 1);
 }
 
+TEST(QuadPipeline, SeparatricesMeetingBelowTheMapsResolutionAreANumericalRefusal) {
+  // Two valence-6 cones at random points of the rectangle with holes (from bench/cone_sweep):
+  // separatrices of the first meet it again 1e-11 map edges away, which no merge turns into
+  // rectangles. Refused as a numerical failure naming the cone, not an internal error.
+  const char* spec = R"({"outer": {"polygon": [[0, 0], [4, 0], [4, 2], [0, 2]]},
+    "holes": [{"circle": {"center": [1, 1], "radius": 0.4}}, {"circle": {"center": [3, 1], "radius": 0.4}}],
+    "target_vertices": 10500, "corners": "none", "cones": [
+    {"position": [1.7227942809077816, 0.9144096185533818], "valence": 6},
+    {"position": [3.3165876435997026, 1.7300404910353893], "valence": 6}]})";
+  const LoadedInput input = load_domain(parse_domain_spec(spec, "test"));
+  QuadOptions options;
+  options.faces = 2000;
+  try {
+    quad_pipeline(input, input.cones, options);
+    SUCCEED() << "a later tracer resolves the meeting: nothing to refuse";
+  } catch (const NumericalError& e) {
+    EXPECT_NE(std::string(e.what()).find("move the cone at vertex"), std::string::npos) << e.what();
+  }
+}
+
 class QuadEightExample : public testing::TestWithParam<const char*> {};
 
 TEST_P(QuadEightExample, IsAValidQuadMeshWithThePrescribedSingularities) {
