@@ -65,8 +65,20 @@ InputError error_at_line(const std::string& file, int line, const std::string& p
 
 std::string quoted_token(std::string_view token) {
   constexpr std::size_t kMaxShown = 40;
-  if (token.size() <= kMaxShown) return "'" + std::string(token) + "'";
-  return "'" + std::string(token.substr(0, kMaxShown)) + "...'";
+  const std::string_view shown = token.substr(0, kMaxShown);
+  std::string out = "'";
+  for (const char ch : shown) {
+    const auto byte = static_cast<unsigned char>(ch);
+    if (byte >= 0x20 && byte < 0x7f) {
+      out += ch;
+    } else {   // control and non-ASCII bytes: a terminal must not interpret what a file says
+      static const char* hex = "0123456789abcdef";
+      out += "\\x";
+      out += hex[byte >> 4];
+      out += hex[byte & 15];
+    }
+  }
+  return out + (token.size() > kMaxShown ? "...'" : "'");
 }
 
 }  // namespace rq

@@ -73,6 +73,17 @@ TEST(CommandInfo, PolygonalDoubleTorusIsTriangulatedWithAWarning) {
   EXPECT_TRUE(warned) << r.out;
 }
 
+TEST(CommandInfo, EscapeSequencesInTheFileNeverReachTheTerminal) {
+  const std::string dir = temp_dir();
+  const std::string path = put_file(dir, "garbage.obj", "v 0 0 0\n\x1b[31mBAD\x07 x\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  const CliResult r = run_cli({"info", path});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string all = r.out + r.err;
+  EXPECT_EQ(all.find('\x1b'), std::string::npos) << all;
+  EXPECT_EQ(all.find('\x07'), std::string::npos) << all;
+  EXPECT_TRUE(mentions(all, "\\x1b[31mBAD\\x07")) << all;
+}
+
 TEST(CommandInfo, TextOutputNamesTheFacts) {
   const CliResult r = run_cli({"info", shared_mesh("head.off")});
   ASSERT_EQ(r.exit_code, 0) << r.err;

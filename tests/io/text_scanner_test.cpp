@@ -95,6 +95,8 @@ TEST(ErrorAtLine, NamesFileAndLine) {
 TEST(QuotedToken, ShortensLongTokens) {
   EXPECT_EQ(quoted_token("abc"), "'abc'");
   EXPECT_EQ(quoted_token(std::string(100, 'x')), "'" + std::string(40, 'x') + "...'");
+  EXPECT_EQ(quoted_token("\x1b[31mBAD\x07"), "'\\x1b[31mBAD\\x07'");
+  EXPECT_EQ(quoted_token("caf\xc3\xa9"), "'caf\\xc3\\xa9'");
 }
 
 }  // namespace

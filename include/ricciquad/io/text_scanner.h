@@ -58,7 +58,8 @@ bool parse_integer(std::string_view token, long long& value);
 /// The InputError for a problem on a given line of a text file: "<file> line <n>: <problem>".
 InputError error_at_line(const std::string& file, int line, const std::string& problem);
 
-/// Quotes a token for an error message, shortened when it is long.
+/// Quotes a token for an error message, shortened to 40 bytes when it is long, with every byte
+/// outside printable ASCII written as \xNN (a file's escape sequences never reach a terminal).
 std::string quoted_token(std::string_view token);
 
 }  // namespace rq
