@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -130,15 +131,16 @@ class Placement {
 
   /// The (+, −) pairs of charges, each + with its nearest − (3D distance), as charge indices.
   std::vector<std::pair<int, int>> nearest_pairs(const Eigen::MatrixXd& V) const {
+    auto distance = [&](int i, int j) {
+      return (V.row(charges_[static_cast<std::size_t>(i)].vertex) - V.row(charges_[static_cast<std::size_t>(j)].vertex)).norm();
+    };
     std::vector<std::pair<int, int>> pairs;
-    for (int i = 0; i < static_cast<int>(charges_.size()); ++i) {
+    const int n = static_cast<int>(charges_.size());
+    for (int i = 0; i < n; ++i) {
       if (charges_[static_cast<std::size_t>(i)].sign < 0) continue;
       int best = -1;
-      for (int j = 0; j < static_cast<int>(charges_.size()); ++j)
-        if (charges_[static_cast<std::size_t>(j)].sign < 0 &&
-            (best < 0 || (V.row(charges_[static_cast<std::size_t>(j)].vertex) - V.row(charges_[static_cast<std::size_t>(i)].vertex)).norm() <
-                             (V.row(charges_[static_cast<std::size_t>(best)].vertex) - V.row(charges_[static_cast<std::size_t>(i)].vertex)).norm()))
-          best = j;
+      for (int j = 0; j < n; ++j)
+        if (charges_[static_cast<std::size_t>(j)].sign < 0 && (best < 0 || distance(i, j) < distance(i, best))) best = j;
       if (best >= 0) pairs.emplace_back(i, best);
     }
     return pairs;
@@ -253,12 +255,10 @@ AutoCones auto_cones(const Mesh& mesh, const Eigen::MatrixXd& V, const AutoConeO
     // is larger): while removing some (+, −) pair keeps the spread within it, remove the pair
     // that leaves the smallest spread.
     const double budget = std::max(options.max_log_scale_spread, result.log_scale_spread);
-    for (bool removed = true; removed;) {
-      removed = false;
+    for (;;) {
       const std::vector<Charge> before = placement.charges();
       double best_spread = budget;
-      bool found = false;
-      std::vector<Charge> best;
+      std::optional<std::vector<Charge>> best;
       VertexData<double> best_u;
       for (const auto& [plus, minus] : placement.nearest_pairs(V)) {
         std::vector<Charge> fewer;
@@ -267,16 +267,13 @@ AutoCones auto_cones(const Mesh& mesh, const Eigen::MatrixXd& V, const AutoConeO
         placement.set_charges(fewer);
         VertexData<double> trial = scale.solve(placement.targets());
         const double spread = placement.spread(trial);
-        if (spread <= best_spread) best_spread = spread, best = std::move(fewer), best_u = std::move(trial), found = true;
+        if (spread <= best_spread) best_spread = spread, best = std::move(fewer), best_u = std::move(trial);
       }
-      placement.set_charges(before);
-      if (found) {
-        placement.set_charges(best);
-        u = std::move(best_u);
-        result.log_scale_spread = best_spread;
-        ++result.removed_pairs;
-        removed = true;
-      }
+      placement.set_charges(best ? *best : before);
+      if (!best) break;
+      u = std::move(best_u);
+      result.log_scale_spread = best_spread;
+      ++result.removed_pairs;
     }
     while (result.log_scale_spread > options.max_log_scale_spread && result.added_pairs < options.max_refinement_rounds) {
       // Positive curvature where the metric shrinks most, negative where it grows most; the

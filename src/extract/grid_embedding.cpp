@@ -1,4 +1,4 @@
-// Tutte embedding of a patch's integer grid in its rectangle.
+// A patch's integer grid in its rectangle: the Coons blend, or the Tutte embedding where it folds.
 #include "ricciquad/extract/grid_embedding.h"
 
 #include <Eigen/Sparse>

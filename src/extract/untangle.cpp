@@ -7,6 +7,7 @@
 #include <set>
 #include <vector>
 
+#include "ricciquad/metrics/polygon_edges.h"
 #include "ricciquad/metrics/quad_quality.h"
 #include "ricciquad/metrics/triangle_tree.h"
 
@@ -43,49 +44,38 @@ Eigen::Vector3d barycentric_3d(const Eigen::Vector3d& x, const Eigen::Vector3d& 
 struct QuadStar {
   std::vector<std::vector<int>> quads;       // per vertex: its quads
   std::vector<std::vector<int>> neighbours;  // per vertex: its edge neighbours
-  std::vector<char> fixed;                   // singular or on the quad mesh's boundary
+  std::vector<char> fixed;                   // singular or on the quad mesh's boundary (an edge of one quad)
 };
 
 QuadStar quad_star(const QuadMesh& m) {
-  const int n = static_cast<int>(m.V.rows());
-  QuadStar s{std::vector<std::vector<int>>(static_cast<std::size_t>(n)),
-             std::vector<std::vector<int>>(static_cast<std::size_t>(n)), std::vector<char>(static_cast<std::size_t>(n), 0)};
-  std::vector<std::set<int>> around(static_cast<std::size_t>(n));
-  std::vector<std::vector<int>> edges(static_cast<std::size_t>(n));   // per lower end: the other end, once per quad
+  const std::size_t n = static_cast<std::size_t>(m.V.rows());
+  QuadStar s{std::vector<std::vector<int>>(n), std::vector<std::vector<int>>(n), std::vector<char>(n, 0)};
   for (int q = 0; q < m.Q.rows(); ++q)
-    for (int k = 0; k < 4; ++k) {
-      const int a = m.Q(q, k), b = m.Q(q, (k + 1) % 4);
-      s.quads[static_cast<std::size_t>(a)].push_back(q);
-      around[static_cast<std::size_t>(a)].insert(b);
-      around[static_cast<std::size_t>(b)].insert(a);
-      // A boundary edge has one quad: it appears once as (a, b) and never as (b, a).
-      edges[static_cast<std::size_t>(std::min(a, b))].push_back(std::max(a, b));
-    }
-  for (int v = 0; v < n; ++v) {
-    s.neighbours[static_cast<std::size_t>(v)].assign(around[static_cast<std::size_t>(v)].begin(),
-                                                      around[static_cast<std::size_t>(v)].end());
-    std::vector<int>& e = edges[static_cast<std::size_t>(v)];
-    std::sort(e.begin(), e.end());
-    for (std::size_t i = 0; i < e.size();) {
-      std::size_t j = i;
-      while (j < e.size() && e[j] == e[i]) ++j;
-      if (j - i == 1) s.fixed[static_cast<std::size_t>(v)] = s.fixed[static_cast<std::size_t>(e[i])] = 1;
-      i = j;
-    }
+    for (int k = 0; k < 4; ++k) s.quads[static_cast<std::size_t>(m.Q(q, k))].push_back(q);
+  const EdgeGroups edges = group_polygon_edges(m.Q);
+  for (int g = 0; g < edges.size(); ++g) {
+    const int h = edges.halfedge(g, 0);
+    const int a = polygon_halfedge_tail(m.Q, h), b = polygon_halfedge_head(m.Q, h);
+    s.neighbours[static_cast<std::size_t>(a)].push_back(b);
+    s.neighbours[static_cast<std::size_t>(b)].push_back(a);
+    if (edges.count(g) == 1) s.fixed[static_cast<std::size_t>(a)] = s.fixed[static_cast<std::size_t>(b)] = 1;
   }
   for (int v : m.singular_vertices) s.fixed[static_cast<std::size_t>(v)] = 1;
   return s;
+}
+
+/// The unit surface normal at quad q: the normalized sum of the normals at its four points.
+Eigen::Vector3d quad_surface_normal(const QuadMesh& quads, const Mesh& mesh, const Eigen::MatrixXd& V, int q) {
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();
+  for (int j = 0; j < 4; ++j) n += point_normal(mesh, V, quads.points[static_cast<std::size_t>(quads.Q(q, j))]);
+  return n.normalized();
 }
 
 }  // namespace
 
 Eigen::MatrixXd quad_surface_normals(const QuadMesh& quads, const Mesh& mesh, const Eigen::MatrixXd& V) {
   Eigen::MatrixXd normals(quads.Q.rows(), 3);
-  for (int q = 0; q < quads.Q.rows(); ++q) {
-    Eigen::Vector3d n = Eigen::Vector3d::Zero();
-    for (int j = 0; j < 4; ++j) n += point_normal(mesh, V, quads.points[static_cast<std::size_t>(quads.Q(q, j))]);
-    normals.row(q) = n.normalized().transpose();
-  }
+  for (int q = 0; q < quads.Q.rows(); ++q) normals.row(q) = quad_surface_normal(quads, mesh, V, q).transpose();
   return normals;
 }
 
@@ -93,24 +83,24 @@ Untangling untangle_quads(QuadMesh& m, const Mesh& mesh, const Eigen::MatrixXd& 
                           const UntangleOptions& options) {
   Untangling result;
   auto jacobian = [&](int q) {
-    Eigen::Vector3d n = Eigen::Vector3d::Zero();
-    for (int j = 0; j < 4; ++j) n += point_normal(mesh, V, m.points[static_cast<std::size_t>(m.Q(q, j))]);
     return quad_scaled_jacobian(m.V.row(m.Q(q, 0)), m.V.row(m.Q(q, 1)), m.V.row(m.Q(q, 2)), m.V.row(m.Q(q, 3)),
-                                n.normalized());
+                                quad_surface_normal(m, mesh, V, q));
   };
-  // The quads to improve (below the target), counting the inverted ones among them.
+  // Every quad's scaled Jacobian, kept up to date as vertices move; `low` are the quads at or
+  // below the target.
+  std::vector<double> sj(static_cast<std::size_t>(m.Q.rows()));
+  for (int q = 0; q < m.Q.rows(); ++q) sj[static_cast<std::size_t>(q)] = jacobian(q);
   std::vector<int> low;
-  auto find_low = [&](int& inverted) {
+  auto count = [&](int& inverted, int& below) {
     low.clear();
     inverted = 0;
     for (int q = 0; q < m.Q.rows(); ++q) {
-      const double j = jacobian(q);
-      inverted += !(j > 0);
-      if (!(j > options.target_jacobian)) low.push_back(q);
+      inverted += !(sj[static_cast<std::size_t>(q)] > 0);
+      if (!(sj[static_cast<std::size_t>(q)] > options.target_jacobian)) low.push_back(q);
     }
+    below = static_cast<int>(low.size());
   };
-  find_low(result.inverted_before);
-  result.below_target_before = static_cast<int>(low.size());
+  count(result.inverted_before, result.below_target_before);
   result.inverted_after = result.inverted_before;
   result.below_target_after = result.below_target_before;
   if (low.empty()) return result;
@@ -171,14 +161,14 @@ Untangling untangle_quads(QuadMesh& m, const Mesh& mesh, const Eigen::MatrixXd& 
       m.points[static_cast<std::size_t>(v)] = best_point;
       m.V.row(v) = surface_position(best_point, V).transpose();
       if (best_point.face != old_point.face || best_point.vertex != old_point.vertex || best_point.bary != old_point.bary) {
+        for (int q : star.quads[static_cast<std::size_t>(v)]) sj[static_cast<std::size_t>(q)] = jacobian(q);
         moved.insert(v);
         any = true;
       }
     }
-    find_low(result.inverted_after);
+    count(result.inverted_after, result.below_target_after);
     if (!any) break;
   }
-  result.below_target_after = static_cast<int>(low.size());
   result.moved_vertices = static_cast<int>(moved.size());
   return result;
 }

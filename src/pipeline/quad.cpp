@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -75,14 +76,13 @@ std::string fold_site(const QuadResult& r) {
   // A boundary corner whose prescribed angle is far from the input's: its quad must take the
   // input's angle there, whatever the map does.
   const VertexData<double> angle = angle_sums(mesh, corner_angles(mesh, edge_lengths(mesh, r.flat.V)));
+  std::set<int> at_fold;   // input vertices that are corners of folded quads
+  for (int q = 0; q < r.quads.Q.rows(); ++q)
+    for (int j = 0; j < 4 && r.quality.scaled_jacobian[q] <= 0; ++j)
+      at_fold.insert(r.quads.points[static_cast<std::size_t>(r.quads.Q(q, j))].vertex);
   for (const Cone& c : r.flat.cones.cones) {
-    if (!c.boundary) continue;
-    bool at_fold = false;
-    for (int q = 0; q < r.quads.Q.rows() && !at_fold; ++q)
-      for (int j = 0; j < 4 && r.quality.scaled_jacobian[q] <= 0; ++j)
-        at_fold = at_fold || r.quads.points[static_cast<std::size_t>(r.quads.Q(q, j))].vertex == c.vertex;
     const double degrees = angle[c.vertex] * 180 / M_PI;
-    if (at_fold && std::abs(degrees - 90.0 * c.valence) > 45)
+    if (c.boundary && at_fold.count(c.vertex) && std::abs(degrees - 90.0 * c.valence) > 45)
       out << "; a folded quad has boundary corner vertex " << c.vertex << " of valence " << c.valence << " ("
           << 90 * c.valence << " degrees) where the boundary turns through " << std::lround(degrees)
           << " degrees: give that corner the valence nearest to its angle, or put the corner elsewhere";
@@ -172,10 +172,15 @@ QuadResult quad_pipeline(const LoadedInput& input, const ConeSpec& cones, const 
     r.quads = extract_quads(mesh, r.flat.V, r.flat.seamless_layout, r.skeleton, r.quantization);
     clock.done("extract");
 
-    r.untangling = untangle_quads(r.quads, mesh, r.flat.V, r.flat.F);
-    clock.done("untangle");
     r.quality = quad_quality(r.quads.V, r.quads.Q, quad_surface_normals(r.quads, mesh, r.flat.V));
     clock.done("metrics");
+    r.untangling = Untangling{};   // nothing at or below the target: nothing to move
+    if (!(r.quality.min_scaled_jacobian > UntangleOptions().target_jacobian)) {
+      r.untangling = untangle_quads(r.quads, mesh, r.flat.V, r.flat.F);
+      clock.done("untangle");
+      r.quality = quad_quality(r.quads.V, r.quads.Q, quad_surface_normals(r.quads, mesh, r.flat.V));
+      clock.done("metrics");
+    }
     if (raise == 1) r.inverted_at_requested_size = r.untangling.inverted_before;
     r.density_raise = raise;
     if (r.quality.inverted == 0) break;

@@ -109,7 +109,7 @@ void add_feature_run_rows(glp_prob* lp, const Skeleton& skeleton, double target_
       while (end < run.size() && length < longest)
         length += skeleton.arcs[static_cast<std::size_t>(run[end++])].uv_length;
       if (length < longest) break;
-      if (end - i > 1) add_at_least_one_row(lp, std::vector<int>(run.begin() + static_cast<long>(i), run.begin() + static_cast<long>(end)));
+      add_at_least_one_row(lp, std::vector<int>(run.begin() + static_cast<long>(i), run.begin() + static_cast<long>(end)));
       length -= skeleton.arcs[static_cast<std::size_t>(run[i])].uv_length;
     }
   }
@@ -153,6 +153,18 @@ std::vector<char> collapsible_arcs(const Skeleton& skeleton, double target_size)
     return n.kind == NodeKind::BoundaryHit || n.kind == NodeKind::Corner || n.kind == NodeKind::LoopPoint ||
            n.kind == NodeKind::Feature || (n.kind == NodeKind::Seed && n.total_angle < 1.5 * M_PI);
   };
+  auto touches_boundary = [&](const std::vector<SideDart>& side) {
+    for (const SideDart& d : side)
+      if (skeleton.arcs[static_cast<std::size_t>(d.arc)].kind == ArcKind::Boundary) return true;
+    return false;
+  };
+  auto has_singular = [&](const std::vector<SideDart>& side) {
+    for (const SideDart& d : side) {
+      const SkeletonArc& arc = skeleton.arcs[static_cast<std::size_t>(d.arc)];
+      if (singular(arc.from) || singular(arc.to)) return true;
+    }
+    return false;
+  };
   for (int p = 0; p < static_cast<int>(skeleton.patches.size()); ++p) {
     const SkeletonPatch& patch = skeleton.patches[static_cast<std::size_t>(p)];
     if (!patch.rectangle) continue;
@@ -170,18 +182,6 @@ std::vector<char> collapsible_arcs(const Skeleton& skeleton, double target_size)
         }
       // Collapsing glues the long sides point by point: never a cone or corner onto the
       // boundary (it would become a boundary vertex, pinched), nor two boundary runs together.
-      auto touches_boundary = [&](const std::vector<SideDart>& side) {
-        for (const SideDart& d : side)
-          if (skeleton.arcs[static_cast<std::size_t>(d.arc)].kind == ArcKind::Boundary) return true;
-        return false;
-      };
-      auto has_singular = [&](const std::vector<SideDart>& side) {
-        for (const SideDart& d : side) {
-          const SkeletonArc& arc = skeleton.arcs[static_cast<std::size_t>(d.arc)];
-          if (singular(arc.from) || singular(arc.to)) return true;
-        }
-        return false;
-      };
       const std::vector<SideDart>& side_a = sides[static_cast<std::size_t>(s + 1)];
       const std::vector<SideDart>& side_b = sides[static_cast<std::size_t>((s + 3) % 4)];
       if (touches_boundary(side_a) && (has_singular(side_b) || touches_boundary(side_b))) continue;
@@ -252,9 +252,10 @@ Quantization quantize_skeleton(const Skeleton& skeleton, double target_size, con
   glp_init_smcp(&simplex);
   simplex.msg_lev = GLP_MSG_OFF;
   if (glp_simplex(lp.get(), &simplex) != 0 || glp_get_status(lp.get()) != GLP_OPT)
-    throw std::logic_error("internal error: quantize: the LP relaxation of the arc-length problem has no optimum (" +
-                           std::to_string(skeleton.patches.size()) +
-                           " patches); every arc's deviations are free, so GLPK itself failed");
+    throw std::logic_error("internal error: quantize: even the LP relaxation of the arc-length problem has no "
+                           "solution (" + std::to_string(skeleton.patches.size()) +
+                           " patches): the skeleton's side equations force an arc below its lower bound, which a "
+                           "seamless map's positive arc lengths rule out");
   parm.msg_lev = GLP_MSG_OFF;
   parm.mir_cuts = GLP_ON;    // mixed-integer rounding and Gomory cuts tighten the L1 relaxation
   parm.gmi_cuts = GLP_OFF;   // Gomory cut generation ignores tm_lim and ran for minutes on 100-patch skeletons

@@ -3,7 +3,9 @@
 // to 1e-10.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "cli_fixtures.h"
@@ -76,8 +78,9 @@ TEST(WrittenUv, GenusThreeMeshSeamsAndAngleSumsAgreeToTenDigits) {
     const Eigen::Vector2d e1 = uv(mesh.next(h)) - uv(h), e2 = uv(mesh.prev(h)) - uv(h);
     sum[static_cast<std::size_t>(mesh.tail(h).idx)] += std::atan2(cross(e1, e2), e1.dot(e2));
   }
+  double angle_error = 0, rotation_error = 0, length_error = 0;
   for (int v = 0; v < obj.vertices; ++v)
-    ASSERT_NEAR(sum[static_cast<std::size_t>(v)], target[static_cast<std::size_t>(v)], 1e-10) << "vertex " << v;
+    angle_error = std::max(angle_error, std::abs(sum[static_cast<std::size_t>(v)] - target[static_cast<std::size_t>(v)]));
   int seams = 0;
   for (int c = 0; c < mesh.nCorners(); ++c) {
     const Halfedge h{c}, t = mesh.twin(h);
@@ -85,10 +88,15 @@ TEST(WrittenUv, GenusThreeMeshSeamsAndAngleSumsAgreeToTenDigits) {
     const Eigen::Vector2d a = uv(mesh.next(h)) - uv(h), b = uv(t) - uv(mesh.next(t));   // the edge, tail → head, on both sides
     const double rotation = std::atan2(cross(a, b), a.dot(b));
     const double quarter = std::round(rotation / (M_PI / 2)) * (M_PI / 2);
-    ASSERT_LT(std::abs(rotation - quarter), 1e-10) << "edge of halfedge " << c;
-    ASSERT_LT(std::abs(a.norm() - b.norm()), 1e-10 * extent) << "edge of halfedge " << c;
+    rotation_error = std::max(rotation_error, std::abs(rotation - quarter));
+    length_error = std::max(length_error, std::abs(a.norm() - b.norm()) / extent);
     seams += quarter != 0 || (a - b).norm() > 1e-10 * extent;
   }
+  std::printf("written uv: angle sums %.2g, seam rotations %.2g, seam lengths %.2g (of the uv extent)\n",
+              angle_error, rotation_error, length_error);
+  EXPECT_LT(angle_error, 1e-10);
+  EXPECT_LT(rotation_error, 1e-10);
+  EXPECT_LT(length_error, 1e-10);
   EXPECT_GT(seams, 0);   // a genus-3 surface is cut: some edges do change charts
 }
 

@@ -174,7 +174,7 @@ TEST(QuadPipeline, SeparatricesMeetingBelowTheMapsResolutionAreANumericalRefusal
   options.faces = 2000;
   try {
     quad_pipeline(input, input.cones, options);
-    SUCCEED() << "a later tracer resolves the meeting: nothing to refuse";
+    FAIL() << "refused today; a tracer that merges such meetings makes this a valid case (then test that)";
   } catch (const NumericalError& e) {
     EXPECT_NE(std::string(e.what()).find("move the cone at vertex"), std::string::npos) << e.what();
   }

@@ -21,9 +21,9 @@ struct QuadMesh {
 };
 
 /// Builds the quad mesh of a quantized skeleton: arc grid points at equal uv-length fractions
-/// along each arc (shared by both neighbouring patches), patch interior points by the Tutte
-/// embedding of the patch's integer grid in its uv rectangle with those border points
-/// (embed_grid: every grid quad convex in uv), located on the surface in the patch developed from
+/// along each arc (shared by both neighbouring patches), patch interior points by embed_grid
+/// (the Coons blend of those border points in the patch's uv rectangle, or the Tutte embedding
+/// where the blend folds: every grid quad convex in uv), located on the surface in the patch developed from
 /// `seamless_uv` and placed on V by barycentric coordinates. The map is not re-solved as a whole
 /// with integer constraints: each patch's grid is embedded in its own real rectangle, sharing
 /// the border points with its neighbours. A patch with 0 segments
