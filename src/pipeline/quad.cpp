@@ -92,6 +92,28 @@ std::string fold_site(const QuadResult& r) {
   return out.str();
 }
 
+/// The refusal for a skeleton whose integer lengths do not exist because an arc lies far below
+/// the map's resolution: a node the tracer could not merge into the one it lies on (two
+/// separatrices of a cone meeting it again). Empty when every arc is resolved.
+std::string unresolved_arc_message(const Skeleton& skeleton, double resolution) {
+  for (std::size_t a = 0; a < skeleton.arcs.size(); ++a) {
+    const SkeletonArc& arc = skeleton.arcs[a];
+    if (!(arc.uv_length < 1e-6 * resolution)) continue;
+    const SkeletonNode& from = skeleton.nodes[static_cast<std::size_t>(arc.from)];
+    const SkeletonNode& to = skeleton.nodes[static_cast<std::size_t>(arc.to)];
+    const SkeletonNode& cone = from.kind == NodeKind::Cone ? from : to;
+    std::ostringstream message;
+    message << "skeleton: arc " << a << " from a " << node_kind_name(from.kind) << " to a " << node_kind_name(to.kind)
+            << " is " << arc.uv_length / resolution
+            << " map edges long: separatrices meet at a node the discrete map cannot resolve and no merge of them "
+               "gives integer lengths; move ";
+    if (cone.kind == NodeKind::Cone && cone.point.vertex >= 0) message << "the cone at vertex " << cone.point.vertex << " a little";
+    else message << "the cones a little";
+    return message.str();
+  }
+  return "";
+}
+
 }  // namespace
 
 double uv_scale(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, const Eigen::MatrixXd& uv) {
@@ -131,24 +153,6 @@ QuadResult quad_pipeline(const LoadedInput& input, const ConeSpec& cones, const 
                          " patches are not rectangles (or nodes - arcs + patches != Euler characteristic); "
                          "the seamless map is not accurate enough to quantize, refine the mesh or move the cones");
   }
-  // An arc far below the map's resolution is a node the tracer could not merge into the one it
-  // lies on (two separatrices of a cone meeting it again); its patches would not quantize.
-  const double resolution = median_uv_edge_length(mesh, r.flat.seamless_layout.uv);
-  for (std::size_t a = 0; a < r.skeleton.arcs.size(); ++a) {
-    const SkeletonArc& arc = r.skeleton.arcs[a];
-    if (!(arc.uv_length < 1e-6 * resolution)) continue;
-    const SkeletonNode& from = r.skeleton.nodes[static_cast<std::size_t>(arc.from)];
-    const SkeletonNode& to = r.skeleton.nodes[static_cast<std::size_t>(arc.to)];
-    const SkeletonNode& cone = from.kind == NodeKind::Cone ? from : to;
-    std::ostringstream message;
-    message << "skeleton: arc " << a << " from a " << node_kind_name(from.kind) << " to a " << node_kind_name(to.kind)
-            << " is " << arc.uv_length / resolution
-            << " map edges long: separatrices meet at a node the discrete map cannot resolve and no merge of them "
-               "gives rectangles; move ";
-    if (cone.kind == NodeKind::Cone && cone.point.vertex >= 0) message << "the cone at vertex " << cone.point.vertex << " a little";
-    else message << "the cones a little";
-    throw NumericalError(message.str());
-  }
   clock.done("skeleton");
 
   r.uv_per_input_unit = uv_scale(r.flat.V, r.flat.F, r.flat.uv);
@@ -165,7 +169,13 @@ QuadResult quad_pipeline(const LoadedInput& input, const ConeSpec& cones, const 
       progress(std::to_string(r.quality.inverted) + " of " + std::to_string(r.quads.Q.rows()) +
                " quads folded; raising the density " + format_factor(raise) + "x in length");
     if (progress) progress("quantize: integer lengths of " + std::to_string(r.skeleton.arcs.size()) + " arcs");
-    r.quantization = quantize_skeleton(r.skeleton, h);
+    try {
+      r.quantization = quantize_skeleton(r.skeleton, h);
+    } catch (const std::logic_error&) {
+      const std::string unresolved = unresolved_arc_message(r.skeleton, median_uv_edge_length(mesh, r.flat.seamless_layout.uv));
+      if (unresolved.empty()) throw;   // a skeleton of resolved arcs always has integer lengths
+      throw NumericalError(unresolved);
+    }
     clock.done("quantize");
 
     if (progress) progress("extract: quad grids of " + std::to_string(r.skeleton.patches.size()) + " patches");

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "ricciquad/trace/polyline_pieces.h"
 #include "ricciquad/trace/uv_fan.h"
 
 namespace rq {
@@ -39,7 +40,8 @@ bool same_direction(double a, double b, double total) {
 
 class Merger {
  public:
-  explicit Merger(Skeleton& s) : s_(s), alive_(s.arcs.size(), 1), node_alive_(s.nodes.size(), 1) {}
+  Merger(Skeleton& s, const Mesh& mesh, const CornerData<Eigen::Vector2d>& uv)
+      : s_(s), mesh_(mesh), uv_(uv), alive_(s.arcs.size(), 1), node_alive_(s.nodes.size(), 1) {}
 
   int contract_short_arcs(double distance) {
     std::vector<int> order(s_.arcs.size());
@@ -51,6 +53,16 @@ class Merger {
       if (alive_[static_cast<std::size_t>(a)] && contractible(a)) contract(a), ++contracted;
     }
     return contracted;
+  }
+
+  /// Where two arcs leave a node in one direction but end at different nodes, they are one
+  /// separatrix up to the shorter's far end (a node the longer passes a hair's breadth from):
+  /// the longer then starts there instead. Repeated until no such pair is left; the pairs that
+  /// end at one node are left to remove_duplicates.
+  int zip_parallel_arcs() {
+    int zipped = 0;
+    while (zip_one()) ++zipped;
+    return zipped;
   }
 
   int remove_duplicates() {
@@ -90,6 +102,67 @@ class Merger {
  private:
   SkeletonArc& arc(int a) { return s_.arcs[static_cast<std::size_t>(a)]; }
   SkeletonNode& node(int n) { return s_.nodes[static_cast<std::size_t>(n)]; }
+
+  /// One arc end at a node: the arc, whether it is the arc's `from` end, the direction there.
+  struct ArcEnd {
+    int arc;
+    bool from;
+    double angle;
+  };
+
+  std::vector<std::vector<ArcEnd>> ends_at_nodes() {
+    std::vector<std::vector<ArcEnd>> ends(s_.nodes.size());
+    for (int a = 0; a < static_cast<int>(s_.arcs.size()); ++a) {
+      const SkeletonArc& e = arc(a);
+      if (!alive_[static_cast<std::size_t>(a)] || e.kind == ArcKind::Boundary) continue;
+      ends[static_cast<std::size_t>(e.from)].push_back({a, true, e.from_angle});
+      ends[static_cast<std::size_t>(e.to)].push_back({a, false, e.to_angle});
+    }
+    return ends;
+  }
+
+  bool zip_one() {
+    const std::vector<std::vector<ArcEnd>> ends = ends_at_nodes();
+    for (std::size_t n = 0; n < ends.size(); ++n)
+      for (std::size_t i = 0; i < ends[n].size(); ++i)
+        for (std::size_t j = i + 1; j < ends[n].size(); ++j) {
+          const ArcEnd &p = ends[n][i], &q = ends[n][j];
+          if (p.arc == q.arc || !same_direction(p.angle, q.angle, s_.nodes[n].total_angle)) continue;
+          const bool p_shorter = arc(p.arc).uv_length <= arc(q.arc).uv_length;
+          if (shorten_along(p_shorter ? q : p, p_shorter ? p : q)) return true;
+        }
+    return false;
+  }
+
+  /// Makes arc `longer` start at the far node of arc `shorter`, which leaves the same node in
+  /// the same direction; false (nothing changed) when both end at one node, when the far node
+  /// is not a point a straight line passes (a cone, a corner, the boundary), or when the cut
+  /// polyline would not stay connected on the surface.
+  bool shorten_along(const ArcEnd& longer, const ArcEnd& shorter) {
+    const SkeletonArc& s = arc(shorter.arc);
+    const int far = shorter.from ? s.to : s.from;
+    SkeletonArc& l = arc(longer.arc);
+    if (far == (longer.from ? l.to : l.from) || std::abs(node(far).total_angle - 2 * M_PI) > 1e-9) return false;
+    std::vector<SurfacePoint> points = l.points;   // oriented away from the shared node
+    if (!longer.from) std::reverse(points.begin(), points.end());
+    const std::vector<ArcPiece> pieces = arc_pieces(mesh_, uv_, points, longer.arc);
+    std::size_t first = 1;   // the first point beyond the shorter arc's length
+    for (double along = 0; first < points.size(); ++first) {
+      along += pieces[first - 1].length;
+      if (along > s.uv_length) break;
+    }
+    if (first >= points.size() || common_face(mesh_, node(far).point, points[first]) < 0) return false;
+    std::vector<SurfacePoint> cut{node(far).point};
+    cut.insert(cut.end(), points.begin() + static_cast<std::ptrdiff_t>(first), points.end());
+    const double onward = wrap_angle((shorter.from ? s.to_angle : s.from_angle) + M_PI, 2 * M_PI);
+    if (!longer.from) std::reverse(cut.begin(), cut.end());
+    (longer.from ? l.from : l.to) = far;
+    (longer.from ? l.from_angle : l.to_angle) = onward;
+    l.points = std::move(cut);
+    l.uv_length -= s.uv_length;
+    if (l.kind == ArcKind::Critical) l.kind = ArcKind::Separatrix;
+    return true;
+  }
 
   bool contractible(int a) {
     const SkeletonArc& e = arc(a);
@@ -146,15 +219,19 @@ class Merger {
   }
 
   Skeleton& s_;
+  const Mesh& mesh_;
+  const CornerData<Eigen::Vector2d>& uv_;
   std::vector<char> alive_, node_alive_;
 };
 
 }  // namespace
 
-NodeMerges merge_near_nodes(Skeleton& skeleton, double distance) {
-  Merger merger(skeleton);
+NodeMerges merge_near_nodes(Skeleton& skeleton, double distance, const Mesh& mesh,
+                             const CornerData<Eigen::Vector2d>& uv) {
+  Merger merger(skeleton, mesh, uv);
   NodeMerges result;
   result.contracted_arcs = merger.contract_short_arcs(distance);
+  result.shortened_arcs = merger.zip_parallel_arcs();
   result.duplicate_arcs = merger.remove_duplicates();
   merger.compact();
   return result;

@@ -115,11 +115,12 @@ Skeleton trace_once(const TraceInput& in, const Layout& seamless_uv, const Trace
   std::optional<Skeleton> first_merged;
   for (const double d : distances) {
     Skeleton merged = exact;
-    const NodeMerges merges = merge_near_nodes(merged, d);
+    const NodeMerges merges = merge_near_nodes(merged, d, mesh, seamless_uv.uv);
     merged.merged_nodes = merges.contracted_arcs;
-    merged.duplicate_arcs = merges.duplicate_arcs;
+    merged.duplicate_arcs = merges.duplicate_arcs + merges.shortened_arcs;
     finish_skeleton(mesh, merged);
-    if (merged.all_rectangles || merges.contracted_arcs + merges.duplicate_arcs == 0) return merged;
+    if (merged.all_rectangles || merges.contracted_arcs + merges.shortened_arcs + merges.duplicate_arcs == 0)
+      return merged;
     if (!first_merged) first_merged = std::move(merged);
   }
   finish_skeleton(mesh, exact);

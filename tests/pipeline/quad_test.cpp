@@ -160,10 +160,12 @@ TEST(QuadPipeline, QuadsFoldedNextToARandomlyPlacedConeAreUntangled) {
   EXPECT_EQ(r.density_raise, 1);
 }
 
-TEST(QuadPipeline, SeparatricesMeetingBelowTheMapsResolutionAreANumericalRefusal) {
+TEST(QuadPipeline, SeparatricesMeetingBelowTheMapsResolutionAreMerged) {
   // Two valence-6 cones at random points of the rectangle with holes (from bench/cone_sweep):
-  // separatrices of the first meet it again 1e-11 map edges away, which no merge turns into
-  // rectangles. Refused as a numerical failure naming the cone, not an internal error.
+  // separatrices of the first meet it again 1e-11 map edges away, and a trail passes the second
+  // as closely. Merged (the tiny arcs contracted, the trails that then run along each other
+  // shortened and deduplicated), the skeleton quantizes into a valid mesh (quad_pipeline
+  // checks it).
   const char* spec = R"({"outer": {"polygon": [[0, 0], [4, 0], [4, 2], [0, 2]]},
     "holes": [{"circle": {"center": [1, 1], "radius": 0.4}}, {"circle": {"center": [3, 1], "radius": 0.4}}],
     "target_vertices": 10500, "corners": "none", "cones": [
@@ -172,12 +174,9 @@ TEST(QuadPipeline, SeparatricesMeetingBelowTheMapsResolutionAreANumericalRefusal
   const LoadedInput input = load_domain(parse_domain_spec(spec, "test"));
   QuadOptions options;
   options.faces = 2000;
-  try {
-    quad_pipeline(input, input.cones, options);
-    FAIL() << "refused today; a tracer that merges such meetings makes this a valid case (then test that)";
-  } catch (const NumericalError& e) {
-    EXPECT_NE(std::string(e.what()).find("move the cone at vertex"), std::string::npos) << e.what();
-  }
+  const QuadResult r = quad_pipeline(input, input.cones, options);
+  EXPECT_GT(r.skeleton.merged_nodes, 0);
+  EXPECT_GT(r.skeleton.duplicate_arcs, 0);
 }
 
 class QuadEightExample : public testing::TestWithParam<const char*> {};

@@ -11,15 +11,19 @@ namespace rq {
 /// What merge_near_nodes changed.
 struct NodeMerges {
   int contracted_arcs = 0;   // arcs shorter than the distance whose end nodes became one
+  int shortened_arcs = 0;    // arcs that ran along a shorter one from its start, now starting at its far end
   int duplicate_arcs = 0;    // arcs that ran along another arc between the same node directions
 };
 
 /// Contracts every skeleton arc shorter than `distance` (uv units) whose ends are not both
 /// cones/corners and lie both inside or both on the boundary: the kept node (a cone or corner,
 /// else a boundary feature, if there is one) takes the other node's arcs, their directions carried into its frame by the
-/// straight contracted arc. Then removes every arc that joins the same two node directions as
-/// another arc (both are the same separatrix; a cone-to-cone one becomes Critical), and
-/// renumbers the nodes. Arc lengths, polylines and node degrees are kept consistent.
-NodeMerges merge_near_nodes(Skeleton& skeleton, double distance);
+/// straight contracted arc. Then, where two arcs leave a node in one direction, shortens the
+/// longer to start at the shorter's far node (a T-junction or crossing it passes); removes every
+/// arc that joins the same two node directions as another arc (both are the same separatrix; a
+/// cone-to-cone one becomes Critical), and renumbers the nodes. Arc lengths (in the per-corner
+/// map `uv` of `mesh`), polylines and node degrees are kept consistent.
+NodeMerges merge_near_nodes(Skeleton& skeleton, double distance, const Mesh& mesh,
+                            const CornerData<Eigen::Vector2d>& uv);
 
 }  // namespace rq

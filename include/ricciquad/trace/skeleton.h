@@ -86,7 +86,7 @@ struct Skeleton {
   int t_junctions = 0;
   int critical_arcs = 0;
   int merged_nodes = 0;      // nodes merged into a nearby node (TraceOptions::merge_fraction)
-  int duplicate_arcs = 0;    // traced arcs dropped because they ran along another one
+  int duplicate_arcs = 0;    // traced arcs dropped or shortened because they ran along another one
   int seeds = 0;             // regular vertices traced like cones to cut a cylinder or torus open
   bool all_rectangles = false;   // every patch a rectangle and nodes − arcs + patches == χ
   Warnings warnings;
