@@ -80,6 +80,10 @@ nlohmann::json parse_text(const std::string& text, const std::string& where) {
     const std::size_t colon = reason.find(": ", reason.find("parse error"));
     if (colon != std::string::npos) reason = reason.substr(colon + 2);
     throw InputError(where + ": JSON syntax error at " + line_and_column(text, e.byte) + ": " + reason);
+  } catch (const nlohmann::json::out_of_range& e) {   // a number literal beyond the double range
+    std::string reason = e.what();
+    reason = reason.substr(reason.find(']') + 1);
+    throw InputError(where + ": JSON number out of range:" + reason + " (numbers must lie within ±1.7e308)");
   }
 }
 

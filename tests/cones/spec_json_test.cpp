@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "ricciquad/core/error.h"
+#include "test_support.h"
 
 namespace rq {
 namespace {
@@ -35,6 +36,13 @@ TEST(SpecJson, SyntaxErrorsCountLinesFromOne) {
     EXPECT_NE(std::string(e.what()).find("f.json: JSON syntax error at line 2, column 5"), std::string::npos)
         << e.what();
   }
+}
+
+TEST(SpecJson, NumbersBeyondTheDoubleRangeAreInputErrors) {
+  const std::string message =
+      test::input_error_message([] { spec_json::parse_text("{\"a\": [1,\n 1e309]}", "f.json"); });
+  EXPECT_NE(message.find("f.json: JSON number out of range: number overflow parsing '1e309'"), std::string::npos)
+      << message;
 }
 
 TEST(SpecJson, FormatsNumbersShortly) {
