@@ -78,14 +78,35 @@ double signed_distance_to_hole(const DomainHole& h, const Eigen::Vector2d& q) {
   return point_in_polygon(h.polygon, q) ? -d : d;
 }
 
-/// Whether an edge of A crosses or touches an edge of B.
-bool outlines_meet(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B) {
+/// Whether an edge of A crosses or touches an edge of B, or the outlines come within `eps` (for
+/// outlines that do not cross, a closest pair of points has a vertex of A or of B in it).
+bool outlines_meet(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double eps) {
   for (int i = 0; i < A.rows(); ++i)
     for (int j = 0; j < B.rows(); ++j)
       if (segments_intersect(A.row(i).transpose(), A.row((i + 1) % A.rows()).transpose(), B.row(j).transpose(),
                              B.row((j + 1) % B.rows()).transpose()))
         return true;
+  for (int i = 0; i < A.rows(); ++i)
+    if (distance_to_polygon(B, A.row(i).transpose()) <= eps) return true;
+  for (int j = 0; j < B.rows(); ++j)
+    if (distance_to_polygon(A, B.row(j).transpose()) <= eps) return true;
   return false;
+}
+
+/// Refuses a simple polygon whose point comes within `eps` of an edge it is not on: a spike or
+/// wedge thinner than the tolerance, which the triangulation cannot resolve.
+void check_clearance(const Eigen::MatrixXd& P, const std::string& context, double eps) {
+  const int n = static_cast<int>(P.rows());
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j) {
+      if (j == k || (j + 1) % n == k) continue;   // the two edges at point k
+      const double d = point_segment_distance(P.row(k).transpose(), P.row(j).transpose(), P.row((j + 1) % n).transpose());
+      if (d <= eps)
+        throw InputError(context + ": point " + std::to_string(k) + " " + point_text(P.row(k).transpose()) + " is " +
+                         format(d) + " from edge " + std::to_string(j) + " (point " + std::to_string(j) + " → " +
+                         std::to_string((j + 1) % n) + "), within the tolerance " + format(eps) +
+                         ": the outline nearly touches itself; move the point away or remove it");
+    }
 }
 
 /// Whether two holes overlap or touch (closer than `eps`).
@@ -95,7 +116,7 @@ bool holes_meet(const DomainHole& a, const DomainHole& b, double eps) {
   // A polygon inside a circle has its outline within the radius, so one distance test suffices.
   if (ca) return signed_distance_to_hole(b, a.center) <= a.radius + eps;
   if (cb) return signed_distance_to_hole(a, b.center) <= b.radius + eps;
-  return outlines_meet(a.polygon, b.polygon) || point_in_polygon(a.polygon, b.polygon.row(0).transpose()) ||
+  return outlines_meet(a.polygon, b.polygon, eps) || point_in_polygon(a.polygon, b.polygon.row(0).transpose()) ||
          point_in_polygon(b.polygon, a.polygon.row(0).transpose());
 }
 
@@ -103,7 +124,7 @@ void require_inside_outer(const DomainSpec& spec, const DomainHole& h, const std
   const bool circle = h.polygon.rows() == 0;
   const bool inside = circle ? point_in_polygon(spec.outer, h.center) &&
                                    distance_to_polygon(spec.outer, h.center) > h.radius + eps
-                             : !outlines_meet(spec.outer, h.polygon) && point_in_polygon(spec.outer, h.polygon.row(0).transpose());
+                             : !outlines_meet(spec.outer, h.polygon, eps) && point_in_polygon(spec.outer, h.polygon.row(0).transpose());
   if (!inside)
     throw InputError(label + " is not strictly inside the outer polygon: move or shrink it so it "
                      "stays clear of the outer boundary");
@@ -200,7 +221,10 @@ void check_domain_spec(const DomainSpec& spec, const std::string& where) {
     }
   }
   const double eps = domain_tolerance(spec);
+  check_clearance(spec.outer, where + ": outer.polygon", eps);
   for (std::size_t i = 0; i < spec.holes.size(); ++i) {
+    if (spec.holes[i].polygon.rows() > 0)
+      check_clearance(spec.holes[i].polygon, where + ": holes[" + std::to_string(i) + "].polygon", eps);
     require_inside_outer(spec, spec.holes[i], where + ": holes[" + std::to_string(i) + "]", eps);
     for (std::size_t j = 0; j < i; ++j)
       if (holes_meet(spec.holes[j], spec.holes[i], eps))

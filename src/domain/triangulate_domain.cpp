@@ -283,6 +283,9 @@ DomainMesh triangulate_domain(const DomainSpec& spec, const ProgressSink& progre
   constexpr double kGmshSizeFactor = 1.015;
   const auto size_for = [&](double n) { return kGmshSizeFactor * mesh_size_for_vertices(spec, static_cast<int>(n)); };
   double h = spec.mesh_size > 0 ? spec.mesh_size : size_for(spec.target_vertices);
+  // A size beyond the domain's extent asks for the coarsest mesh, and Gmsh returns degenerate
+  // triangles for sizes many orders larger (a mesh_size of 1e10 on a unit square): cap it.
+  h = std::min(h, (spec.outer.colwise().maxCoeff() - spec.outer.colwise().minCoeff()).norm());
   if (expected_vertices(spec, h) > kMaxDomainVertices)
     throw InputError("domain: mesh size " + spec_json::format(h) + " would give more than " +
                      std::to_string(kMaxDomainVertices) + " vertices: use a larger mesh_size");

@@ -69,6 +69,9 @@ TEST(DomainSpec, RefusesBadPolygons) {
   EXPECT_NE(e.find("point 2 repeats point 1"), std::string::npos) << e;
   e = error_of(R"({"outer": {"polygon": [[0, 0], [1, 0], [1, 1, 2]]}})");
   EXPECT_NE(e.find("outer.polygon[2] must be a planar point"), std::string::npos) << e;
+  e = error_of(R"({"outer": {"polygon": [[0, 0], [3, 0], [3, 1], [1e-60, 1], [1, 3], [0, 3]]}})");
+  EXPECT_NE(e.find("outer.polygon: point 3 (1e-60, 1) is 1e-60 from edge 5 (point 5 → 0)"), std::string::npos) << e;
+  EXPECT_NE(e.find("nearly touches itself"), std::string::npos) << e;
   e = error_of(R"({"outer": {"polygon": [[0, 0], [1e200, 0], [0, 1]]}})");
   EXPECT_NE(e.find("outer.polygon has a coordinate that is not finite or beyond ±1e9"), std::string::npos) << e;
 }
@@ -89,6 +92,11 @@ TEST(DomainSpec, RefusesHolesOutsideOrOverlapping) {
   e = error_of("{" + kOuter +
                R"(, "holes": [{"polygon": [[0.5, 0.5], [1.5, 0.5], [1.5, 1.5], [0.5, 1.5]]}, {"polygon": [[1, 1], [2, 1], [2, 1.8]]}]})");
   EXPECT_NE(e.find("holes[0] and holes[1] overlap"), std::string::npos) << e;
+  e = error_of("{" + kOuter + R"(, "holes": [{"polygon": [[0.5, 1e-14], [1, 0.5], [0.5, 0.5]]}]})");
+  EXPECT_NE(e.find("holes[0] is not strictly inside"), std::string::npos) << e;
+  e = error_of("{" + kOuter +
+               R"(, "holes": [{"polygon": [[0.5, 0.5], [1, 0.5], [1, 1], [0.5, 1]]}, {"polygon": [[1.000000000001, 0.5], [1.5, 0.5], [1.5, 1]]}]})");
+  EXPECT_NE(e.find("holes[0] and holes[1] overlap or touch"), std::string::npos) << e;
   e = error_of("{" + kOuter + R"(, "holes": [{"circle": {"center": [1, 1], "radius": -1}}]})");
   EXPECT_NE(e.find("holes[0].circle.radius must be > 0"), std::string::npos) << e;
   EXPECT_NE(e.find("got -1"), std::string::npos) << e;

@@ -95,6 +95,18 @@ TEST(TriangulateDomain, MeshSizeGivesAboutTheExpectedVertexCount) {
   EXPECT_NEAR(static_cast<double>(d.V.rows()), expected_vertices(spec, 0.05), 0.1 * expected_vertices(spec, 0.05));
 }
 
+TEST(TriangulateDomain, AMeshSizeFarBeyondTheDomainGivesItsCoarsestMesh) {
+  const char* const spec_text = R"({"outer": {"polygon": [[0, 0], [3, 0], [3, 1], [1, 1], [1, 3], [0, 3]]},
+                                    "holes": [{"polygon": [[0.25, 0.25], [0.75, 0.25], [0.75, 0.75], [0.25, 0.75]]}],
+                                    "mesh_size": 8381069655,
+                                    "corners": [{"position": [0, 0], "valence": 1}, {"position": [1, 1], "valence": 3}]})";
+  const DomainMesh d = triangulate_domain(parse_domain_spec(spec_text, "test"));
+  const Topology t = topology(Mesh(static_cast<int>(d.V.rows()), d.F), d.V);
+  EXPECT_EQ(t.vertices, 10);   // the outline's points only
+  EXPECT_EQ(t.euler, 0);
+  EXPECT_EQ(t.boundary_loop_sizes.size(), 2u);
+}
+
 TEST(TriangulateDomain, RefusesSpecsWithoutSizeOrWithVertexCones) {
   DomainSpec spec = parse_domain_spec(R"({"outer": {"polygon": [[0, 0], [1, 0], [0, 1]]}, "target_vertices": 50})", "t");
   spec.target_vertices = 0;

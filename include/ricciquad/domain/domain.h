@@ -39,8 +39,10 @@ DomainSpec parse_domain_spec(const std::string& json_text, const std::string& wh
 /// Reads and parses a domain-spec file.
 DomainSpec read_domain_spec(const std::string& path);
 /// The geometric checks of parse_domain_spec for a spec built in code (triangulate_domain runs
-/// them too): valid polygons and circles, holes strictly inside and disjoint, cones strictly
-/// inside, corners on the boundary, exactly one size setting within kMaxDomainVertices.
+/// them too): valid polygons and circles, no polygon point within domain_tolerance() of an edge
+/// it is not on, holes strictly inside and disjoint (clear of each other and of the outer
+/// boundary by more than domain_tolerance()), cones strictly inside, corners on the boundary,
+/// exactly one size setting within kMaxDomainVertices.
 /// Throws InputError prefixed by `where`.
 void check_domain_spec(const DomainSpec& spec, const std::string& where);
 /// Distance under which a point counts as on the boundary (or two points as one): 1e-6 times
