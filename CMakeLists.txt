@@ -10,6 +10,15 @@ endif()
 
 option(RICCIQUAD_TESTS "Build the GoogleTest suites" ON)
 option(RICCIQUAD_BENCH "Build the benchmarks" ON)
+option(RICCIQUAD_SANITIZE "Instrument every target (library, CLI, tests) with AddressSanitizer and UBSan" OFF)
+
+# The sanitizer build (scripts/test-sanitize, docs/design.md §13): set before any target so the
+# library, the CLI, the tests and the fuzz drivers are all instrumented; any UB report aborts.
+if(RICCIQUAD_SANITIZE)
+  set(RQ_SANITIZE_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(${RQ_SANITIZE_FLAGS})
+  add_link_options(${RQ_SANITIZE_FLAGS})
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json REQUIRED)

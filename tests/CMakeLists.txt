@@ -19,7 +19,8 @@ foreach(dir ${RQ_TEST_DIRS})
       target_link_libraries(test_${stage} PRIVATE ricciquad_core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
       target_compile_definitions(test_${stage} PRIVATE ${RQ_TEST_DEFINES})
       add_dependencies(test_${stage} ricciquad)
-      gtest_discover_tests(test_${stage} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+      # Labelled by stage, so a subset (e.g. the sanitizer run's) is chosen with ctest -L.
+      gtest_discover_tests(test_${stage} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${stage})
     endif()
   endif()
 endforeach()
@@ -33,3 +34,6 @@ add_test(NAME browser_html_view
          COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/html_view.test.mjs
                  $<TARGET_FILE:rq_browser_pages> ${CMAKE_SOURCE_DIR}/examples)
 set_tests_properties(browser_html_view PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# The fuzz drivers and their CTest cases (tests/fuzz/CMakeLists.txt).
+add_subdirectory(fuzz)
