@@ -152,8 +152,12 @@ Untangling untangle_quads(QuadMesh& m, const Mesh& mesh, const Eigen::MatrixXd& 
         // Off the surface by more than half the step: another sheet; not taken.
         if (c.squared_distance > 0.25 * (target - x).squaredNorm()) continue;
         const int f = c.triangle;
-        m.points[static_cast<std::size_t>(v)] =
+        const SurfacePoint p =
             face_point(f, face_vertex_indices(mesh, f), barycentric_3d(c.point, V.row(F(f, 0)), V.row(F(f, 1)), V.row(F(f, 2))));
+        // Projected onto the boundary (barycentric_3d clamps to exact zeros): the target lies off
+        // a planar or open surface, and an inner vertex there would touch the quad mesh's boundary.
+        if (on_mesh_boundary(mesh, p)) continue;
+        m.points[static_cast<std::size_t>(v)] = p;
         m.V.row(v) = surface_position(m.points[static_cast<std::size_t>(v)], V).transpose();
         const double worst = worst_at(v);
         if (worst > best) best = worst, best_point = m.points[static_cast<std::size_t>(v)];

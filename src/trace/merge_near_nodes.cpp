@@ -12,6 +12,7 @@ namespace rq {
 namespace {
 
 constexpr double kSameDirection = 1e-6;   // radians: node directions are exact quarter turns apart
+constexpr std::size_t kMostContractedPoints = 4;   // polyline points of an arc the map cannot resolve
 
 bool singular(const SkeletonNode& n) { return n.kind == NodeKind::Cone || n.kind == NodeKind::Corner; }
 
@@ -166,7 +167,10 @@ class Merger {
 
   bool contractible(int a) {
     const SkeletonArc& e = arc(a);
-    if (e.from == e.to) return false;
+    // An arc across more than a few faces is one the map resolves, however short in uv: where
+    // the metric shrinks the surface (a boundary corner the cones straighten), the median uv
+    // edge spans many faces there.
+    if (e.from == e.to || e.points.size() > kMostContractedPoints) return false;
     const SkeletonNode &p = node(e.from), &q = node(e.to);
     return !(prong_origin(p) && prong_origin(q)) && on_boundary(p) == on_boundary(q);
   }

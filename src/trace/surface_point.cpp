@@ -37,4 +37,13 @@ Eigen::Vector3d surface_position(const SurfacePoint& point, const Eigen::MatrixX
   return x;
 }
 
+bool on_mesh_boundary(const Mesh& mesh, const SurfacePoint& point) {
+  if (point.vertex >= 0) return mesh.isBoundary(Vertex{point.vertex});
+  for (int i = 0; i < 3; ++i) {   // corner i of the face is vertex i of its halfedge 3f + i
+    if (point.bary[i] == 1 && mesh.isBoundary(mesh.vertex(Face{point.face}, i))) return true;
+    if (point.bary[i] == 0 && mesh.isBoundary(mesh.edge(Halfedge{3 * point.face + (i + 1) % 3}))) return true;
+  }
+  return false;
+}
+
 }  // namespace rq

@@ -164,17 +164,14 @@ TEST(QuadPipeline, SeparatricesMeetingBelowTheMapsResolutionAreMerged) {
   // Two valence-6 cones at random points of the rectangle with holes (from bench/cone_sweep):
   // separatrices of the first meet it again 1e-11 map edges away, and a trail passes the second
   // as closely. Merged (the tiny arcs contracted, the trails that then run along each other
-  // shortened and deduplicated), the skeleton quantizes into a valid mesh (quad_pipeline
-  // checks it).
+  // shortened and deduplicated), the skeleton quantizes into a valid mesh.
   const char* spec = R"({"outer": {"polygon": [[0, 0], [4, 0], [4, 2], [0, 2]]},
     "holes": [{"circle": {"center": [1, 1], "radius": 0.4}}, {"circle": {"center": [3, 1], "radius": 0.4}}],
     "target_vertices": 10500, "corners": "none", "cones": [
     {"position": [1.7227942809077816, 0.9144096185533818], "valence": 6},
     {"position": [3.3165876435997026, 1.7300404910353893], "valence": 6}]})";
   const LoadedInput input = load_domain(parse_domain_spec(spec, "test"));
-  QuadOptions options;
-  options.faces = 2000;
-  const QuadResult r = quad_pipeline(input, input.cones, options);
+  const QuadResult r = expect_valid_quad_mesh(input, input.cones);   // default size: within 1 % Hausdorff
   EXPECT_GT(r.skeleton.merged_nodes, 0);
   EXPECT_GT(r.skeleton.duplicate_arcs, 0);
 }
@@ -228,9 +225,11 @@ TEST(QuadPipeline, AnAnnulusWithoutConesIsSeededOnItsLoops) {
   EXPECT_GE(bigons, 2);
 }
 
-TEST(QuadPipeline, AMergeThatWouldPinchAPatchFallsBackToTheExactSkeleton) {
-  // Genus 3 with eight farthest-point cones of valence 6: merging the near nodes pinches one
-  // thin patch (a bigon), so the tracer keeps the exactly traced skeleton, which is rectangular.
+TEST(QuadPipeline, MergesOnAGenusThreeMeshKeepItsThinPatches) {
+  // Genus 3 with eight farthest-point cones of valence 6: one thin patch is only a few map
+  // edges wide. Contracting its short sides would pinch it into a bigon; they run across more
+  // faces than a node the map cannot resolve would, so they stay, and the merged skeleton (two
+  // other near nodes merged) is rectangular, as is the exactly traced one.
   const LoadedInput input = load_input(test::shared_mesh("3holes.off"));
   const std::string cones = test::temp_dir() + "/3holes.cones.json";
   test::write_text(cones, R"({"cones": [{"vertex": 3254, "valence": 6}, {"vertex": 1671, "valence": 6},
@@ -240,7 +239,7 @@ TEST(QuadPipeline, AMergeThatWouldPinchAPatchFallsBackToTheExactSkeleton) {
   const Mesh mesh(static_cast<int>(flat.V.rows()), flat.F);
   const Skeleton s = trace_skeleton(mesh, flat.seamless_layout, flat.cut, flat.cones.valence);
   EXPECT_TRUE(s.all_rectangles);
-  EXPECT_EQ(s.merged_nodes, 0);
+  EXPECT_EQ(s.merged_nodes, 2);
   TraceOptions exact;
   exact.merge_fraction = 0;
   EXPECT_TRUE(trace_skeleton(mesh, flat.seamless_layout, flat.cut, flat.cones.valence, exact).all_rectangles);

@@ -200,6 +200,21 @@ TEST(MergeNearNodes, KeepsShortArcsTheRuleExcludes) {
   EXPECT_EQ(s.arcs.size(), 3u);
 }
 
+TEST(MergeNearNodes, AnArcAcrossManyFacesIsResolvedHoweverShortInUv) {
+  // Two boundary features 1e-9 apart in uv, but the boundary between them runs along 6 mesh
+  // edges: where the metric shrinks a boundary that much, the map still tells them apart.
+  Skeleton s;
+  const int A = add_node(s, NodeKind::Feature, M_PI);
+  const int B = add_node(s, NodeKind::Feature, M_PI);
+  add_arc(s, A, 0.0, B, M_PI, 1e-9, ArcKind::Boundary);
+  s.arcs.back().points.resize(7);
+  add_arc(s, B, 0.0, A, M_PI, 5.0, ArcKind::Boundary);
+  const NodeMerges m = merge(s, 1e-6);
+  EXPECT_EQ(m.contracted_arcs, 0);
+  EXPECT_EQ(s.nodes.size(), 2u);
+  (void)A, (void)B;
+}
+
 TEST(MergeNearNodes, ABoundaryHitBesideACornerBecomesTheCorner) {
   // Corner C (valence 3, 3π/2); a boundary arc C→H of length 1e-9 to a prong's boundary hit H;
   // H's prong arrives at π/2 in H's frame (perpendicular to the boundary) and the boundary goes on.

@@ -23,5 +23,18 @@ TEST(SurfacePoint, PositionOfVertexAndFacePoints) {
   EXPECT_EQ(p.vertex, -1);
 }
 
+TEST(SurfacePoint, OnTheBoundaryOnlyOnBoundaryEdgesAndVertices) {
+  // Two triangles (0,1,2) and (0,2,3) of the unit square: the diagonal 0–2 is their only
+  // interior edge, and every vertex is on the boundary.
+  const Mesh mesh(4, (Eigen::MatrixXi(2, 3) << 0, 1, 2, 0, 2, 3).finished());
+  const Eigen::Vector3i corners(0, 1, 2);
+  EXPECT_FALSE(on_mesh_boundary(mesh, face_point(0, corners, Eigen::Vector3d(0.2, 0.3, 0.5))));   // inside
+  EXPECT_FALSE(on_mesh_boundary(mesh, face_point(0, corners, Eigen::Vector3d(0.5, 0, 0.5))));     // on the diagonal
+  EXPECT_TRUE(on_mesh_boundary(mesh, face_point(0, corners, Eigen::Vector3d(0.5, 0.5, 0))));      // on edge 0–1
+  EXPECT_TRUE(on_mesh_boundary(mesh, face_point(0, corners, Eigen::Vector3d(0, 0.5, 0.5))));      // on edge 1–2
+  EXPECT_TRUE(on_mesh_boundary(mesh, face_point(0, corners, Eigen::Vector3d(0, 0, 1))));          // at vertex 2
+  EXPECT_TRUE(on_mesh_boundary(mesh, vertex_point(3)));
+}
+
 }  // namespace
 }  // namespace rq

@@ -25,6 +25,9 @@ Eigen::Vector3i face_vertex_indices(const Mesh& mesh, int f);
 /// Barycentric coordinates of the planar point p in the triangle (a, b, c) (signed areas).
 Eigen::Vector3d barycentric(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
                             const Eigen::Vector2d& p);
+/// Whether the point lies on the mesh's boundary: a boundary vertex, or a face point whose zero
+/// barycentric coordinates put it on a boundary edge or at a boundary vertex.
+bool on_mesh_boundary(const Mesh& mesh, const SurfacePoint& point);
 /// Position of the point on the surface with #V×3 vertex positions V.
 Eigen::Vector3d surface_position(const SurfacePoint& point, const Eigen::MatrixXd& V);
 
