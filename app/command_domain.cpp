@@ -17,7 +17,10 @@ Command add_domain_command(CLI::App& root) {
   CLI::App* app = root.add_subcommand(
       "domain", "Triangulate a planar domain spec with Gmsh; every cone position becomes a mesh vertex.");
   app->add_option("SPEC", opt->spec, "Planar domain spec (.json, see docs/formats.md)")->required();
-  app->add_option("-o,--output", opt->out, "Output mesh (.obj .off .ply), written atomically")->required();
+  app->add_option("-o,--output", opt->out,
+                  "Output mesh (.obj .off .ply, or .msh .vtk .vtu .inp with named boundary groups), "
+                  "written atomically")
+      ->required();
   add_quiet_flag(*app, opt->quiet);
   return {app, [opt] {
             const LoadedInput domain = load_domain(read_domain_spec(opt->spec), stderr_progress("domain", opt->quiet));

@@ -29,7 +29,10 @@ Command add_quad_command(CLI::App& root) {
   app->add_option("INPUT", opt->input, "Mesh file (.obj .off .ply .stl) or planar domain spec with its cones (.json)")
       ->required();
   app->add_option("--cones", opt->cones, kConesOptionHelp);
-  app->add_option("-o,--output", opt->out, "Output quad mesh (.obj .off .ply), written atomically")->required();
+  app->add_option("-o,--output", opt->out,
+                  "Output quad mesh (.obj .off .ply, or .msh .vtk .vtu .inp with named boundary groups), "
+                  "written atomically")
+      ->required();
   add_size_flags(*app, opt->size, opt->faces);
   app->add_option("--report", opt->report, "JSON report (docs/formats.md), written atomically");
   app->add_option("--skeleton", opt->skeleton, "Skeleton separatrices as OBJ polylines, written atomically");

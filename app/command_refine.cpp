@@ -21,7 +21,10 @@ Command add_refine_command(CLI::App& root) {
                 "input's vertices keep their indices (so a cone spec by vertex index stays valid), new vertices "
                 "follow them.");
   app->add_option("MESH", opt->mesh, "Mesh file (.obj .off .ply .stl) or planar domain spec (.json)")->required();
-  app->add_option("-o,--output", opt->out, "Output mesh (.obj .off .ply), written atomically")->required();
+  app->add_option("-o,--output", opt->out,
+                  "Output mesh (.obj .off .ply, or .msh .vtk .vtu .inp with named boundary groups), "
+                  "written atomically")
+      ->required();
   app->add_option("-n,--times", opt->times, "Rounds of subdivision (the output may have at most 50,000,000 faces)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

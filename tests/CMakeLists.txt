@@ -25,6 +25,12 @@ foreach(dir ${RQ_TEST_DIRS})
   endif()
 endforeach()
 
+# The finite-element round trips read .msh files back through the Gmsh API (tests/support/element_files.h).
+foreach(stage io cli)
+  target_include_directories(test_${stage} PRIVATE ${GMSH_INCLUDE_DIR})
+  target_link_libraries(test_${stage} PRIVATE ${GMSH_LIBRARY})
+endforeach()
+
 # Browser test of the 3D HTML view (docs/design.md §11): rq_browser_pages writes a page and its PNG, node
 # loads them in headless Chromium (playwright-core from web/node_modules, Debian's chromium);
 # exit code 77 (skipped) when chromium is not installed.

@@ -1,5 +1,6 @@
-// Mesh writers (OBJ, OFF, PLY ascii; OBJ with per-corner uv; OBJ polylines), all through
-// write_file_atomically. Every value is checked before the first byte is written.
+// Mesh writers (OBJ, OFF, PLY ascii; the finite-element formats MSH, VTK, VTU, Abaqus INP; OBJ
+// with per-corner uv; OBJ polylines), all through write_file_atomically. Every value is checked
+// before the first byte is written.
 #include "ricciquad/io/write_mesh.h"
 
 #include <cmath>
@@ -7,6 +8,7 @@
 #include <string_view>
 
 #include "ricciquad/core/error.h"
+#include "ricciquad/io/element_formats.h"
 #include "ricciquad/io/file_extension.h"
 #include "ricciquad/io/number_text.h"
 
@@ -96,6 +98,18 @@ std::string ply_text(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F) {
          "\nproperty list uchar int vertex_indices\nend_header\n" + off_body(V, F);
 }
 
+/// Whether `extension` (lower-cased, with its dot) names a finite-element format.
+bool is_element_format(const std::string& extension) {
+  return extension == ".msh" || extension == ".vtk" || extension == ".vtu" || extension == ".inp";
+}
+
+/// Refuses a finite-element extension for `what`, which only OBJ can hold.
+void require_obj_content(const std::string& path, const std::string& what) {
+  if (is_element_format(lowercase_extension(path)))
+    throw InputError("cannot write " + path + ": " + what + " cannot be written as " + lowercase_extension(path) +
+                     " (use .obj)");
+}
+
 void write_text(const std::string& path, const std::string& text) {
   write_file_atomically(
       path, [&](std::ostream& out) { out.write(text.data(), static_cast<std::streamsize>(text.size())); });
@@ -105,21 +119,35 @@ void write_text(const std::string& path, const std::string& text) {
 
 void write_mesh(const std::string& path, const Eigen::MatrixXd& V, const Eigen::MatrixXi& F) {
   const std::string extension = lowercase_extension(path);
-  if (extension != ".obj" && extension != ".off" && extension != ".ply")
+  const bool element_format = is_element_format(extension);
+  if (extension != ".obj" && extension != ".off" && extension != ".ply" && !element_format)
     throw InputError("cannot write " + path + ": unknown extension " +
-                     (extension.empty() ? std::string("(none)") : extension) + " (use .obj .off .ply)");
+                     (extension.empty() ? std::string("(none)") : extension) +
+                     " (use .obj .off .ply .msh .vtk .vtu .inp)");
   require_finite(path, V, 3, "vertex");
   require_faces(path, F, V.rows());
-  if (extension == ".obj")
+  if (element_format) {
+    const MeshGroups groups = group_boundary_loops(path, V, F);
+    if (extension == ".msh")
+      write_text(path, msh_text(V, groups));
+    else if (extension == ".vtk")
+      write_text(path, vtk_legacy_text(V, groups));
+    else if (extension == ".vtu")
+      write_text(path, vtu_text(V, groups));
+    else
+      write_text(path, inp_text(V, groups));
+  } else if (extension == ".obj") {
     write_text(path, obj_text(V, F, false));
-  else if (extension == ".off")
+  } else if (extension == ".off") {
     write_text(path, off_text(V, F));
-  else
+  } else {
     write_text(path, ply_text(V, F));
+  }
 }
 
 void write_obj_with_uv(const std::string& path, const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                        const Eigen::MatrixXd& uv) {
+  require_obj_content(path, "a mesh with per-corner uv");
   require_finite(path, V, 3, "vertex");
   require_faces(path, F, V.rows());
   require_finite(path, uv, 2, "uv row");
@@ -133,6 +161,7 @@ void write_obj_with_uv(const std::string& path, const Eigen::MatrixXd& V, const 
 }
 
 void write_polylines_obj(const std::string& path, const std::vector<Eigen::MatrixXd>& polylines) {
+  require_obj_content(path, "polylines");
   for (std::size_t i = 0; i < polylines.size(); ++i) {
     require_finite(path, polylines[i], 3, "polyline " + std::to_string(i) + " point");
     if (polylines[i].rows() < 2)

@@ -114,7 +114,7 @@ TEST(WriteMesh, RefusesBadShapesAndExtensions) {
   const std::string dir = test::temp_dir();
   const Eigen::MatrixXd V = awkward_positions(5);
   EXPECT_EQ(write_error(dir + "/m.stl", V, faces_of(5, 3)),
-            "cannot write " + dir + "/m.stl: unknown extension .stl (use .obj .off .ply)");
+            "cannot write " + dir + "/m.stl: unknown extension .stl (use .obj .off .ply .msh .vtk .vtu .inp)");
   EXPECT_EQ(write_error(dir + "/m.obj", V, faces_of(5, 5)),
             "cannot write " + dir + "/m.obj: faces must be triangles or quads (#F×3 or #F×4), got #F×5");
   Eigen::MatrixXi F = faces_of(5, 3);

@@ -12,11 +12,6 @@ struct QuantizeOptions {
   /// Smallest integer length of an arc; 1 keeps every node apart (no cone collapses onto a
   /// cone or the boundary). 0 is allowed but the extractor needs ≥ 1.
   int min_segments = 1;
-  /// Per arc, its length on the surface in target sizes there (empty: unknown). A stretch of
-  /// vanishing boundary arcs that long on the surface keeps a segment too, as one that long in
-  /// uv does: where the metric shrinks a boundary (a corner the cones straighten), a short
-  /// stretch in uv can be a long one on the surface.
-  std::vector<double> surface_lengths;
   /// Branch-and-bound stops once the incumbent is within this relative gap of the bound
   /// (the L1 objective has many near-ties, whose optimality is slow to prove).
   double relative_gap = 0.02;
