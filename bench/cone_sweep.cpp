@@ -65,9 +65,9 @@ void run_case(const Case& c, int faces, Tally& tally, const std::string& dump) {
   const std::string size = faces > 0 ? std::to_string(faces) : "default";
   if (failure.empty()) {
     ++tally.valid;
-    std::printf("| %s | %s | valid | %ld quads, %zu singular, min SJ %.3f | %.2f |\n", c.name.c_str(), size.c_str(),
-                static_cast<long>(result.quads.Q.rows()), result.quads.singular_vertices.size(),
-                result.quality.min_scaled_jacobian, seconds);
+    std::printf("| %s | %s | valid | %ld quads, %zu singular, min SJ %.3f, Hausdorff %.2f %% | %.2f |\n", c.name.c_str(),
+                size.c_str(), static_cast<long>(result.quads.Q.rows()), result.quads.singular_vertices.size(),
+                result.quality.min_scaled_jacobian, result.hausdorff.symmetric_percent, seconds);
   } else {
     bool flatten_ok = true;
     try {

@@ -92,20 +92,6 @@ std::string fold_site(const QuadResult& r) {
   return out.str();
 }
 
-/// Per skeleton arc, the length of its polyline on the surface with positions V, in units of
-/// `surface_size`.
-std::vector<double> arc_surface_lengths(const Skeleton& skeleton, const Eigen::MatrixXd& V, double surface_size) {
-  std::vector<double> lengths;
-  lengths.reserve(skeleton.arcs.size());
-  for (const SkeletonArc& arc : skeleton.arcs) {
-    double length = 0;
-    for (std::size_t i = 0; i + 1 < arc.points.size(); ++i)
-      length += (surface_position(arc.points[i + 1], V) - surface_position(arc.points[i], V)).norm();
-    lengths.push_back(length / surface_size);
-  }
-  return lengths;
-}
-
 /// The refusal for a skeleton whose integer lengths do not exist because an arc lies far below
 /// the map's resolution: a node the tracer could not merge into the one it lies on (two
 /// separatrices of a cone meeting it again). Empty when every arc is resolved.
@@ -184,9 +170,7 @@ QuadResult quad_pipeline(const LoadedInput& input, const ConeSpec& cones, const 
                " quads folded; raising the density " + format_factor(raise) + "x in length");
     if (progress) progress("quantize: integer lengths of " + std::to_string(r.skeleton.arcs.size()) + " arcs");
     try {
-      QuantizeOptions quantize;
-      quantize.surface_lengths = arc_surface_lengths(r.skeleton, r.flat.V, h / r.uv_per_input_unit);
-      r.quantization = quantize_skeleton(r.skeleton, h, quantize);
+      r.quantization = quantize_skeleton(r.skeleton, h);
     } catch (const std::logic_error&) {
       const std::string unresolved = unresolved_arc_message(r.skeleton, median_uv_edge_length(mesh, r.flat.seamless_layout.uv));
       if (unresolved.empty()) throw;   // a skeleton of resolved arcs always has integer lengths

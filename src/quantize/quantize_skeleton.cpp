@@ -82,16 +82,11 @@ void add_at_least_one_row(glp_prob* lp, const std::vector<int>& run_arcs) {
 /// For every run of boundary arcs through boundary features between two other nodes (corners,
 /// prong ends, seeds; possibly the same one around a loop): the row Σ n ≥ 1, so vanishing
 /// arcs never join two such nodes; and the same row for every stretch of the run at least
-/// kLongestGluedStretch target sizes long in uv or, when `surface_lengths` (per arc, in target
-/// sizes) are known, on the surface (the shortest from each arc on), so vanishing arcs never
-/// glue most of a quad edge of boundary into one vertex.
-void add_feature_run_rows(glp_prob* lp, const Skeleton& skeleton, double target_size,
-                          const std::vector<double>& surface_lengths) {
-  auto targets = [&](int a) {   // arc a's length in target sizes, the larger of the two measures
-    const double uv = skeleton.arcs[static_cast<std::size_t>(a)].uv_length / target_size;
-    return surface_lengths.empty() ? uv : std::max(uv, surface_lengths[static_cast<std::size_t>(a)]);
-  };
-  const double longest = kLongestGluedStretch;
+/// kLongestGluedStretch target sizes long in uv (the shortest from each arc on), so vanishing
+/// arcs never glue most of a quad edge of boundary into one vertex — where the metric shrinks a
+/// bent boundary, such a stretch can be many quads long on the surface.
+void add_feature_run_rows(glp_prob* lp, const Skeleton& skeleton, double target_size) {
+  const double longest = kLongestGluedStretch * target_size;
   const int arcs = static_cast<int>(skeleton.arcs.size());
   std::vector<int> next_boundary_arc(skeleton.nodes.size(), -1);   // the boundary arc leaving each node
   for (int a = 0; a < arcs; ++a)
@@ -112,10 +107,10 @@ void add_feature_run_rows(glp_prob* lp, const Skeleton& skeleton, double target_
     double length = 0;   // uv length of run[i, end)
     for (std::size_t i = 0; i < run.size(); ++i) {
       while (end < run.size() && length < longest)
-        length += targets(run[end++]);
+        length += skeleton.arcs[static_cast<std::size_t>(run[end++])].uv_length;
       if (length < longest) break;
       add_at_least_one_row(lp, std::vector<int>(run.begin() + static_cast<long>(i), run.begin() + static_cast<long>(end)));
-      length -= targets(run[i]);
+      length -= skeleton.arcs[static_cast<std::size_t>(run[i])].uv_length;
     }
   }
 }
@@ -206,9 +201,6 @@ Quantization quantize_skeleton(const Skeleton& skeleton, double target_size, con
   if (options.min_segments < 0)
     throw InputError("quantize: min_segments must be ≥ 0, got " + std::to_string(options.min_segments));
   const int arcs = static_cast<int>(skeleton.arcs.size());
-  if (!options.surface_lengths.empty() && static_cast<int>(options.surface_lengths.size()) != arcs)
-    throw std::logic_error("internal error: quantize: " + std::to_string(options.surface_lengths.size()) +
-                           " surface lengths for " + std::to_string(arcs) + " arcs");
   Quantization result;
   result.target_size = target_size;
   if (arcs == 0) return result;
@@ -245,7 +237,7 @@ Quantization quantize_skeleton(const Skeleton& skeleton, double target_size, con
     const double value[] = {0, 1, -1, 1};
     glp_set_mat_row(lp.get(), row, 3, index, value);
   }
-  add_feature_run_rows(lp.get(), skeleton, target_size, options.surface_lengths);
+  add_feature_run_rows(lp.get(), skeleton, target_size);
   add_bigon_rows(lp.get(), skeleton);
   for (int p = 0; p < static_cast<int>(skeleton.patches.size()); ++p) {
     const PatchSides sides = patch_sides(skeleton.patches[static_cast<std::size_t>(p)], p);

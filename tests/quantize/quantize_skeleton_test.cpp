@@ -174,25 +174,6 @@ TEST(QuantizeSkeleton, VanishingArcsNeverGlueMostOfAQuadEdge) {
   EXPECT_EQ(vanished, 1);
 }
 
-TEST(QuantizeSkeleton, VanishingArcsNeverGlueMostOfAQuadEdgeOnTheSurface) {
-  // At h = 1 both short arcs vanish by their uv lengths (above); where the metric shrinks the
-  // boundary they are half a target size long each on the surface, 1 together, so one keeps a
-  // segment.
-  const test::TracedCase c = test::rectangle_with_features_near_a_corner();
-  QuantizeOptions options;
-  for (int a = 0; a < static_cast<int>(c.skeleton.arcs.size()); ++a) {
-    const double uv = c.skeleton.arcs[static_cast<std::size_t>(a)].uv_length;
-    options.surface_lengths.push_back(may_vanish(c.skeleton, a) && uv < 0.5 ? 0.5 : uv);
-  }
-  const Quantization q = quantize_skeleton(c.skeleton, 1.0, options);
-  expect_consistent(c.skeleton, q, 0);
-  int vanished = 0;
-  for (int a = 0; a < static_cast<int>(c.skeleton.arcs.size()); ++a) vanished += q.segments[static_cast<std::size_t>(a)] == 0;
-  EXPECT_EQ(vanished, 1);
-  options.surface_lengths.pop_back();
-  EXPECT_THROW(quantize_skeleton(c.skeleton, 1.0, options), std::logic_error);   // one length per arc
-}
-
 TEST(QuantizeSkeleton, VanishingArcsNeverJoinTwoCorners) {
   const test::TracedCase c = test::rectangle_with_features_near_a_corner();
   const Quantization q = quantize_skeleton(c.skeleton, 100.0);   // every target ≪ 1
