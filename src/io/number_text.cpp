@@ -17,4 +17,13 @@ void append_integer(std::string& out, long long i) {
   out.append(buffer, result.ptr);
 }
 
+void append_row(std::string& out, std::string_view keyword, const Eigen::MatrixXd& M, Eigen::Index row) {
+  out += keyword;
+  for (Eigen::Index c = 0; c < M.cols(); ++c) {
+    if (c > 0 || !keyword.empty()) out += ' ';
+    append_real(out, M(row, c), 17);
+  }
+  out += '\n';
+}
+
 }  // namespace rq

@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <ostream>
-#include <string_view>
 
 #include "ricciquad/core/error.h"
 #include "ricciquad/io/element_formats.h"
@@ -15,19 +14,6 @@
 namespace rq {
 
 namespace {
-
-/// Appends x with 17 significant digits, enough to read back the identical double.
-void append_number(std::string& out, double x) { append_real(out, x, 17); }
-
-/// Appends `keyword` (if any) and the row's values separated by spaces ("v x y z\n").
-void append_row(std::string& out, std::string_view keyword, const Eigen::MatrixXd& M, Eigen::Index row) {
-  out += keyword;
-  for (Eigen::Index c = 0; c < M.cols(); ++c) {
-    if (c > 0 || !keyword.empty()) out += ' ';
-    append_number(out, M(row, c));
-  }
-  out += '\n';
-}
 
 /// Throws unless M is #rows×cols with finite entries; `what` names a row ("vertex", "uv row").
 void require_finite(const std::string& path, const Eigen::MatrixXd& M, Eigen::Index cols,

@@ -38,13 +38,7 @@ void append_box(std::string& out, const Eigen::MatrixXd& V, const std::vector<in
 void append_node_block(std::string& out, const Eigen::MatrixXd& V, int dim, int entity, const std::vector<int>& nodes) {
   append_line(out, {dim, entity, 0, static_cast<long long>(nodes.size())});
   for (int v : nodes) append_line(out, {v + 1LL});
-  for (int v : nodes) {
-    for (int k = 0; k < 3; ++k) {
-      if (k > 0) out += ' ';
-      append_real(out, V(v, k), 17);
-    }
-    out += '\n';
-  }
+  for (int v : nodes) append_row(out, "", V, v);
 }
 
 }  // namespace

@@ -58,17 +58,6 @@ void append_integers(std::string& out, const Values& values, std::string_view se
   out += '\n';
 }
 
-/// Appends one "x y z" line per vertex.
-void append_points(std::string& out, const Eigen::MatrixXd& V) {
-  for (Eigen::Index v = 0; v < V.rows(); ++v) {
-    for (int k = 0; k < 3; ++k) {
-      if (k > 0) out += ' ';
-      append_real(out, V(v, k), 17);
-    }
-    out += '\n';
-  }
-}
-
 }  // namespace
 
 std::string vtk_legacy_text(const Eigen::MatrixXd& V, const MeshGroups& groups) {
@@ -81,7 +70,7 @@ std::string vtk_legacy_text(const Eigen::MatrixXd& V, const MeshGroups& groups) 
                     "DATASET UNSTRUCTURED_GRID\nFIELD FieldData " + std::to_string(ids.size()) + "\n";
   for (const auto& [name, id] : ids) out += name + " 1 1 int\n" + std::to_string(id) + "\n";
   out += "POINTS " + std::to_string(V.rows()) + " double\n";
-  append_points(out, V);
+  for (Eigen::Index v = 0; v < V.rows(); ++v) append_row(out, "", V, v);
   out += "CELLS " + n + " " + std::to_string(size) + "\n";
   for (const std::vector<int>& cell : cells.nodes) {
     append_integer(out, static_cast<long long>(cell.size()));
@@ -106,7 +95,7 @@ std::string vtu_text(const Eigen::MatrixXd& V, const MeshGroups& groups) {
   out += "</FieldData>\n<Piece NumberOfPoints=\"" + std::to_string(V.rows()) + "\" NumberOfCells=\"" +
          std::to_string(cells.nodes.size()) + "\">\n<Points>\n" +
          "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  append_points(out, V);
+  for (Eigen::Index v = 0; v < V.rows(); ++v) append_row(out, "", V, v);
   out += "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
   std::vector<long long> offsets;
   for (const std::vector<int>& cell : cells.nodes) {
