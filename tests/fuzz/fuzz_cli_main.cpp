@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <iostream>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -110,6 +111,7 @@ int main(int argc, char** argv) {
       const std::string input = fuzz_input(corpora[k], mutators[k], o.seed, i);
       const std::string input_name = "input" + format.extension, input_path = (folder / input_name).string();
       std::FILE* file = std::fopen(input_path.c_str(), "wb");
+      if (!file) throw std::runtime_error("cannot write " + input_path);
       std::fwrite(input.data(), 1, input.size(), file);
       std::fclose(file);
       const std::string out = (folder / "out.obj").string();
