@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <numeric>
+#include <stdexcept>
 
 #include "ricciquad/core/error.h"
 #include "ricciquad/metrics/polygon_edges.h"
@@ -73,9 +74,11 @@ std::vector<std::vector<int>> trace_loops(const std::string& path, const Eigen::
     for (int h = start; !visited[h]; h = outgoing[polygon_halfedge_head(F, h)]) {
       visited[h] = 1;
       loop.push_back(h);
+      // Every face enters each of its vertices once and leaves it once, so with consistent
+      // interior edges a vertex has as many incoming boundary halfedges as outgoing ones.
       if (outgoing[polygon_halfedge_head(F, h)] < 0)
-        throw InputError("cannot write " + path + ": the boundary ends at vertex " +
-                         std::to_string(polygon_halfedge_head(F, h)) + " (inconsistently oriented faces)");
+        throw std::logic_error("internal error: boundary loop of " + path + " ends at vertex " +
+                               std::to_string(polygon_halfedge_head(F, h)));
     }
   }
   return loops;

@@ -73,9 +73,10 @@ QuadResult quad_pipeline(const LoadedInput& input, const ConeSpec& cones, const 
 /// are not exactly the cones and corners.
 void require_valid_quad_mesh(const QuadResult& result);
 
-/// Writes the quad mesh (by extension: .obj .off .ply) and, when the paths are not empty, the
-/// skeleton polylines (OBJ) and the JSON report; the report is checked for non-finite values
-/// first, every file is written atomically and a failure removes the files already written.
+/// Writes the quad mesh (by extension, write_mesh: .obj .off .ply .msh .vtk .vtu .inp) and, when
+/// the paths are not empty, the skeleton polylines (OBJ) and the JSON report; the report is
+/// checked for non-finite values first, every file is written atomically and a failure removes
+/// the files already written.
 void write_quad_outputs(const QuadResult& result, const std::string& quad_path, const std::string& report_path,
                         const std::string& skeleton_path);
 
