@@ -155,7 +155,6 @@ TEST(MergeNearNodes, AnArcAlongAShorterOneStartsAtItsEnd) {
 
 TEST(MergeNearNodes, ArcsAlongEachOtherToACornerAreNotCut) {
   // The shorter arc ends at a corner, which no straight trail passes through: nothing changes.
-  const UnitSquare sq;
   Skeleton s;
   const int P = add_node(s, NodeKind::TJunction, 2 * M_PI);
   const int C = add_node(s, NodeKind::Corner, 1.5 * M_PI);
