@@ -20,50 +20,91 @@ if(RICCIQUAD_SANITIZE)
   add_link_options(${RQ_SANITIZE_FLAGS})
 endif()
 
+# The libraries and what each needs (docs/design.md §1):
+#   ricciquad_core    every algorithm: Eigen, CHOLMOD, Gmsh, GLPK, nlohmann_json; what a C++ user links
+#                     (find_package(ricciquad)) and what the Python module wraps;
+#   ricciquad_render  planar pictures and surface sketches drawn with cairo;
+#   ricciquad_viewer  the 3D HTML view (its script bundled by Node) and the picture requests of the CLI.
+# The CLI, the tests and the benchmarks need all three; the Python build (pyproject.toml) only the core
+# and, when cairo is there, the render library.
+option(RICCIQUAD_CLI "Build the command-line tool with its pictures and 3D viewer (needs cairo and Node.js)" ON)
+option(RICCIQUAD_PYTHON "Build the Python module ricciquad._core with nanobind" OFF)
+if(NOT RICCIQUAD_CLI)
+  set(RICCIQUAD_TESTS OFF)
+  set(RICCIQUAD_BENCH OFF)
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json REQUIRED)
-find_package(CLI11 REQUIRED)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
 find_library(GMSH_LIBRARY gmsh REQUIRED)
 find_library(GLPK_LIBRARY glpk REQUIRED)
 find_package(Threads REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
-# The core library: every algorithm lives here (docs/design.md §1); one folder per stage.
+# The core library: one folder per stage under src/, everything but the pictures and the viewer.
 file(GLOB_RECURSE RICCIQUAD_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
-
-# The 3D HTML view's script: web/src bundled with three.js by esbuild, compiled into the library
-# as a string constant (docs/design.md §11), so the binary carries the viewer. scripts/setup installs web/node_modules.
-find_program(NODE_EXECUTABLE node)
-if(NOT NODE_EXECUTABLE)
-  message(FATAL_ERROR "Node.js not found: it bundles the 3D viewer in web/. Install Debian's nodejs and npm (scripts/setup does).")
-endif()
-set(RQ_VIEWER_BUNDLE ${CMAKE_BINARY_DIR}/web/viewer.js)
-set(RQ_VIEWER_CPP ${CMAKE_BINARY_DIR}/generated/html_viewer_script.cpp)
-file(GLOB RQ_VIEWER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/web/src/*.js)
-add_custom_command(OUTPUT ${RQ_VIEWER_BUNDLE} ${RQ_VIEWER_CPP}
-  COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/web/build.mjs ${RQ_VIEWER_BUNDLE}
-  COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/web/embed.mjs ${RQ_VIEWER_BUNDLE} ${RQ_VIEWER_CPP}
-  DEPENDS ${RQ_VIEWER_SOURCES} ${CMAKE_SOURCE_DIR}/web/build.mjs ${CMAKE_SOURCE_DIR}/web/embed.mjs
-          ${CMAKE_SOURCE_DIR}/web/package-lock.json
-  COMMENT "Bundling the 3D viewer (web/) into the library")
-
-add_library(ricciquad_core ${RICCIQUAD_SOURCES} ${RQ_VIEWER_CPP})
-target_include_directories(ricciquad_core PUBLIC ${CMAKE_SOURCE_DIR}/include
+list(FILTER RICCIQUAD_SOURCES EXCLUDE REGEX "/src/(render|viewer)/")
+add_library(ricciquad_core STATIC ${RICCIQUAD_SOURCES})
+target_include_directories(ricciquad_core PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
+                                                 $<INSTALL_INTERFACE:include>
                                           PRIVATE ${CHOLMOD_INCLUDE_DIR} ${GMSH_INCLUDE_DIR})
-target_link_libraries(ricciquad_core PUBLIC Eigen3::Eigen PkgConfig::CAIRO   # cairo public: tests decode PNGs
+target_link_libraries(ricciquad_core PUBLIC Eigen3::Eigen
                                      PRIVATE nlohmann_json::nlohmann_json Threads::Threads ${CHOLMOD_LIBRARY} ${GMSH_LIBRARY} ${GLPK_LIBRARY})
 target_compile_options(ricciquad_core PRIVATE -Wall -Wextra)
 set_target_properties(ricciquad_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# The command-line front end.
-file(GLOB RICCIQUAD_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
-add_executable(ricciquad ${RICCIQUAD_APP_SOURCES})
-target_link_libraries(ricciquad PRIVATE ricciquad_core CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_compile_options(ricciquad PRIVATE -Wall -Wextra)
+find_package(PkgConfig)
+if(PkgConfig_FOUND)
+  pkg_check_modules(CAIRO IMPORTED_TARGET cairo)
+endif()
+if(RICCIQUAD_CLI AND NOT CAIRO_FOUND)
+  message(FATAL_ERROR "cairo not found: the CLI draws its pictures with it. Install Debian's libcairo2-dev (scripts/setup does), "
+                      "or configure with -DRICCIQUAD_CLI=OFF for the core library alone.")
+endif()
+if(CAIRO_FOUND)
+  file(GLOB RICCIQUAD_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/render/*.cpp)
+  add_library(ricciquad_render STATIC ${RICCIQUAD_RENDER_SOURCES})
+  target_link_libraries(ricciquad_render PUBLIC ricciquad_core PkgConfig::CAIRO)   # cairo public: tests decode PNGs
+  target_compile_options(ricciquad_render PRIVATE -Wall -Wextra)
+  set_target_properties(ricciquad_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endif()
+
+if(RICCIQUAD_CLI)
+  find_package(CLI11 REQUIRED)
+  # The 3D HTML view's script: web/src bundled with three.js by esbuild, compiled into the viewer library
+  # as a string constant (docs/design.md §11), so the binary carries the viewer. scripts/setup installs web/node_modules.
+  find_program(NODE_EXECUTABLE node)
+  if(NOT NODE_EXECUTABLE)
+    message(FATAL_ERROR "Node.js not found: it bundles the 3D viewer in web/. Install Debian's nodejs and npm (scripts/setup does).")
+  endif()
+  set(RQ_VIEWER_BUNDLE ${CMAKE_BINARY_DIR}/web/viewer.js)
+  set(RQ_VIEWER_CPP ${CMAKE_BINARY_DIR}/generated/html_viewer_script.cpp)
+  file(GLOB RQ_VIEWER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/web/src/*.js)
+  add_custom_command(OUTPUT ${RQ_VIEWER_BUNDLE} ${RQ_VIEWER_CPP}
+    COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/web/build.mjs ${RQ_VIEWER_BUNDLE}
+    COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/web/embed.mjs ${RQ_VIEWER_BUNDLE} ${RQ_VIEWER_CPP}
+    DEPENDS ${RQ_VIEWER_SOURCES} ${CMAKE_SOURCE_DIR}/web/build.mjs ${CMAKE_SOURCE_DIR}/web/embed.mjs
+            ${CMAKE_SOURCE_DIR}/web/package-lock.json
+    COMMENT "Bundling the 3D viewer (web/) into the library")
+  file(GLOB RICCIQUAD_VIEWER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/viewer/*.cpp)
+  add_library(ricciquad_viewer STATIC ${RICCIQUAD_VIEWER_SOURCES} ${RQ_VIEWER_CPP})
+  target_link_libraries(ricciquad_viewer PUBLIC ricciquad_render PRIVATE nlohmann_json::nlohmann_json)
+  target_compile_options(ricciquad_viewer PRIVATE -Wall -Wextra)
+
+  # The command-line front end.
+  file(GLOB RICCIQUAD_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
+  add_executable(ricciquad ${RICCIQUAD_APP_SOURCES})
+  target_link_libraries(ricciquad PRIVATE ricciquad_viewer CLI11::CLI11 nlohmann_json::nlohmann_json)
+  target_compile_options(ricciquad PRIVATE -Wall -Wextra)
+endif()
+
+if(RICCIQUAD_PYTHON)
+  add_subdirectory(python)
+endif()
+
+include(cmake/install.cmake)
 
 if(RICCIQUAD_TESTS)
   enable_testing()

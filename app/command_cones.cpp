@@ -6,7 +6,7 @@
 #include "cli_common.h"
 #include "picture_options.h"
 #include "ricciquad/pipeline/place_cones.h"
-#include "ricciquad/pipeline/scene_of.h"
+#include "ricciquad/render/scene_of.h"
 
 namespace rq::cli {
 

@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "cli_common.h"
-#include "ricciquad/pipeline/demo.h"
+#include "ricciquad/viewer/demo.h"
 #include "ricciquad/pipeline/report.h"
 
 namespace rq::cli {

@@ -7,7 +7,7 @@
 #include "picture_options.h"
 #include "ricciquad/pipeline/flatten.h"
 #include "ricciquad/pipeline/report.h"
-#include "ricciquad/pipeline/scene_of.h"
+#include "ricciquad/render/scene_of.h"
 
 namespace rq::cli {
 

@@ -8,7 +8,7 @@
 #include "picture_options.h"
 #include "ricciquad/pipeline/quad.h"
 #include "ricciquad/pipeline/report.h"
-#include "ricciquad/pipeline/scene_of.h"
+#include "ricciquad/render/scene_of.h"
 
 namespace rq::cli {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "ricciquad/pipeline/pictures.h"
+#include "ricciquad/viewer/pictures.h"
 
 namespace rq::cli {
 

@@ -16,7 +16,7 @@ foreach(dir ${RQ_TEST_DIRS})
     if(stage_sources)
       add_executable(test_${stage} ${stage_sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
       target_include_directories(test_${stage} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-      target_link_libraries(test_${stage} PRIVATE ricciquad_core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+      target_link_libraries(test_${stage} PRIVATE ricciquad_viewer GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
       target_compile_definitions(test_${stage} PRIVATE ${RQ_TEST_DEFINES})
       add_dependencies(test_${stage} ricciquad)
       # Labelled by stage, so a subset (e.g. the sanitizer run's) is chosen with ctest -L.
@@ -35,7 +35,7 @@ endforeach()
 # loads them in headless Chromium (playwright-core from web/node_modules, Debian's chromium);
 # exit code 77 (skipped) when chromium is not installed.
 add_executable(rq_browser_pages ${CMAKE_CURRENT_SOURCE_DIR}/browser/write_pages.cpp)
-target_link_libraries(rq_browser_pages PRIVATE ricciquad_core)
+target_link_libraries(rq_browser_pages PRIVATE ricciquad_viewer)
 add_test(NAME browser_html_view
          COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/html_view.test.mjs
                  $<TARGET_FILE:rq_browser_pages> ${CMAKE_SOURCE_DIR}/examples)

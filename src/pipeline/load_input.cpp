@@ -39,7 +39,13 @@ LoadedInput load_input(const std::string& path, const ProgressSink& progress) {
   if (is_domain_spec_path(path)) return load_domain(read_domain_spec(path), progress);
   const auto start = std::chrono::steady_clock::now();
   if (progress) progress("reading " + path);
-  const PolygonSoup soup = read_mesh(path);
+  LoadedInput input = load_soup(read_mesh(path));
+  input.seconds = seconds_since(start);
+  return input;
+}
+
+LoadedInput load_soup(const PolygonSoup& soup) {
+  const auto start = std::chrono::steady_clock::now();
   ValidatedMesh mesh = require_valid(soup);
   LoadedInput input;
   input.V = std::move(mesh.V);
@@ -74,7 +80,12 @@ ConeSpec cone_spec_for(const LoadedInput& input, const std::string& cones_path) 
     return spec;
   }
   if (cones_path.empty()) return automatic;
-  ConeSpec spec = read_cone_spec(cones_path);
+  ConeSpec spec = reindexed_cone_spec(input, read_cone_spec(cones_path), cones_path);
+  spec.source = cones_path;
+  return spec;
+}
+
+ConeSpec reindexed_cone_spec(const LoadedInput& input, ConeSpec spec, const std::string& where) {
   // The validator may weld or drop vertices: map file indices onto the kept vertices.
   std::vector<int> kept(static_cast<std::size_t>(input.file_vertices), -1);
   for (std::size_t v = 0; v < input.input_vertex.size(); ++v) kept[input.input_vertex[v]] = static_cast<int>(v);
@@ -83,14 +94,13 @@ ConeSpec cone_spec_for(const LoadedInput& input, const std::string& cones_path) 
       if (!c.vertex || *c.vertex < 0 || *c.vertex >= input.file_vertices) continue;   // resolve_cones reports it
       const int v = kept[static_cast<std::size_t>(*c.vertex)];
       if (v < 0)
-        throw InputError("cones: " + cones_path + ": vertex " + std::to_string(*c.vertex) +
+        throw InputError("cones: " + where + ": vertex " + std::to_string(*c.vertex) +
                          " was welded into another vertex or dropped as unreferenced by validation; give its `position` instead or pick a vertex that a face uses");
       c.vertex = v;
     }
   };
   reindex(spec.cones);
   reindex(spec.corner_list);
-  spec.source = cones_path;
   return spec;
 }
 

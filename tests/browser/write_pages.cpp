@@ -8,8 +8,8 @@
 
 #include "ricciquad/core/error.h"
 #include "ricciquad/pipeline/quad.h"
-#include "ricciquad/pipeline/scene_of.h"
-#include "ricciquad/render/html_view.h"
+#include "ricciquad/render/scene_of.h"
+#include "ricciquad/viewer/html_view.h"
 
 int main(int argc, char** argv) {
   if (argc != 3) {

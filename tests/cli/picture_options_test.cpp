@@ -6,7 +6,7 @@
 
 #include "../render/picture_checks.h"
 #include "cli_fixtures.h"
-#include "ricciquad/render/html_view.h"
+#include "ricciquad/viewer/html_view.h"
 
 namespace rq::test {
 namespace {

@@ -14,7 +14,7 @@ target_link_libraries(rq_fuzz PRIVATE rq_fuzz_support ricciquad_core)
 target_compile_options(rq_fuzz PRIVATE -Wall -Wextra)
 
 add_executable(rq_fuzz_cli fuzz_cli_main.cpp)
-target_link_libraries(rq_fuzz_cli PRIVATE rq_fuzz_support ricciquad_core)
+target_link_libraries(rq_fuzz_cli PRIVATE rq_fuzz_support ricciquad_viewer)
 target_compile_options(rq_fuzz_cli PRIVATE -Wall -Wextra)
 add_dependencies(rq_fuzz_cli ricciquad)
 

@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "../../src/render/html_chromium.h"
+#include "../../src/viewer/html_chromium.h"
 #include "corpus.h"
 #include "formats.h"
 #include "ricciquad/io/read_mesh.h"

@@ -7,6 +7,7 @@
 #include "ricciquad/cones/cone_spec.h"
 #include "ricciquad/core/diagnostics.h"
 #include "ricciquad/domain/domain.h"
+#include "ricciquad/io/polygon_soup.h"
 
 namespace rq {
 
@@ -32,6 +33,11 @@ LoadedInput load_domain(const DomainSpec& spec, const ProgressSink& progress = {
 /// domain spec (.json). Throws InputError naming the file and the problem.
 LoadedInput load_input(const std::string& path, const ProgressSink& progress = {});
 
+/// Validates a mesh as read (require_valid: welding, dropping unreferenced vertices, orienting)
+/// into a loaded input with the reader's and the validator's warnings; what load_input does
+/// after reading a mesh file, and what the Python module does with arrays. Throws InputError.
+LoadedInput load_soup(const PolygonSoup& soup);
+
 /// The cone spec to flatten `input` with: `cones_path` "auto" asks for automatic cones, "none"
 /// for no interior cones and corners "auto"; otherwise the domain's cones, or the file at
 /// `cones_path` (vertex indices of the file re-indexed onto the validated mesh). A mesh without
@@ -39,5 +45,9 @@ LoadedInput load_input(const std::string& path, const ProgressSink& progress = {
 /// InputError when a domain spec is given a second cone file or a cone names a vertex
 /// validation dropped.
 ConeSpec cone_spec_for(const LoadedInput& input, const std::string& cones_path);
+
+/// `spec` with its vertex indices (of the mesh as read) re-indexed onto the validated mesh of
+/// `input`; throws InputError naming `where` when a cone names a vertex validation welded or dropped.
+ConeSpec reindexed_cone_spec(const LoadedInput& input, ConeSpec spec, const std::string& where);
 
 }  // namespace rq

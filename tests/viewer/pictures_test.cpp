@@ -1,5 +1,5 @@
 // The --draw parser, the early checks of a picture request and writing its pictures.
-#include "ricciquad/pipeline/pictures.h"
+#include "ricciquad/viewer/pictures.h"
 
 #include <gtest/gtest.h>
 

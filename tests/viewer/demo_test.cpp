@@ -1,5 +1,5 @@
 // The demo's mesh step (src/pipeline/demo.cpp); the whole demo runs end to end in tests/cli.
-#include "ricciquad/pipeline/demo.h"
+#include "ricciquad/viewer/demo.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Finding and running Chromium (src/render/html_chromium.cpp): PATH lookup, file URLs, child processes.
-#include "../../src/render/html_chromium.h"
+#include "../../src/viewer/html_chromium.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -8,7 +8,7 @@
 #include <filesystem>
 
 #include "ricciquad/core/error.h"
-#include "ricciquad/render/html_view.h"
+#include "ricciquad/viewer/html_view.h"
 #include "test_support.h"
 
 namespace rq {

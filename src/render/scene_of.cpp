@@ -1,5 +1,5 @@
 // Scenes of flatten and quad results.
-#include "ricciquad/pipeline/scene_of.h"
+#include "ricciquad/render/scene_of.h"
 
 #include <Eigen/Dense>
 

@@ -1,5 +1,5 @@
 // `ricciquad demo`: triangulate the default domain, report its info, make its quad mesh.
-#include "ricciquad/pipeline/demo.h"
+#include "ricciquad/viewer/demo.h"
 
 #include <filesystem>
 #include <ostream>
@@ -7,8 +7,8 @@
 #include "ricciquad/core/error.h"
 #include "ricciquad/io/write_mesh.h"
 #include "ricciquad/pipeline/default_domain.h"
-#include "ricciquad/pipeline/pictures.h"
-#include "ricciquad/pipeline/scene_of.h"
+#include "ricciquad/viewer/pictures.h"
+#include "ricciquad/render/scene_of.h"
 
 namespace rq {
 

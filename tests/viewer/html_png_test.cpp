@@ -8,7 +8,7 @@
 #include "ricciquad/core/error.h"
 #include "ricciquad/mesh/generators.h"
 #include "../render/picture_checks.h"
-#include "ricciquad/render/html_view.h"
+#include "ricciquad/viewer/html_view.h"
 #include "test_support.h"
 
 namespace rq {

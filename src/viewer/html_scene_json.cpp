@@ -4,7 +4,7 @@
 
 #include "ricciquad/core/error.h"
 #include "ricciquad/io/number_text.h"
-#include "ricciquad/render/html_view.h"
+#include "ricciquad/viewer/html_view.h"
 
 namespace rq {
 

@@ -10,7 +10,7 @@
 #include "html_chromium.h"
 #include "ricciquad/core/error.h"
 #include "ricciquad/io/write_mesh.h"
-#include "ricciquad/render/html_view.h"
+#include "ricciquad/viewer/html_view.h"
 
 namespace rq {
 

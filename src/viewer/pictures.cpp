@@ -1,5 +1,5 @@
 // The --draw list, the early checks of a picture request, and writing its pictures.
-#include "ricciquad/pipeline/pictures.h"
+#include "ricciquad/viewer/pictures.h"
 
 #include <array>
 #include <filesystem>
@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "ricciquad/core/error.h"
-#include "ricciquad/render/html_view.h"
+#include "ricciquad/viewer/html_view.h"
 #include "ricciquad/render/planar_picture.h"
 #include "ricciquad/render/planar_scene_check.h"
 

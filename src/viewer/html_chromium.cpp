@@ -18,7 +18,7 @@
 #include <thread>
 
 #include "ricciquad/core/error.h"
-#include "ricciquad/render/html_view.h"
+#include "ricciquad/viewer/html_view.h"
 
 extern char** environ;
 

@@ -1,5 +1,5 @@
 // The self-contained page of the 3D view: style, layer panel, scene JSON, viewer script inline.
-#include "ricciquad/render/html_view.h"
+#include "ricciquad/viewer/html_view.h"
 
 #include <ostream>
 

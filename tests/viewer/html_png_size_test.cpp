@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "ricciquad/render/html_view.h"
+#include "ricciquad/viewer/html_view.h"
 #include "test_support.h"
 
 namespace rq {

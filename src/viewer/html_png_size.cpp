@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <fstream>
 
-#include "ricciquad/render/html_view.h"
+#include "ricciquad/viewer/html_view.h"
 
 namespace rq {
 

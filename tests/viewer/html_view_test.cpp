@@ -1,5 +1,5 @@
 // The self-contained page of the 3D view (src/render/html_view.cpp) and its atomic write.
-#include "ricciquad/render/html_view.h"
+#include "ricciquad/viewer/html_view.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include "ricciquad/core/error.h"
 #include "ricciquad/pipeline/load_input.h"
 #include "ricciquad/pipeline/quad.h"
-#include "ricciquad/pipeline/scene_of.h"
+#include "ricciquad/render/scene_of.h"
 #include "test_support.h"
 
 namespace rq {
