@@ -43,3 +43,9 @@ set_tests_properties(browser_html_view PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60
 
 # The fuzz drivers and their CTest cases (tests/fuzz/CMakeLists.txt).
 add_subdirectory(fuzz)
+
+# A C++ user's view of the library (tests/consumer): install the core, find_package it, link, run.
+add_test(NAME find_package_consumer
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+set_tests_properties(find_package_consumer PROPERTIES LABELS consumer TIMEOUT 600)

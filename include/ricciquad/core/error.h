@@ -11,7 +11,7 @@ class Error : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Bad user input (file, mesh, cone or domain spec): CLI exit code 3, Python ValueError.
+/// Bad user input (file, mesh, cone or domain spec): CLI exit code 3, Python ricciquad.InputError.
 class InputError : public Error {
  public:
   using Error::Error;

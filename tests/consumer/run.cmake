@@ -1,0 +1,25 @@
+# Installs the core library from BUILD_DIR into WORK_DIR/prefix, builds tests/consumer against it
+# with find_package(ricciquad) and runs it: the install and export rules work for a C++ user.
+file(REMOVE_RECURSE ${WORK_DIR})
+execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix --component core
+                RESULT_VARIABLE failed)
+if(failed)
+  message(FATAL_ERROR "cmake --install failed")
+endif()
+if(EXISTS ${WORK_DIR}/prefix/include/ricciquad/viewer OR EXISTS ${WORK_DIR}/prefix/include/ricciquad/render)
+  message(FATAL_ERROR "the core install carries the picture or viewer headers")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/build -G Ninja -DCMAKE_BUILD_TYPE=Release
+                        -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix RESULT_VARIABLE failed)
+if(failed)
+  message(FATAL_ERROR "configuring the consumer with find_package(ricciquad) failed")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK_DIR}/build RESULT_VARIABLE failed)
+if(failed)
+  message(FATAL_ERROR "building the consumer against ricciquad::core failed")
+endif()
+execute_process(COMMAND ${WORK_DIR}/build/consumer OUTPUT_VARIABLE output RESULT_VARIABLE failed)
+if(failed OR NOT output MATCHES "quads [1-9][0-9]* conforming 1")
+  message(FATAL_ERROR "the consumer failed or printed: ${output}")
+endif()
+message(STATUS "consumer: ${output}")
