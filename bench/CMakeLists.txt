@@ -8,9 +8,14 @@ if(benchmark_FOUND)
   endforeach()
 endif()
 
-# The reliability sweep (not a timing benchmark): it shares the tests' data paths and cone sampling.
-add_executable(cone_sweep ${CMAKE_CURRENT_SOURCE_DIR}/cone_sweep.cpp ${CMAKE_SOURCE_DIR}/tests/support/test_support.cpp)
-target_include_directories(cone_sweep PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
-target_link_libraries(cone_sweep PRIVATE ricciquad_core)
-target_compile_definitions(cone_sweep PRIVATE RQ_SHARED_MESHES="${CMAKE_SOURCE_DIR}/../shared/data/meshes"
-  RQ_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples" RQ_CLI="$<TARGET_FILE:ricciquad>")
+# The reliability sweeps (not timing benchmarks): they share the tests' data paths, cone sets and
+# bad triangulations (tests/support).
+file(GLOB RQ_BENCH_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/support/*.cpp)
+foreach(sweep cone_sweep bad_triangulation_sweep)
+  add_executable(${sweep} ${CMAKE_CURRENT_SOURCE_DIR}/${sweep}.cpp ${RQ_BENCH_SUPPORT_SOURCES})
+  target_include_directories(${sweep} PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
+  target_link_libraries(${sweep} PRIVATE ricciquad_core)
+  target_compile_options(${sweep} PRIVATE -Wall -Wextra)
+  target_compile_definitions(${sweep} PRIVATE RQ_SHARED_MESHES="${CMAKE_SOURCE_DIR}/../shared/data/meshes"
+    RQ_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples" RQ_CLI="$<TARGET_FILE:ricciquad>")
+endforeach()

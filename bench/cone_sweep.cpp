@@ -23,6 +23,7 @@
 #include "ricciquad/domain/polygon.h"
 #include "ricciquad/pipeline/load_input.h"
 #include "ricciquad/pipeline/quad.h"
+#include "cone_sets.h"
 #include "test_support.h"
 
 namespace {
@@ -84,27 +85,6 @@ void run_case(const Case& c, int faces, Tally& tally, const std::string& dump) {
                 flatten_ok ? "REFUSED" : "flatten refuses", kind.c_str(), first_line(failure).c_str(), seconds);
   }
   std::fflush(stdout);
-}
-
-/// Farthest-point cones of a shared mesh: 8 of valence 3 on a closed sphere, none on a torus,
-/// −4χ of valence 5 on higher genus; four corners of valence 1 on a disk, −4χ interior cones of
-/// valence 5 (straight boundary) on other surfaces with boundary.
-rq::ConeSpec farthest_point_cones(const rq::LoadedInput& input) {
-  const rq::Mesh mesh(static_cast<int>(input.V.rows()), input.F);
-  const rq::Topology t = rq::topology(mesh, input.V);
-  std::vector<int> interior, boundary;
-  for (int v = 0; v < mesh.nVertices(); ++v) (mesh.isBoundary(rq::Vertex{v}) ? boundary : interior).push_back(v);
-  rq::ConeSpec spec;
-  spec.source = "farthest-point";
-  spec.corners = rq::ConeSpec::Corners::None;
-  if (t.boundary_loop_sizes.size() == 1 && t.euler == 1) {
-    spec.corners = rq::ConeSpec::Corners::List;
-    for (int v : rq::test::farthest_point_sample(input.V, boundary, 4)) spec.corner_list.push_back({v, {}, 1});
-  } else if (t.euler != 0) {
-    for (int v : rq::test::farthest_point_sample(input.V, interior, std::abs(4 * t.euler)))
-      spec.cones.push_back({v, {}, t.euler > 0 ? 3 : 5});
-  }
-  return spec;
 }
 
 /// A number with all its digits.
@@ -204,7 +184,7 @@ int main(int argc, char** argv) {
   for (const std::string& name : rq::test::shared_mesh_names()) {
     if (name == "cow_nonmanifold.obj" || (!only.empty() && name.find(only) == std::string::npos)) continue;
     Case c{name, rq::load_input(rq::test::shared_mesh(name)), {}, {}};
-    c.cones = farthest_point_cones(c.input);
+    c.cones = rq::test::farthest_point_cones(c.input);
     rq::ConeSpec in_file = c.cones;   // the cone file names the file's vertices
     for (auto* list : {&in_file.cones, &in_file.corner_list})
       for (rq::ConeEntry& e : *list) e.vertex = c.input.input_vertex[static_cast<std::size_t>(*e.vertex)];

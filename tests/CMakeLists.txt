@@ -7,14 +7,16 @@ set(RQ_TEST_DEFINES
     RQ_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples"
     RQ_CLI="$<TARGET_FILE:ricciquad>")
 
-# One test executable per stage folder (tests/<stage>/*_test.cpp), so a stage rebuilds alone.
+# One test executable per stage folder (tests/<stage>/*_test.cpp), so a stage rebuilds alone; each
+# links the shared helpers of tests/support.
+file(GLOB RQ_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 file(GLOB RQ_TEST_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${RQ_TEST_DIRS})
   if(IS_DIRECTORY ${dir})
     get_filename_component(stage ${dir} NAME)
     file(GLOB stage_sources CONFIGURE_DEPENDS ${dir}/*_test.cpp)
     if(stage_sources)
-      add_executable(test_${stage} ${stage_sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
+      add_executable(test_${stage} ${stage_sources} ${RQ_TEST_SUPPORT_SOURCES})
       target_include_directories(test_${stage} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
       target_link_libraries(test_${stage} PRIVATE ricciquad_viewer GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
       target_compile_definitions(test_${stage} PRIVATE ${RQ_TEST_DEFINES})

@@ -1,0 +1,93 @@
+// The pipeline on valid but ugly triangulations (tests/support/bad_triangulations.h): the
+// generators make what they promise, and the cases the fixed-triangulation Ricci flow handles
+// today flatten with no refinement to 1e-10 and give valid quads. bench/bad_triangulation_sweep
+// runs every case, including those that still fail (bench/RESULTS.md).
+#include <gtest/gtest.h>
+
+#include "bad_triangulations.h"
+#include "cone_sets.h"
+#include "ricciquad/mesh/mesh.h"
+#include "ricciquad/mesh/topology.h"
+#include "ricciquad/pipeline/load_input.h"
+#include "ricciquad/pipeline/quad.h"
+#include "test_support.h"
+
+namespace rq {
+namespace {
+
+Topology topology_of(const TriangleArrays& m) { return topology(Mesh(static_cast<int>(m.V.rows()), m.F), m.V); }
+
+TEST(BadTriangulations, GeneratorsMakeNeedlesHighValencesAndTheRightTopology) {
+  const TriangleArrays fan = test::needle_fan_square(400);
+  EXPECT_GT(test::max_aspect_ratio(fan), 300);
+  EXPECT_EQ(topology_of(fan).euler, 1);
+  EXPECT_EQ(topology_of(fan).boundary_loop_sizes.size(), 1u);
+
+  const TriangleArrays sphere = test::uv_sphere(200, 6);
+  EXPECT_EQ(test::max_valence(sphere), 200);
+  EXPECT_GT(test::max_aspect_ratio(sphere), 20);
+  EXPECT_EQ(topology_of(sphere).euler, 2);
+  for (Eigen::Index v = 0; v < sphere.V.rows(); ++v) EXPECT_NEAR(sphere.V.row(v).norm(), 1.0, 1e-12);
+
+  const TriangleArrays cylinder = test::cad_cylinder(64, 1.0, 3.0);
+  EXPECT_EQ(test::max_valence(cylinder), 65);   // a cap fan's apex: 62 cap and 3 side triangles
+  EXPECT_GT(test::max_aspect_ratio(cylinder), 30);
+  EXPECT_EQ(topology_of(cylinder).euler, 2);
+  EXPECT_TRUE(topology_of(cylinder).boundary_loop_sizes.empty());
+}
+
+TEST(BadTriangulations, RandomFlipsMakeAValidMeshFurtherFromDelaunay) {
+  const LoadedInput input = load_input(test::shared_mesh("bunny.off"));
+  const TriangleArrays original{input.V, input.F};
+  int flipped = 0;
+  const TriangleArrays mesh = test::randomly_flipped(original, 0.2, 1, &flipped);
+  EXPECT_GT(flipped, input.F.rows() / 20);
+  EXPECT_GT(test::non_delaunay_edges(mesh), test::non_delaunay_edges(original) + flipped / 2);
+  const Topology before = topology_of(original), after = topology_of(mesh);
+  EXPECT_EQ(after.euler, before.euler);
+  EXPECT_EQ(after.boundary_loop_sizes, before.boundary_loop_sizes);
+  EXPECT_NO_THROW(Mesh(static_cast<int>(mesh.V.rows()), mesh.F));   // still manifold and oriented
+  EXPECT_EQ(test::randomly_flipped(original, 0.2, 1).F, mesh.F);     // deterministic per seed
+}
+
+class HandledToday : public ::testing::TestWithParam<const char*> {};
+
+TriangleArrays handled_case(const std::string& name) {
+  if (name == "needle-fan-400") return test::needle_fan_square(400);
+  if (name == "uv-sphere-64x8") return test::uv_sphere(64, 8);
+  if (name == "uv-sphere-200x6") return test::uv_sphere(200, 6);
+  return test::cad_cylinder(64, 1.0, 3.0);
+}
+
+TEST_P(HandledToday, FlattenNeedsNoRefinementAndQuadIsValid) {
+  const TriangleArrays m = handled_case(GetParam());
+  LoadedInput input;
+  input.V = m.V;
+  input.F = m.F;
+  input.file_vertices = static_cast<int>(m.V.rows());
+  for (int v = 0; v < m.V.rows(); ++v) input.input_vertex.push_back(v);
+  ConeSpec automatic;
+  automatic.automatic = true;
+  for (const ConeSpec& cones : {test::farthest_point_cones(input), automatic}) {
+    const FlattenResult flat = flatten(input, cones);
+    EXPECT_EQ(flat.refinement_vertices, 0);
+    EXPECT_LT(flat.metric.max_angle_error, 1e-10);
+    QuadOptions options;
+    options.faces = 2000;
+    const QuadResult q = quad_pipeline(input, cones, options);   // throws unless valid
+    EXPECT_TRUE(q.topology.conforming);
+    EXPECT_EQ(q.quality.inverted, 0);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(BadTriangulations, HandledToday,
+                         ::testing::Values("needle-fan-400", "uv-sphere-64x8", "uv-sphere-200x6", "cad-cylinder-64"),
+                         [](const auto& info) {
+                           std::string name = info.param;
+                           for (char& c : name)
+                             if (c == '-') c = '_';
+                           return name;
+                         });
+
+}  // namespace
+}  // namespace rq
