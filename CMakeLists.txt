@@ -96,6 +96,8 @@ if(RICCIQUAD_CLI)
   # The command-line front end.
   file(GLOB RICCIQUAD_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
   add_executable(ricciquad ${RICCIQUAD_APP_SOURCES})
+  set(RICCIQUAD_PYTHON_EXECUTABLE "${CMAKE_SOURCE_DIR}/.venv/bin/python" CACHE FILEPATH "Python with the ricciquad package, run by `ricciquad batch`")
+  target_compile_definitions(ricciquad PRIVATE RQ_PYTHON_EXECUTABLE="${RICCIQUAD_PYTHON_EXECUTABLE}")
   target_link_libraries(ricciquad PRIVATE ricciquad_viewer CLI11::CLI11 nlohmann_json::nlohmann_json)
   target_compile_options(ricciquad PRIVATE -Wall -Wextra)
 endif()
