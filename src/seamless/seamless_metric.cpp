@@ -9,6 +9,7 @@
 #include <string>
 #include <utility>
 
+#include "ricciquad/conformal/degenerate_triangles.h"
 #include "ricciquad/core/error.h"
 #include "ricciquad/mesh/intrinsic_geometry.h"
 #include "ricciquad/seamless/angle_barrier.h"
@@ -22,9 +23,6 @@ namespace {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
-// A step may not bring a triangle closer to degenerate than this relative triangle-inequality
-// margin (a + b − c) / (a + b + c).
-constexpr double kMinTriangleMargin = 1e-8;
 constexpr int kMaxHalvings = 40;
 // A chord step (old factorization) that needs more halvings than this is dropped for a fresh one.
 constexpr int kMaxChordHalvings = 3;
@@ -120,7 +118,7 @@ void check_inputs(const Mesh& mesh, const EdgeData<double>& lengths, const Verte
     throw InputError(s.str());
   }
   const auto [face, margin] = thinnest_triangle(mesh, lengths);
-  if (margin < kMinTriangleMargin)
+  if (margin < min_triangle_margin)
     throw NumericalError("seamless: face " + std::to_string(face) +
                          " of the input metric is degenerate (triangle inequality fails or nearly); "
                          "run the Ricci flow first or refine around that face");
@@ -219,7 +217,7 @@ SeamlessMetric newton(const Mesh& mesh, const EdgeData<double>& ricci_lengths, C
       const Eigen::VectorXd trial = lambda + t * step;
       EdgeData<double> trial_lengths = lengths_from_logs(trial);
       const auto [face, margin] = thinnest_triangle(mesh, trial_lengths);
-      if (margin < kMinTriangleMargin) {
+      if (margin < min_triangle_margin) {
         thin_face = face;
         continue;
       }

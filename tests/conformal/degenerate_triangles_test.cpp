@@ -77,5 +77,36 @@ TEST(DegenerateTriangles, FlattenedCornersAreTheWidestOfEachBrokenFace) {
   EXPECT_EQ(std::minmax(flat[0].idx, flat[1].idx), std::minmax(a, b));
 }
 
+TEST(DegenerateTriangles, MarginFollowsTheLawOfSines) {
+  // Equilateral: sides 1, 1, 1, margin (1 + 1 − 1) / 3.
+  EXPECT_NEAR(triangle_margin(M_PI / 3, M_PI / 3, M_PI / 3), 1.0 / 3.0, 1e-15);
+  // Right isosceles: sides 1, 1, √2: (2 − √2) / (2 + √2).
+  EXPECT_NEAR(triangle_margin(M_PI / 4, M_PI / 4, M_PI / 2), (2 - std::sqrt(2.0)) / (2 + std::sqrt(2.0)), 1e-15);
+  // Nearly flat, angles ε, ε, π − 2ε: sides sin ε ≈ ε − ε³/6 (twice) and sin 2ε ≈ 2ε − 4ε³/3,
+  // so a + b − c ≈ ε³ over a perimeter ≈ 4ε: margin ≈ ε²/4.
+  const double eps = 1e-3;
+  EXPECT_NEAR(triangle_margin(eps, eps, M_PI - 2 * eps), eps * eps / 4, 1e-3 * eps * eps);
+}
+
+TEST(DegenerateTriangles, ANearlyFlatTriangleIsDegenerateWithNoTinyAngle) {
+  // The face's angles are all above min_nondegenerate_angle, but its triangle-inequality margin
+  // is below what the seamless stage accepts: the Ricci flow must not hand it on.
+  const TriangleArrays g = torus(6, 4, 2.0, 0.7);
+  const Mesh m(static_cast<int>(g.V.rows()), g.F);
+  EdgeData<double> l = edge_lengths(m, g.V);
+  const Halfedge h = m.halfedge(Face{3});
+  const double b = l[m.edge(m.next(h))], c = l[m.edge(m.prev(h))];
+  l[m.edge(h)] = (b + c) * (1 - 1e-10);   // margin ≈ 5e-11, smallest angle about 1e-5
+  const CornerData<double> angles = corner_angles(m, l);
+  double smallest = INFINITY;
+  for (int k = 0; k < 3; ++k) smallest = std::min(smallest, angles[m.corner(Face{3}, k)]);
+  EXPECT_GT(smallest, 100 * min_nondegenerate_angle);
+  EXPECT_TRUE(is_degenerate_face(m, angles, Face{3}));
+  EXPECT_FALSE(is_degenerate_face(m, angles, Face{5}));
+  EXPECT_FALSE(flattened_corners(m, angles).empty());
+  const VertexData<double> t(static_cast<std::size_t>(m.nVertices()), 2 * M_PI);
+  EXPECT_THROW(require_nondegenerate_triangles(m, angles, t), NumericalError);
+}
+
 }  // namespace
 }  // namespace rq
