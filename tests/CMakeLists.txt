@@ -7,18 +7,25 @@ set(RQ_TEST_DEFINES
     RQ_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples"
     RQ_CLI="$<TARGET_FILE:ricciquad>")
 
-# One test executable per stage folder (tests/<stage>/*_test.cpp), so a stage rebuilds alone; each
-# links the shared helpers of tests/support.
+# The shared helpers of tests/support, compiled once.
 file(GLOB RQ_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(rq_test_support STATIC ${RQ_TEST_SUPPORT_SOURCES})
+target_include_directories(rq_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(rq_test_support PUBLIC ricciquad_core)
+target_compile_definitions(rq_test_support PRIVATE ${RQ_TEST_DEFINES})
+target_compile_options(rq_test_support PRIVATE -Wall -Wextra)
+
+# One test executable per stage folder (tests/<stage>/*_test.cpp), so a stage rebuilds alone.
 file(GLOB RQ_TEST_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${RQ_TEST_DIRS})
   if(IS_DIRECTORY ${dir})
     get_filename_component(stage ${dir} NAME)
     file(GLOB stage_sources CONFIGURE_DEPENDS ${dir}/*_test.cpp)
     if(stage_sources)
-      add_executable(test_${stage} ${stage_sources} ${RQ_TEST_SUPPORT_SOURCES})
-      target_include_directories(test_${stage} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-      target_link_libraries(test_${stage} PRIVATE ricciquad_viewer GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+      add_executable(test_${stage} ${stage_sources})
+      target_link_libraries(test_${stage} PRIVATE rq_test_support ricciquad_viewer GTest::gtest GTest::gtest_main
+                                                  nlohmann_json::nlohmann_json)
+      target_compile_options(test_${stage} PRIVATE -Wall -Wextra)
       target_compile_definitions(test_${stage} PRIVATE ${RQ_TEST_DEFINES})
       add_dependencies(test_${stage} ricciquad)
       # Labelled by stage, so a subset (e.g. the sanitizer run's) is chosen with ctest -L.

@@ -51,7 +51,7 @@ TEST(CommandFlatten, DomainSpecGivesUvMeshAndFullReport) {
   for (const auto& c : cones) {
     for (const char* key : {"vertex", "valence", "position", "boundary"}) EXPECT_TRUE(c.contains(key)) << key;
     corners += c["boundary"].get<bool>();
-    if (c["boundary"].get<bool>()) EXPECT_EQ(c["valence"].get<int>(), 1);
+    if (c["boundary"].get<bool>()) { EXPECT_EQ(c["valence"].get<int>(), 1); }
   }
   EXPECT_EQ(corners, 4);
 

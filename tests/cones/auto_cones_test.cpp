@@ -106,8 +106,9 @@ TEST(AutoCones, SharedMeshesBalanceGaussBonnetAndKeepTheirDistances) {
     }
     for (const ConeEntry& c : a.spec.corner_list) EXPECT_TRUE(mesh.isBoundary(Vertex{*c.vertex})) << name;
     // Pairs go only while the spread stays within budget, and pairs are added only to lower it.
-    if (a.removed_pairs > 0 && a.added_pairs == 0)
+    if (a.removed_pairs > 0 && a.added_pairs == 0) {
       EXPECT_LE(a.log_scale_spread, std::max(options.max_log_scale_spread, a.field_log_scale_spread) + 1e-12) << name;
+    }
     removed += a.removed_pairs;
     ++checked;
   }

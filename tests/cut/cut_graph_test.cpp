@@ -57,7 +57,7 @@ void expect_disk_through_cones(const Mesh& mesh, const CutGraph& cut, const std:
   std::vector<char> is_cone(static_cast<std::size_t>(mesh.nVertices()), 0);
   for (int c : cones) is_cone[c] = 1;
   for (int v = 0; v < mesh.nVertices(); ++v)
-    if (degree[v] == 1 && !is_cone[v]) EXPECT_TRUE(mesh.isBoundary(Vertex{v})) << "dangling at vertex " << v;
+    if (degree[v] == 1 && !is_cone[v]) { EXPECT_TRUE(mesh.isBoundary(Vertex{v})) << "dangling at vertex " << v; }
 }
 
 int cut_edge_count(const CutGraph& cut) {
@@ -90,7 +90,7 @@ TEST(CutGraph, SingleConeOnDiskIsJoinedToTheBoundaryByAShortestPath) {
   int boundary_ends = 0;
   double length = 0;
   for (int v = 0; v < s.mesh.nVertices(); ++v) {
-    if (v != cone && !s.mesh.isBoundary(Vertex{v})) EXPECT_TRUE(degree[v] == 0 || degree[v] == 2);
+    if (v != cone && !s.mesh.isBoundary(Vertex{v})) { EXPECT_TRUE(degree[v] == 0 || degree[v] == 2); }
     if (s.mesh.isBoundary(Vertex{v})) boundary_ends += degree[v];
   }
   for (int e = 0; e < s.mesh.nEdges(); ++e) length += cut.is_cut[e] ? s.lengths[e] : 0.0;
@@ -207,8 +207,9 @@ TEST(CutGraph, EverySharedMeshIsCutIntoADiskThroughFarApartCones) {
     const CutGraph cut = cut_graph(s.mesh, s.lengths, cones);
     expect_disk_through_cones(s.mesh, cut, cones);
     const Topology t = topology(s.mesh, valid.V);
-    if (t.boundary_loop_sizes.empty())   // closed: the cut graph has cycle rank 2g
+    if (t.boundary_loop_sizes.empty()) {  // closed: the cut graph has cycle rank 2g
       EXPECT_EQ(cut_edge_count(cut) - cut_graph_vertex_count(s.mesh, cut) + 1, 2 * t.genus);
+    }
     ++meshes;
   }
   EXPECT_GE(meshes, 13);

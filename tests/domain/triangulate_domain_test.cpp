@@ -52,8 +52,9 @@ TEST(TriangulateDomain, RectangleWithTwoHoles) {
     if (!mesh.isBoundary(Vertex{v})) continue;
     const Eigen::Vector2d p = d.V.row(v).head<2>();
     const bool on_outer = p.x() == 0 || p.x() == 4 || p.y() == 0 || p.y() == 2;
-    if (!on_outer)
+    if (!on_outer) {
       EXPECT_NEAR(std::min((p - Eigen::Vector2d(1, 1)).norm(), (p - Eigen::Vector2d(3, 1)).norm()), 0.4, 1e-12);
+    }
   }
 }
 

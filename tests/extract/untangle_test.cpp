@@ -59,7 +59,7 @@ TEST(UntangleQuads, UnfoldsAPushedVertexAndMovesOnlyFreeOnes) {
   EXPECT_GE(u.moved_vertices, 1);
   for (int j = 0; j <= 5; ++j)
     for (int i = 0; i <= 5; ++i)
-      if (i == 0 || j == 0 || i == 5 || j == 5) EXPECT_EQ(f.quads.V.row(j * 6 + i), before.row(j * 6 + i)) << i << "," << j;
+      if (i == 0 || j == 0 || i == 5 || j == 5) { EXPECT_EQ(f.quads.V.row(j * 6 + i), before.row(j * 6 + i)) << i << "," << j; }
   for (int v = 0; v < f.quads.V.rows(); ++v) {   // still on the surface (z = 0, inside the square)
     EXPECT_EQ(f.quads.V(v, 2), 0);
     EXPECT_GE(f.quads.V.row(v).head<2>().minCoeff(), 0);

@@ -209,7 +209,7 @@ TEST(Layout, RicciFlatMetricsOfSharedMeshesLayOutFaithfully) {
     const VertexData<double> sums = angle_sums(mesh, uv_angles);
     for (int v = 0; v < mesh.nVertices(); ++v) ASSERT_NEAR(sums[v], target[v], 1e-9) << "vertex " << v;
     // Cone rotations are quarter turns; only head's cut between its boundary loops may turn freely.
-    if (t.boundary_loop_sizes.empty()) EXPECT_LT(holonomy(mesh, cut, l, singular).max_rotation_error, 1e-9);
+    if (t.boundary_loop_sizes.empty()) { EXPECT_LT(holonomy(mesh, cut, l, singular).max_rotation_error, 1e-9); }
   }
 }
 

@@ -359,7 +359,7 @@ TEST(ValidateSharedMeshes, EveryCleanMeshIsAcceptedWithItsEulerCharacteristic) {
     const ValidatedMesh m = validate(read_mesh(test::shared_mesh(name)));
     ASSERT_TRUE(m.ok()) << name << "\n" << all_messages(m);
     EXPECT_EQ(euler(m), chi.at(name)) << name;
-    if (name != "double-torus-example.off") EXPECT_TRUE(m.findings.empty()) << name << "\n" << all_messages(m);
+    if (name != "double-torus-example.off") { EXPECT_TRUE(m.findings.empty()) << name << "\n" << all_messages(m); }
   }
 }
 

@@ -60,12 +60,7 @@ TriangleArrays handled_case(const std::string& name) {
 }
 
 TEST_P(HandledToday, FlattenNeedsNoRefinementAndQuadIsValid) {
-  const TriangleArrays m = handled_case(GetParam());
-  LoadedInput input;
-  input.V = m.V;
-  input.F = m.F;
-  input.file_vertices = static_cast<int>(m.V.rows());
-  for (int v = 0; v < m.V.rows(); ++v) input.input_vertex.push_back(v);
+  const LoadedInput input = test::input_of(handled_case(GetParam()));
   ConeSpec automatic;
   automatic.automatic = true;
   for (const ConeSpec& cones : {test::farthest_point_cones(input), automatic}) {

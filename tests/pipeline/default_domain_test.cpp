@@ -51,7 +51,7 @@ TEST(DefaultDomain, EqualsTheRectHoles4Example) {
     EXPECT_EQ(a.valence, b.valence);
     EXPECT_EQ(a.vertex, b.vertex);
     ASSERT_EQ(a.position.has_value(), b.position.has_value());
-    if (a.position) EXPECT_TRUE(a.position->isApprox(*b.position, 1e-12)) << i;
+    if (a.position) { EXPECT_TRUE(a.position->isApprox(*b.position, 1e-12)) << i; }
   }
 }
 

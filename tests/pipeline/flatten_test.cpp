@@ -15,14 +15,7 @@
 namespace rq {
 namespace {
 
-LoadedInput input_of(const TriangleArrays& m) {
-  LoadedInput in;
-  in.V = m.V;
-  in.F = m.F;
-  in.file_vertices = static_cast<int>(m.V.rows());
-  for (int v = 0; v < m.V.rows(); ++v) in.input_vertex.push_back(v);
-  return in;
-}
+using test::input_of;
 
 TEST(Flatten, RectangleWithAutoCornersLaysOutAsItself) {
   const TriangleArrays grid = grid_rectangle(6, 3, 2.0, 1.0);

@@ -156,7 +156,7 @@ TEST(QuantizeSkeleton, ArcsAtBoundaryFeaturesMayVanish) {
   expect_consistent(c.skeleton, q, 0);
   int vanished = 0;
   for (int a = 0; a < static_cast<int>(c.skeleton.arcs.size()); ++a) {
-    if (!may_vanish(c.skeleton, a)) EXPECT_GE(q.segments[static_cast<std::size_t>(a)], 1) << a;
+    if (!may_vanish(c.skeleton, a)) { EXPECT_GE(q.segments[static_cast<std::size_t>(a)], 1) << a; }
     vanished += q.segments[static_cast<std::size_t>(a)] == 0;
   }
   EXPECT_EQ(vanished, 2);   // both short arcs; the long one keeps the side's 3 quads
@@ -197,7 +197,7 @@ TEST(QuantizeSkeleton, ClosedLoopsGetAtLeastThreeSegments) {
   const Quantization q = quantize_skeleton(c.skeleton, 100.0);
   expect_consistent(c.skeleton, q, 1);
   for (std::size_t a = 0; a < c.skeleton.arcs.size(); ++a)
-    if (c.skeleton.arcs[a].from == c.skeleton.arcs[a].to) EXPECT_GE(q.segments[a], 3) << a;
+    if (c.skeleton.arcs[a].from == c.skeleton.arcs[a].to) { EXPECT_GE(q.segments[a], 3) << a; }
 }
 
 }  // namespace

@@ -48,7 +48,7 @@ TEST(CrossFieldSites, OnePerCellCentreInsideTheSurface) {
       const Eigen::Vector2d centre = cell * Eigen::Vector2d(column + 0.5, row + 0.5);
       const bool inside = (centre.array() > lo.array() + 1e-6).all() && (centre.array() < hi.array() - 1e-6).all();
       expected += inside;
-      if (inside) EXPECT_TRUE(cells.count({column, row})) << "cell " << column << ", " << row << " has no cross";
+      if (inside) { EXPECT_TRUE(cells.count({column, row})) << "cell " << column << ", " << row << " has no cross"; }
     }
   EXPECT_EQ(static_cast<int>(sites.size()), expected);
 }

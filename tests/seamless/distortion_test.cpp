@@ -13,7 +13,7 @@ namespace {
 /// A layout that maps every corner through the 2×2 matrix A applied to its vertex's xy.
 Layout affine_layout(const Mesh& mesh, const Eigen::MatrixXd& V, const Eigen::Matrix2d& A) {
   Layout layout;
-  layout.uv = CornerData<Eigen::Vector2d>(static_cast<std::size_t>(mesh.nCorners()));
+  layout.uv = CornerData<Eigen::Vector2d>(static_cast<std::size_t>(mesh.nCorners()), Eigen::Vector2d::Zero());
   for (int c = 0; c < mesh.nCorners(); ++c) {
     const int v = mesh.vertex(Corner{c}).idx;
     layout.uv[c] = A * Eigen::Vector2d(V(v, 0), V(v, 1));

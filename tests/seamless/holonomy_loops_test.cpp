@@ -25,7 +25,7 @@ void expect_consistent_strip(const Mesh& mesh, const HolonomyLoop& loop) {
     const HolonomyLoop::Step& s = loop.strip[i];
     EXPECT_EQ(mesh.face(s.enter).idx, mesh.face(s.leave).idx);
     EXPECT_NE(s.enter.idx, s.leave.idx);
-    if (i + 1 < loop.strip.size()) EXPECT_EQ(loop.strip[i + 1].enter.idx, mesh.twin(s.leave).idx);
+    if (i + 1 < loop.strip.size()) { EXPECT_EQ(loop.strip[i + 1].enter.idx, mesh.twin(s.leave).idx); }
   }
   const HolonomyLoop::Step &first = loop.strip.front(), &last = loop.strip.back();
   if (loop.kind == HolonomyLoop::Kind::Handle) {

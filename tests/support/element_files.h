@@ -246,7 +246,7 @@ inline void expect_groups_cover_boundary(const ElementFile& file) {
           << name << ": edge " << a << "-" << b << " twice";
       nodes.insert({a, b});
     }
-    if (file.group_nodes.count(name)) EXPECT_EQ(file.group_nodes.at(name), nodes) << name;
+    if (file.group_nodes.count(name)) { EXPECT_EQ(file.group_nodes.at(name), nodes) << name; }
   }
   EXPECT_EQ(grouped, boundary_edges_of_faces(file));
 }

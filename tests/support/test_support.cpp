@@ -72,6 +72,15 @@ CliResult run_cli(const std::vector<std::string>& args) {
   return r;
 }
 
+LoadedInput input_of(const TriangleArrays& mesh) {
+  LoadedInput input;
+  input.V = mesh.V;
+  input.F = mesh.F;
+  input.file_vertices = static_cast<int>(mesh.V.rows());
+  for (int v = 0; v < mesh.V.rows(); ++v) input.input_vertex.push_back(v);
+  return input;
+}
+
 std::vector<int> farthest_point_sample(const Eigen::MatrixXd& V, const std::vector<int>& pool, int k) {
   std::vector<int> chosen{pool.front()};
   std::vector<double> distance(pool.size(), std::numeric_limits<double>::infinity());

@@ -5,6 +5,8 @@
 #include <vector>
 
 #include "ricciquad/core/error.h"
+#include "ricciquad/mesh/generators.h"
+#include "ricciquad/pipeline/load_input.h"
 
 namespace rq::test {
 
@@ -28,6 +30,9 @@ struct CliResult {
 };
 /// Runs build/ricciquad with `args` (shell-quoted here), capturing stdout and stderr.
 CliResult run_cli(const std::vector<std::string>& args);
+
+/// Triangle arrays as the pipeline's input, as if read from a file with every vertex kept.
+LoadedInput input_of(const TriangleArrays& mesh);
 
 /// k indices of `pool` far apart: farthest-point sampling by Euclidean distance between rows of
 /// V, starting at pool.front() (cone placement for property tests).

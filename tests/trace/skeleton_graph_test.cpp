@@ -29,8 +29,8 @@ TEST(SkeletonGraph, BoundaryArcsCoverEveryLoopOnceWithItsUvLength) {
   EXPECT_NEAR(perimeter, 10.0, 1e-12);
   EXPECT_NEAR(separatrices, 1.0 + 2.0, 1e-12);   // from (2,1): down to y=0, left to x=0
   for (const SkeletonNode& n : s.nodes) {
-    if (n.kind == NodeKind::Corner) EXPECT_EQ(n.degree, n.valence + 1);   // k−1 prongs + 2 boundary arcs
-    if (n.kind == NodeKind::BoundaryHit) EXPECT_EQ(n.degree, 3);
+    if (n.kind == NodeKind::Corner) { EXPECT_EQ(n.degree, n.valence + 1); }   // k−1 prongs + 2 boundary arcs
+    if (n.kind == NodeKind::BoundaryHit) { EXPECT_EQ(n.degree, 3); }
   }
 }
 

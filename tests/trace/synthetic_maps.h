@@ -82,7 +82,7 @@ inline SeamlessCase cell_domain(int W, int H, int n, const std::function<bool(in
   c.F.resize(static_cast<Eigen::Index>(tris.size()), 3);
   for (std::size_t i = 0; i < tris.size(); ++i) c.F.row(static_cast<Eigen::Index>(i)) = tris[i].transpose();
   Mesh m(static_cast<int>(c.V.rows()), c.F);
-  c.uv.uv = CornerData<Eigen::Vector2d>(static_cast<std::size_t>(m.nCorners()));
+  c.uv.uv = CornerData<Eigen::Vector2d>(static_cast<std::size_t>(m.nCorners()), Eigen::Vector2d::Zero());
   for (int f = 0; f < m.nFaces(); ++f)
     for (int k = 0; k < 3; ++k) c.uv.uv[3 * f + k] = c.V.row(c.F(f, k)).head<2>().transpose();
   finish_case(c);
@@ -94,7 +94,7 @@ inline SeamlessCase planar_map(const Eigen::MatrixXd& V, const Eigen::MatrixXi& 
   SeamlessCase c;
   c.V = V;
   c.F = F;
-  c.uv.uv = CornerData<Eigen::Vector2d>(static_cast<std::size_t>(3 * F.rows()));
+  c.uv.uv = CornerData<Eigen::Vector2d>(static_cast<std::size_t>(3 * F.rows()), Eigen::Vector2d::Zero());
   for (int f = 0; f < F.rows(); ++f)
     for (int k = 0; k < 3; ++k) c.uv.uv[3 * f + k] = V.row(F(f, k)).head<2>().transpose();
   finish_case(c);
@@ -164,7 +164,7 @@ inline SeamlessCase cone_disk(int k, int n, double frame = 0, double jitter = 0,
   for (std::size_t i = 0; i < pts.size(); ++i) c.V.row(static_cast<Eigen::Index>(i)) = pts[i].transpose();
   c.F.resize(static_cast<Eigen::Index>(tris.size()), 3);
   for (std::size_t i = 0; i < tris.size(); ++i) c.F.row(static_cast<Eigen::Index>(i)) = tris[i].transpose();
-  c.uv.uv = CornerData<Eigen::Vector2d>(corner_uv.size());
+  c.uv.uv = CornerData<Eigen::Vector2d>(corner_uv.size(), Eigen::Vector2d::Zero());
   for (std::size_t i = 0; i < corner_uv.size(); ++i) c.uv.uv[static_cast<int>(i)] = corner_uv[i];
   finish_case(c);
   return c;
@@ -188,7 +188,7 @@ inline SeamlessCase flat_cube(int n, double frame = 0, double jitter = 0, unsign
     for (int k = 0; k < 3; ++k)
       if (std::fabs(c.V(v, k)) != 1.0) c.V(v, k) += u(rng) * jitter * 2.0 / n;
   }
-  c.uv.uv = CornerData<Eigen::Vector2d>(static_cast<std::size_t>(3 * c.F.rows()));
+  c.uv.uv = CornerData<Eigen::Vector2d>(static_cast<std::size_t>(3 * c.F.rows()), Eigen::Vector2d::Zero());
   for (int f = 0; f < c.F.rows(); ++f) {
     const Eigen::Vector3d centroid = (c.V.row(c.F(f, 0)) + c.V.row(c.F(f, 1)) + c.V.row(c.F(f, 2))).transpose() / 3;
     int axis = 0;
@@ -213,7 +213,7 @@ inline SeamlessCase flat_torus(int n, int m) {
   const TriangleArrays t = torus(n, m, 2.0, 0.7);
   c.V = t.V;
   c.F = t.F;
-  c.uv.uv = CornerData<Eigen::Vector2d>(static_cast<std::size_t>(3 * c.F.rows()));
+  c.uv.uv = CornerData<Eigen::Vector2d>(static_cast<std::size_t>(3 * c.F.rows()), Eigen::Vector2d::Zero());
   int f = 0;
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < m; ++j) {   // the generator's quad (i, j): faces (a, b, d) and (a, d, c)

@@ -106,7 +106,7 @@ TEST(TraceSkeleton, LShapeConcaveCornerGivesTwoProngsAlongMeshEdges) {
   EXPECT_EQ(s.t_junctions, 0);
   expect_valid(s, c);
   for (const SkeletonArc& arc : s.arcs)
-    if (arc.kind == ArcKind::Separatrix) EXPECT_NEAR(arc.uv_length, 1.0, 1e-15);
+    if (arc.kind == ArcKind::Separatrix) { EXPECT_NEAR(arc.uv_length, 1.0, 1e-15); }
 }
 
 TEST(TraceSkeleton, LShapeWithJitteredInteriorCrossesTrianglesObliquely) {
@@ -128,7 +128,7 @@ TEST(TraceSkeleton, MapTiltedByRoundingErrorsIsTracedConsistently) {
     EXPECT_EQ(s.patches.size(), 3u);
     expect_valid(s, c, 1e-9 + 2 * std::fabs(tilt));   // the tilted boundary skews sides by ~tilt
     for (const SkeletonArc& arc : s.arcs)
-      if (arc.kind == ArcKind::Separatrix) EXPECT_NEAR(arc.uv_length, 1.0, 1e-8);
+      if (arc.kind == ArcKind::Separatrix) { EXPECT_NEAR(arc.uv_length, 1.0, 1e-8); }
   }
 }
 
@@ -157,9 +157,9 @@ TEST_P(ConeDisk, RotatedFrameSendsProngsObliquelyThroughTriangles) {
   EXPECT_EQ(s.prongs, k);
   EXPECT_EQ(s.patches.size(), static_cast<std::size_t>(k));
   for (const SkeletonNode& node : s.nodes)
-    if (node.kind == NodeKind::BoundaryHit) EXPECT_EQ(node.point.vertex, -1);   // hits inside boundary edges
+    if (node.kind == NodeKind::BoundaryHit) { EXPECT_EQ(node.point.vertex, -1); }   // hits inside boundary edges
   for (const SkeletonArc& arc : s.arcs)
-    if (arc.kind == ArcKind::Separatrix) EXPECT_GT(arc.points.size(), 5u);
+    if (arc.kind == ArcKind::Separatrix) { EXPECT_GT(arc.points.size(), 5u); }
   for (const SkeletonPatch& p : s.patches) EXPECT_EQ(p.corners, 4);
 }
 
