@@ -6,6 +6,7 @@
 #include <nanobind/stl/vector.h>
 
 #include <optional>
+#include <stdexcept>
 
 #include "bindings.h"
 #include "ricciquad/cones/cone_spec.h"
@@ -36,7 +37,8 @@ ConeSpec cone_spec_of(const LoadedInput& input, const std::string& kind, const s
     spec.source = "python";
     return spec;
   }
-  throw InputError("cones: unknown kind " + kind);
+  // python/ricciquad/__init__.py passes one of the kinds above: anything else is a bug.
+  throw std::logic_error("cones: unknown cone argument kind " + kind);
 }
 
 AutoConeOptions auto_cone_options(bool align_curvature, double max_spread, const ProgressSink& progress) {
