@@ -57,11 +57,6 @@ rq::LoadedInput through_stl(const rq::TriangleArrays& mesh, const std::string& f
   return rq::load_input(path);
 }
 
-std::string first_line(const std::string& message, std::size_t width = 110) {
-  std::string line = message.substr(0, message.find('\n'));
-  return line.size() > width ? line.substr(0, width) + "…" : line;
-}
-
 /// One row: flatten (refinement and angle error), then quad at `faces`.
 void run(const std::string& name, const rq::TriangleArrays& shape, const rq::LoadedInput& input, const rq::ConeSpec& cones,
          const std::string& cone_kind, int faces, Tally& tally) {
@@ -84,10 +79,10 @@ void run(const std::string& name, const rq::TriangleArrays& shape, const rq::Loa
                     q.quality.min_scaled_jacobian, q.hausdorff.symmetric_percent);
       quad_text = text;
     } catch (const std::exception& e) {
-      quad_text = "REFUSED: " + first_line(e.what());
+      quad_text = "REFUSED: " + rq::test::first_line(e.what(), 110);
     }
   } catch (const std::exception& e) {
-    flatten_text = "REFUSED: " + first_line(e.what());
+    flatten_text = "REFUSED: " + rq::test::first_line(e.what(), 110);
     quad_text = "—";
   }
   std::printf("| %s | %s | %.0f | %d | %s | %s |\n", name.c_str(), cone_kind.c_str(), rq::test::max_aspect_ratio(shape),
@@ -140,7 +135,7 @@ int main(int argc, char** argv) {
       run(c.name, c.mesh, input, rq::test::farthest_point_cones(input), "farthest-point", faces, tally);
       run(c.name, c.mesh, input, automatic, "auto", faces, tally);
     } catch (const std::exception& e) {
-      std::printf("| %s | — | | | not loaded: %s | |\n", c.name.c_str(), first_line(e.what()).c_str());
+      std::printf("| %s | — | | | not loaded: %s | |\n", c.name.c_str(), rq::test::first_line(e.what(), 110).c_str());
     }
   }
   std::filesystem::remove_all(folder);

@@ -39,12 +39,6 @@ struct Tally {
   int valid = 0, refused = 0, flatten_refused = 0;
 };
 
-/// The first line of an error message, cut to `width` characters.
-std::string first_line(const std::string& message, std::size_t width = 150) {
-  std::string line = message.substr(0, message.find('\n'));
-  return line.size() > width ? line.substr(0, width) + "…" : line;
-}
-
 /// Runs `quad` on one case at `faces` (0: the default size) and prints its row; a refused case's
 /// spec is written to `dump` (when not empty) so the CLI can re-run it.
 void run_case(const Case& c, int faces, Tally& tally, const std::string& dump) {
@@ -82,7 +76,7 @@ void run_case(const Case& c, int faces, Tally& tally, const std::string& dump) {
       rq::test::write_text(dump + "/" + c.name + ".json", c.spec_json);
     }
     std::printf("| %s | %s | %s (%s) | %s | %.2f |\n", c.name.c_str(), size.c_str(),
-                flatten_ok ? "REFUSED" : "flatten refuses", kind.c_str(), first_line(failure).c_str(), seconds);
+                flatten_ok ? "REFUSED" : "flatten refuses", kind.c_str(), rq::test::first_line(failure, 150).c_str(), seconds);
   }
   std::fflush(stdout);
 }

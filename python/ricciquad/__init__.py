@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import json
 import os
+import warnings
 from dataclasses import dataclass, field
 from typing import Any, Callable, Optional, Sequence, Union
 
@@ -70,9 +71,12 @@ def read_mesh(path: Union[str, os.PathLike]):
     """Reads .obj .off .ply .stl as written (no welding or checks).
 
     Returns ``(V, F)``: V n×3 float64 and F an m×k int32 array when every face has k corners,
-    else a list of int32 arrays. Raises InputError naming the file and line when it is malformed.
+    else a list of int32 arrays. Raises InputError naming the file and line when it is malformed;
+    what the reader skipped (normals, unknown elements, …) comes as Python warnings.
     """
-    V, offsets, indices, _warnings = _core.read_mesh(os.fspath(path))
+    V, offsets, indices, reader_warnings = _core.read_mesh(os.fspath(path))
+    for message in reader_warnings:
+        warnings.warn(message, stacklevel=2)
     sizes = np.diff(offsets)
     if sizes.size and np.all(sizes == sizes[0]):
         return V, indices.reshape(-1, int(sizes[0]))

@@ -4,7 +4,6 @@
 #include <nanobind/stl/vector.h>
 
 #include "bindings.h"
-#include "ricciquad/cones/cone_spec.h"
 #include "ricciquad/core/error.h"
 #include "ricciquad/pipeline/load_input.h"
 
@@ -24,21 +23,12 @@ PolygonSoup soup_of(const Eigen::MatrixXd& V, const Eigen::VectorXi& offsets, co
   return soup;
 }
 
-namespace {
-
-std::string domain_cones_json(const LoadedInput& input) {
-  return input.from_domain ? cone_spec_json(input.cones) : std::string();
-}
-
-}  // namespace
-
 void bind_inputs(nb::module_& m) {
   nb::class_<LoadedInput>(m, "Input", "A validated triangle mesh or a triangulated planar domain, with its cones.")
       .def_ro("V", &LoadedInput::V, "#V×3 vertex positions of the validated mesh")
       .def_ro("F", &LoadedInput::F, "#F×3 triangles, consistently oriented")
       .def_ro("input_vertex", &LoadedInput::input_vertex, "for each vertex, its index in the arrays or file as given")
       .def_ro("from_domain", &LoadedInput::from_domain)
-      .def_prop_ro("domain_cones_json", &domain_cones_json, "the domain spec's cones as cone-spec JSON ('' for a mesh)")
       .def_prop_ro("warnings", [](const LoadedInput& input) { return input.warnings.messages; });
 
   m.def(

@@ -4,7 +4,6 @@
 #include <cairo-svg.h>
 #include <cairo.h>
 
-#include <memory>
 #include <ostream>
 
 #include "ricciquad/core/error.h"
@@ -15,25 +14,9 @@
 #include "ricciquad/render/planar_scene_check.h"
 #include "ricciquad/render/planar_strokes.h"
 #include "ricciquad/render/planar_style.h"
+#include "cairo_files.h"
 
 namespace rq {
-namespace {
-
-using SurfacePointer = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
-using ContextPointer = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
-
-/// cairo's write callback: appends the bytes to the std::ostream given as closure.
-cairo_status_t write_to_stream(void* closure, const unsigned char* data, unsigned int length) {
-  std::ostream& out = *static_cast<std::ostream*>(closure);
-  out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(length));
-  return out ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
-}
-
-void require_success(cairo_status_t status, const std::string& what) {
-  if (status != CAIRO_STATUS_SUCCESS) throw Error("picture: cairo failed while " + what + ": " + cairo_status_to_string(status));
-}
-
-}  // namespace
 
 void draw_planar_scene(cairo_t* cr, const PlanarFrame& frame, const Scene& scene, const SceneLayers& layers) {
   cairo_set_source_rgb(cr, kBackgroundColour.r / 255.0, kBackgroundColour.g / 255.0, kBackgroundColour.b / 255.0);
@@ -44,7 +27,7 @@ void draw_planar_scene(cairo_t* cr, const PlanarFrame& frame, const Scene& scene
   if (layers.skeleton && !scene.skeleton.empty()) draw_skeleton(cr, frame, scene);
   if (layers.cross_field && scene.cross_field.rows() > 0) draw_cross_field(cr, frame, scene);
   if (layers.cones && !scene.cones.empty()) draw_cones(cr, frame, scene);
-  require_success(cairo_status(cr), "drawing");
+  require_cairo_success(cairo_status(cr), "drawing");
 }
 
 void write_planar_svg(const Scene& scene, const SceneLayers& layers, const std::string& path) {
@@ -59,7 +42,7 @@ void write_planar_svg(const Scene& scene, const SceneLayers& layers, const std::
       draw_planar_scene(cr.get(), frame, scene, layers);
     }
     cairo_surface_finish(surface.get());
-    require_success(cairo_surface_status(surface.get()), "writing " + path);
+    require_cairo_success(cairo_surface_status(surface.get()), "writing " + path);
   });
 }
 
@@ -73,17 +56,8 @@ void write_planar_png(const Scene& scene, const SceneLayers& layers, const std::
     throw InputError("picture: the PNG would be " + std::to_string(width_px) + "×" +
                      std::to_string(static_cast<long long>(frame.height)) + " pixels (the domain is tall); use a "
                      "smaller --png-width");
-  SurfacePointer surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width_px, static_cast<int>(frame.height)),
-                         cairo_surface_destroy);
-  require_success(cairo_surface_status(surface.get()), "creating a " + std::to_string(width_px) + "-pixel-wide image");
-  {
-    ContextPointer cr(cairo_create(surface.get()), cairo_destroy);
-    draw_planar_scene(cr.get(), frame, scene, layers);
-  }
-  cairo_surface_flush(surface.get());
-  write_file_atomically(path, [&](std::ostream& out) {
-    require_success(cairo_surface_write_to_png_stream(surface.get(), write_to_stream, &out), "writing " + path);
-  });
+  write_png_file(path, width_px, static_cast<int>(frame.height),
+                 [&](cairo_t* cr) { draw_planar_scene(cr, frame, scene, layers); });
 }
 
 }  // namespace rq

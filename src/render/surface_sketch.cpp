@@ -14,28 +14,15 @@
 #include "ricciquad/io/write_mesh.h"
 #include "ricciquad/render/planar_picture.h"
 #include "ricciquad/render/planar_style.h"
+#include "cairo_files.h"
 
 namespace rq {
 namespace {
-
-using SurfacePointer = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
-using ContextPointer = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
 
 constexpr Rgb kFaceColour{186, 200, 224};   // light grey-blue, scaled by the shade
 constexpr Rgb kEdgeColour{64, 64, 72};
 constexpr Rgb kMarkColour{217, 26, 26};
 constexpr double kAmbient = 0.35;           // shade of a face seen edge-on to the light
-
-cairo_status_t write_to_stream(void* closure, const unsigned char* data, unsigned int length) {
-  std::ostream& out = *static_cast<std::ostream*>(closure);
-  out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(length));
-  return out ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
-}
-
-void require_success(cairo_status_t status, const std::string& what) {
-  if (status != CAIRO_STATUS_SUCCESS)
-    throw Error("sketch: cairo failed while " + what + ": " + cairo_status_to_string(status));
-}
 
 void set_colour(cairo_t* cr, const Rgb& c, double shade = 1) {
   cairo_set_source_rgb(cr, shade * c.r / 255.0, shade * c.g / 255.0, shade * c.b / 255.0);
@@ -129,7 +116,7 @@ void paint(cairo_t* cr, const SketchView& view, const Eigen::MatrixXd& V, const 
     cairo_arc(cr, q.x(), q.y(), std::max(3.0, kConeRadius * side), 0, 2 * M_PI);
   }
   cairo_fill(cr);
-  require_success(cairo_status(cr), "drawing");
+  require_cairo_success(cairo_status(cr), "drawing");
 }
 
 }  // namespace
@@ -138,18 +125,7 @@ void write_surface_sketch_png(const Eigen::MatrixXd& V, const Eigen::MatrixXi& f
                               const std::vector<int>& marked_vertices, const std::string& path, int width_px) {
   require_sketchable(V, faces, marked_vertices, width_px);
   const SketchView view = sketch_view(V, width_px);
-  SurfacePointer surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, view.width, view.height),
-                         cairo_surface_destroy);
-  require_success(cairo_surface_status(surface.get()), "creating a " + std::to_string(view.width) + " × " +
-                                                           std::to_string(view.height) + " image");
-  {
-    ContextPointer cr(cairo_create(surface.get()), cairo_destroy);
-    paint(cr.get(), view, V, faces, marked_vertices);
-  }
-  cairo_surface_flush(surface.get());
-  write_file_atomically(path, [&](std::ostream& out) {
-    require_success(cairo_surface_write_to_png_stream(surface.get(), write_to_stream, &out), "writing " + path);
-  });
+  write_png_file(path, view.width, view.height, [&](cairo_t* cr) { paint(cr, view, V, faces, marked_vertices); });
 }
 
 }  // namespace rq

@@ -55,12 +55,15 @@ def eight():
 def test_dtypes_and_memory_orders_give_the_same_quads():
     V, F = eight()
     reference = rq.quad(V, F, faces=400)
-    for V2, F2 in [(V.astype(np.float32), F), (V, F.astype(np.int64)), (np.asfortranarray(V), np.asfortranarray(F)),
-                   (V.tolist(), F.tolist())]:
+    for V2, F2 in [(V, F.astype(np.int64)), (np.asfortranarray(V), np.asfortranarray(F)), (V.tolist(), F.tolist())]:
         other = rq.quad(V2, F2, faces=400)
-        expected = rq.quad(np.asarray(V2, dtype=np.float64), F, faces=400) if np.asarray(V2).dtype == np.float32 else reference
-        np.testing.assert_array_equal(other.Q, expected.Q)
-        np.testing.assert_array_equal(other.V, expected.V)
+        np.testing.assert_array_equal(other.Q, reference.Q)
+        np.testing.assert_array_equal(other.V, reference.V)
+    # float32 positions are widened exactly: the same quads as the widened array passed directly.
+    V32 = V.astype(np.float32)
+    narrow, widened = rq.quad(V32, F, faces=400), rq.quad(V32.astype(np.float64), F, faces=400)
+    np.testing.assert_array_equal(narrow.Q, widened.Q)
+    np.testing.assert_array_equal(narrow.V, widened.V)
 
 
 @pytest.mark.parametrize("make,message", [
@@ -210,3 +213,11 @@ def test_the_package_ships_type_stubs():
         stubs = f.read()
     for name in ("def quad(", "def flatten(", "class Input", "class InputError"):
         assert name in stubs, name
+
+
+def test_what_the_reader_skips_comes_as_a_python_warning(tmp_path):
+    path = tmp_path / "tri.obj"
+    path.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nxyz 1 2 3\nf 1 2 3\n")
+    with pytest.warns(UserWarning, match="ignored unknown OBJ record"):
+        V, F = rq.read_mesh(path)
+    assert V.shape == (3, 3) and F.tolist() == [[0, 1, 2]]

@@ -72,6 +72,11 @@ CliResult run_cli(const std::vector<std::string>& args) {
   return r;
 }
 
+std::string first_line(const std::string& message, std::size_t width) {
+  std::string line = message.substr(0, message.find('\n'));
+  return line.size() > width ? line.substr(0, width) + "…" : line;
+}
+
 LoadedInput input_of(const TriangleArrays& mesh) {
   LoadedInput input;
   input.V = mesh.V;

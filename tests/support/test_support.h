@@ -31,6 +31,9 @@ struct CliResult {
 /// Runs build/ricciquad with `args` (shell-quoted here), capturing stdout and stderr.
 CliResult run_cli(const std::vector<std::string>& args);
 
+/// The first line of a message, cut to `width` characters (with "…" when cut): a table cell.
+std::string first_line(const std::string& message, std::size_t width);
+
 /// Triangle arrays as the pipeline's input, as if read from a file with every vertex kept.
 LoadedInput input_of(const TriangleArrays& mesh);
 
