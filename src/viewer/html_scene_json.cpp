@@ -65,23 +65,17 @@ void check_scene(const Scene& s) {
   require_indices(s.quad_Q, 4, s.quad_V.rows(), "quad");
 }
 
-/// Appends the entries of M row by row as one flat JSON array.
-void append_flat(std::string& out, const Eigen::MatrixXd& M) {
-  out += '[';
-  for (Eigen::Index r = 0; r < M.rows(); ++r)
-    for (Eigen::Index c = 0; c < M.cols(); ++c) {
-      if (r > 0 || c > 0) out += ',';
-      append_real(out, M(r, c));
-    }
-  out += ']';
-}
+void append_value(std::string& out, double x) { append_real(out, x); }
+void append_value(std::string& out, int x) { append_integer(out, x); }
 
-void append_flat(std::string& out, const Eigen::MatrixXi& M) {
+/// Appends the entries of M (real or integer) row by row as one flat JSON array.
+template <class Matrix>
+void append_flat(std::string& out, const Matrix& M) {
   out += '[';
   for (Eigen::Index r = 0; r < M.rows(); ++r)
     for (Eigen::Index c = 0; c < M.cols(); ++c) {
       if (r > 0 || c > 0) out += ',';
-      append_integer(out, M(r, c));
+      append_value(out, M(r, c));
     }
   out += ']';
 }
