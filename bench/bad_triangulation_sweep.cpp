@@ -34,7 +34,7 @@ struct Case {
 };
 
 struct Tally {
-  int cases = 0, flatten_ok = 0, without_refinement = 0, quad_valid = 0;
+  int cases = 0, flatten_ok = 0, without_refinement = 0, with_flips = 0, quad_valid = 0;
 };
 
 /// The mesh as a binary STL file, then read back and welded as any STL input is.
@@ -57,7 +57,7 @@ rq::LoadedInput through_stl(const rq::TriangleArrays& mesh, const std::string& f
   return rq::load_input(path);
 }
 
-/// One row: flatten (refinement and angle error), then quad at `faces`.
+/// One row: flatten (refinement, intrinsic flips and angle error), then quad at `faces`.
 void run(const std::string& name, const rq::TriangleArrays& shape, const rq::LoadedInput& input, const rq::ConeSpec& cones,
          const std::string& cone_kind, int faces, Tally& tally) {
   ++tally.cases;
@@ -66,9 +66,10 @@ void run(const std::string& name, const rq::TriangleArrays& shape, const rq::Loa
     const rq::FlattenResult flat = rq::flatten(input, cones);
     ++tally.flatten_ok;
     if (flat.refinement_vertices == 0) ++tally.without_refinement;
+    if (flat.metric.flips > 0) ++tally.with_flips;
     char text[160];
-    std::snprintf(text, sizeof text, "%d vertices inserted, angle error %.1e", flat.refinement_vertices,
-                  flat.metric.max_angle_error);
+    std::snprintf(text, sizeof text, "%d vertices inserted, %d flips, angle error %.1e", flat.refinement_vertices,
+                  flat.metric.flips, flat.metric.max_angle_error);
     flatten_text = text;
     rq::QuadOptions options;
     options.faces = faces;
@@ -139,7 +140,7 @@ int main(int argc, char** argv) {
     }
   }
   std::filesystem::remove_all(folder);
-  std::printf("\n%d cases: flatten accepted %d (%d without refinement), quad valid on %d\n", tally.cases,
-              tally.flatten_ok, tally.without_refinement, tally.quad_valid);
+  std::printf("\n%d cases: flatten accepted %d (%d without refinement, %d with flips), quad valid on %d\n", tally.cases,
+              tally.flatten_ok, tally.without_refinement, tally.with_flips, tally.quad_valid);
   return 0;
 }

@@ -57,4 +57,10 @@ double conformal_energy(const Mesh& mesh, const EdgeData<double>& lengths, const
   return energy;
 }
 
+double flip_invariant_offset(const Mesh& mesh, const EdgeData<double>& base_lengths) {
+  double sum = 0;
+  for (int e = 0; e < mesh.nEdges(); ++e) sum += std::log(base_lengths[e]);
+  return -2 * M_PI * sum;
+}
+
 }  // namespace rq

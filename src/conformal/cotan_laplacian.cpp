@@ -38,17 +38,25 @@ LaplacianPattern laplacian_pattern(const Mesh& mesh, const std::vector<int>& pin
     int lo, hi;
     if (free_edge(e, lo, hi)) entries[fill[lo]++] = {hi, e};
   }
-  p.row_index.resize(entries.size());
+  // Sorted by row, and compacted: the edges of an intrinsic triangulation with several edges
+  // between two vertices (Ptolemy flips) share one slot.
+  p.row_index.clear();
+  p.row_index.reserve(entries.size());
   p.diagonal_slot.assign(static_cast<std::size_t>(n), -1);
   p.edge_slot.assign(static_cast<std::size_t>(mesh.nEdges()), -1);
+  std::vector<int> compact_start(static_cast<std::size_t>(n) + 1, 0);
   for (int j = 0; j < n; ++j) {
     std::sort(entries.begin() + p.column_start[j], entries.begin() + p.column_start[j + 1]);
     for (int s = p.column_start[j]; s < p.column_start[j + 1]; ++s) {
-      p.row_index[s] = entries[s].first;
-      if (entries[s].second < 0) p.diagonal_slot[j] = s;
-      else p.edge_slot[entries[s].second] = s;
+      if (s == p.column_start[j] || entries[s].first != entries[s - 1].first)
+        p.row_index.push_back(entries[s].first);
+      const int slot = static_cast<int>(p.row_index.size()) - 1;
+      if (entries[s].second < 0) p.diagonal_slot[j] = slot;
+      else p.edge_slot[entries[s].second] = slot;
     }
+    compact_start[j + 1] = static_cast<int>(p.row_index.size());
   }
+  p.column_start = std::move(compact_start);
   return p;
 }
 

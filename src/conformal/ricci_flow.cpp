@@ -4,12 +4,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 #include "ricciquad/conformal/conformal_energy.h"
 #include "ricciquad/conformal/conformal_lengths.h"
 #include "ricciquad/conformal/cotan_laplacian.h"
 #include "ricciquad/conformal/degenerate_triangles.h"
+#include "ricciquad/conformal/delaunay_flips.h"
 #include "ricciquad/conformal/flow_input.h"
 #include "ricciquad/core/error.h"
 #include "ricciquad/mesh/intrinsic_geometry.h"
@@ -29,6 +31,7 @@ struct FlowState {
   double residual = 0;   // max |gradient| over the other vertices
   int worst_vertex = 0;
   double gauge_error = 0;   // max |Θ̂ − Θ| over the gauge vertices
+  int version = 0;          // the triangulation the per-edge data belong to (NewtonFlow)
 };
 
 FlowState flow_state(const Mesh& mesh, const EdgeData<double>& lengths0, const VertexData<double>& targets,
@@ -75,22 +78,29 @@ constexpr double energy_roundoff = 1e-13;
 constexpr double reuse_after_contraction = 0.1;
 constexpr double chord_contraction = 0.25;
 
-/// The Newton iteration with its solver state.
+/// The Newton iteration with its solver state, on a fixed triangulation or, with `history`, on
+/// the triangulation kept intrinsically Delaunay by Ptolemy flips before every evaluation.
 class NewtonFlow {
  public:
-  NewtonFlow(const Mesh& mesh, const EdgeData<double>& lengths0, const VertexData<double>& targets,
-             const std::vector<int>& gauge, LinearSolver solver)
-      : mesh_(mesh), lengths0_(lengths0), targets_(targets),
-        pattern_(laplacian_pattern(mesh, gauge)), solver_(pattern_, solver) {}
+  NewtonFlow(Mesh mesh, EdgeData<double> lengths0, const VertexData<double>& targets, std::vector<int> gauge,
+             LinearSolver solver, FlipHistory* history)
+      : mesh_(std::move(mesh)), lengths0_(std::move(lengths0)), targets_(targets), gauge_(std::move(gauge)),
+        solver_kind_(solver), history_(history) {
+    rebuild_pattern();
+  }
 
-  FlowState state(Eigen::VectorXd u) const {
-    return flow_state(mesh_, lengths0_, targets_, pattern_.pinned, std::move(u));
+  /// The metric at u, after flipping to the Delaunay triangulation of u when flips are on.
+  FlowState state(Eigen::VectorXd u) {
+    if (history_ && flip_to_delaunay(mesh_, lengths0_, u, *history_) > 0) ++version_;
+    FlowState s = flow_state(mesh_, lengths0_, targets_, pattern_.pinned, std::move(u));
+    s.version = version_;
+    return s;
   }
 
   /// One iteration from s: a chord step with the previous factorization when the last step
   /// converged fast and this one keeps doing so, otherwise a Newton step (Hessian = cotan
   /// Laplacian at s) with backtracking. Returns the accepted state.
-  FlowState step(const FlowState& s, int iteration) {
+  FlowState step(FlowState s, int iteration) {
     if (reuse_next_) {
       FlowState trial = state(s.u + direction(s));
       if (trial.gradient.norm() <= chord_contraction * s.gradient.norm()) {
@@ -98,6 +108,7 @@ class NewtonFlow {
         return trial;
       }
     }
+    current(s);
     factorize_hessian(s, iteration);
     const Eigen::VectorXd d = direction(s);
     const double slope = s.gradient.dot(d);   // directional derivative of E: −gᵀH⁻¹g < 0
@@ -121,68 +132,113 @@ class NewtonFlow {
                          "; the metric is close to degenerate there: refine the mesh near that vertex");
   }
 
+  /// s re-evaluated when a later evaluation flipped the triangulation under it (its per-edge
+  /// data then belong to another triangulation).
+  void current(FlowState& s) {
+    if (s.version != version_) s = state(s.u);
+  }
+
   int factorizations() const { return factorizations_; }
+  const Mesh& mesh() const { return mesh_; }
+  const EdgeData<double>& base_lengths() const { return lengths0_; }
 
  private:
   /// Factorizes the cotan Laplacian at s. Where triangles have degenerated (extended angles,
   /// cotan 0) it may be only semi-definite: then a growing multiple of the identity is added
   /// (Levenberg–Marquardt), which keeps the step a descent direction of E.
   void factorize_hessian(const FlowState& s, int iteration) {
+    if (pattern_version_ != version_) rebuild_pattern();
     assemble_cotan_laplacian(mesh_, pattern_, corner_cotans(mesh_, s.lengths), hessian_);
-    const int done = factorize_with_shift(solver_, pattern_, hessian_);
+    const int done = factorize_with_shift(*solver_, pattern_, hessian_);
     if (done < 0)
       throw NumericalError("conformal: at iteration " + std::to_string(iteration) +
-                           " the Hessian is singular at vertex " + std::to_string(solver_.failed_row()) +
+                           " the Hessian is singular at vertex " + std::to_string(solver_->failed_row()) +
                            " (every triangle around it has degenerated); refine the mesh near that vertex "
                            "(refine_around_cones) or move the cone away from it");
     factorizations_ += done;
   }
 
+  /// The sparsity pattern and symbolic factorization of the current triangulation.
+  void rebuild_pattern() {
+    pattern_ = laplacian_pattern(mesh_, gauge_);
+    solver_ = std::make_unique<SparseCholesky>(pattern_, solver_kind_);
+    pattern_version_ = version_;
+  }
+
   /// Newton direction H⁻¹(Θ − Θ̂) with the current factorization; gauge vertices stay fixed.
   Eigen::VectorXd direction(const FlowState& s) const {
-    return solver_.solve(-s.gradient);
+    return solver_->solve(-s.gradient);
   }
-  double energy(const FlowState& s) const { return conformal_energy(mesh_, s.lengths, s.angles, targets_, s.u); }
+  /// The energy at s, which must belong to the current triangulation; with flips it includes
+  /// flip_invariant_offset.
+  double energy(const FlowState& s) const {
+    return conformal_energy(mesh_, s.lengths, s.angles, targets_, s.u) +
+           (history_ ? flip_invariant_offset(mesh_, lengths0_) : 0);
+  }
 
-  const Mesh& mesh_;
-  const EdgeData<double>& lengths0_;
+  Mesh mesh_;
+  EdgeData<double> lengths0_;
   const VertexData<double>& targets_;
+  std::vector<int> gauge_;
+  LinearSolver solver_kind_;
+  FlipHistory* history_;
+  int version_ = 0;           // bumped by every evaluation that flipped an edge
+  int pattern_version_ = 0;   // the version pattern_ and solver_ were built for
   LaplacianPattern pattern_;
-  SparseCholesky solver_;
+  std::unique_ptr<SparseCholesky> solver_;
   std::vector<double> hessian_;
   bool reuse_next_ = false;
   int factorizations_ = 0;
 };
 
-}  // namespace
-
-ConeMetric ricci_flow(const Mesh& mesh, const EdgeData<double>& initial_lengths,
-                      const VertexData<double>& target_angles, const RicciFlowOptions& options) {
+/// Newton iterations from u = 0 to the tolerance; the flow's statistics in `out`.
+FlowState run_flow(NewtonFlow& newton, const RicciFlowOptions& options, ConeMetric& out) {
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<int> gauge = checked_gauge_vertices(mesh, initial_lengths, target_angles);
-  NewtonFlow newton(mesh, initial_lengths, target_angles, gauge, options.solver);
-
-  ConeMetric out;
-  FlowState s = newton.state(Eigen::VectorXd::Zero(mesh.nVertices()));
+  FlowState s = newton.state(Eigen::VectorXd::Zero(newton.mesh().nVertices()));
   out.residual_history.push_back(s.residual);
   while (s.residual > options.tolerance) {
     if (out.iterations == options.max_iterations)
       throw NumericalError(describe("not converged after iteration", out.iterations, s) +
                            "; raise max_iterations, or check that the cones are reachable (refine_around_cones)");
-    s = newton.step(s, out.iterations + 1);
+    s = newton.step(std::move(s), out.iterations + 1);
     ++out.iterations;
     out.residual_history.push_back(s.residual);
     if (options.progress) options.progress(describe("iteration", out.iterations, s));
   }
+  newton.current(s);
   out.factorizations = newton.factorizations();
-
-  if (options.check_degenerate) require_nondegenerate_triangles(mesh, s.angles, target_angles);
-  out.u = VertexData<double>(static_cast<std::size_t>(mesh.nVertices()));
-  for (int v = 0; v < mesh.nVertices(); ++v) out.u[v] = s.u[v];
-  out.lengths = std::move(s.lengths);
+  out.u = VertexData<double>(static_cast<std::size_t>(s.u.size()));
+  for (int v = 0; v < s.u.size(); ++v) out.u[v] = s.u[v];
   out.max_angle_error = s.residual;
   out.gauss_bonnet_defect = s.gauge_error;
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return s;
+}
+
+}  // namespace
+
+ConeMetric ricci_flow(const Mesh& mesh, const EdgeData<double>& initial_lengths,
+                      const VertexData<double>& target_angles, const RicciFlowOptions& options) {
+  NewtonFlow newton(mesh, initial_lengths, target_angles, checked_gauge_vertices(mesh, initial_lengths, target_angles),
+                    options.solver, nullptr);
+  ConeMetric out;
+  FlowState s = run_flow(newton, options, out);
+  if (options.check_degenerate) require_nondegenerate_triangles(mesh, s.angles, target_angles);
+  out.lengths = std::move(s.lengths);
+  return out;
+}
+
+DelaunayConeMetric delaunay_ricci_flow(const Mesh& mesh, const EdgeData<double>& initial_lengths,
+                                       const VertexData<double>& target_angles, const RicciFlowOptions& options) {
+  DelaunayConeMetric out;
+  NewtonFlow newton(mesh, initial_lengths, target_angles, checked_gauge_vertices(mesh, initial_lengths, target_angles),
+                    options.solver, &out.history);
+  FlowState s = run_flow(newton, options, out.metric);
+  out.mesh = newton.mesh();
+  out.base_lengths = newton.base_lengths();
+  out.metric.flips = static_cast<int>(out.history.flips.size());
+  if (options.check_degenerate) require_nondegenerate_triangles(out.mesh, s.angles, target_angles);
+  out.metric.lengths = std::move(s.lengths);
   return out;
 }
 

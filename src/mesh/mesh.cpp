@@ -155,6 +155,41 @@ std::vector<Halfedge> Mesh::boundaryLoop(int i) const {
   return loop;
 }
 
+bool Mesh::flip(Edge e) {
+  const int h = edgeHalfedge_[e.idx], t = twin_[h];
+  if (t >= 3 * nFaces_ || h / 3 == t / 3) return false;
+  const int h1 = next_[h], h2 = next_[h1], t1 = next_[t], t2 = next_[t1];
+  const int i = tail_[h], j = tail_[t], k = tail_[h2], l = tail_[t2];
+  // Flips that would make a loop edge or whose faces share another edge are not supported.
+  if (k == l) return false;
+  for (int x : {h1, h2, t1, t2})
+    if (twin_[x] / 3 == h / 3 || twin_[x] / 3 == t / 3) return false;
+  // Slot contents before the flip: (tail, twin, edge) of the four outer halfedges.
+  struct Content { int tail, twin, edge; };
+  const Content jk{j, twin_[h1], edge_[h1]}, ki{k, twin_[h2], edge_[h2]}, il{i, twin_[t1], edge_[t1]},
+      lj{l, twin_[t2], edge_[t2]};
+  // Face of h: k → l (slot h), l → j (h1), j → k (h2); face of t: l → k (t), k → i (t1), i → l (t2).
+  auto place = [&](int slot, const Content& c, int old_slot) {
+    tail_[slot] = c.tail;
+    twin_[slot] = c.twin;
+    edge_[slot] = c.edge;
+    twin_[c.twin] = slot;
+    if (edgeHalfedge_[c.edge] == old_slot) edgeHalfedge_[c.edge] = slot;
+    if (vertexHalfedge_[c.tail] == old_slot) vertexHalfedge_[c.tail] = slot;
+  };
+  place(h1, lj, t2);
+  place(h2, jk, h1);
+  place(t1, ki, h2);
+  place(t2, il, t1);
+  tail_[h] = k;
+  tail_[t] = l;
+  // i and j lose their halfedge along e: any other outgoing one will do (an interior vertex),
+  // and a boundary vertex never kept an interior-twinned halfedge such as this one.
+  if (vertexHalfedge_[i] == h) vertexHalfedge_[i] = t2;
+  if (vertexHalfedge_[j] == t) vertexHalfedge_[j] = h2;
+  return true;
+}
+
 Eigen::MatrixXi Mesh::faces() const {
   Eigen::MatrixXi F(nFaces_, 3);
   for (int f = 0; f < nFaces_; ++f)

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "ricciquad/conformal/adaptive_ricci_flow.h"
+#include "ricciquad/conformal/flip_correspondence.h"
 #include "ricciquad/core/error.h"
 #include "ricciquad/cut/cut_graph.h"
 #include "ricciquad/field/smoothest_field.h"
@@ -102,7 +103,13 @@ FlattenResult flatten(const LoadedInput& input, const ConeSpec& spec, const Flat
   AdaptiveConeMetric adaptive = adaptive_ricci_flow(input.V, input.F, cone_targets, flow);
   r.refinement_vertices = static_cast<int>(adaptive.mesh.V.rows() - input.V.rows());
   r.refinement_rounds = adaptive.refinement_rounds;
-  if (adaptive.mesh.F.rows() != input.F.rows()) {
+  if (!adaptive.flips.flips.empty()) {
+    if (progress) progress("conformal: " + std::to_string(adaptive.flips.flips.size()) + " intrinsic Delaunay flips");
+    r.flips = std::move(adaptive.flips);
+    r.input_F = input.F;
+    mesh = Mesh(static_cast<int>(adaptive.mesh.V.rows()), adaptive.mesh.F);
+    cones = resolve_cones(explicit_spec(cones), mesh, adaptive.mesh.V);
+  } else if (adaptive.mesh.F.rows() != input.F.rows()) {
     if (progress) progress("conformal: added " + std::to_string(r.refinement_vertices) + " vertices where the metric needed them");
     mesh = Mesh(static_cast<int>(adaptive.mesh.V.rows()), adaptive.mesh.F);
     cones = resolve_cones(explicit_spec(cones), mesh, adaptive.mesh.V);
@@ -158,6 +165,33 @@ FlattenResult flatten(const LoadedInput& input, const ConeSpec& spec, const Flat
   r.cones = std::move(cones);
   r.total_seconds = input.seconds + clock.total();
   return r;
+}
+
+std::vector<SurfacePoint> input_surface_points(const FlattenResult& result, const std::vector<SurfacePoint>& points) {
+  if (result.flips.flips.empty()) return points;
+  const Mesh flipped(static_cast<int>(result.V.rows()), result.F);
+  std::vector<FacePoint> on_faces;
+  for (const SurfacePoint& p : points)
+    if (p.vertex < 0) on_faces.push_back({p.face, p.bary});
+  Eigen::VectorXd u(flipped.nVertices());
+  for (int v = 0; v < flipped.nVertices(); ++v) u[v] = result.metric.u[v];
+  const std::vector<FacePoint> mapped = map_through_flips(flipped, result.flips, u, on_faces);
+  std::vector<SurfacePoint> out;
+  out.reserve(points.size());
+  std::size_t next = 0;
+  for (const SurfacePoint& p : points) {
+    if (p.vertex >= 0) {
+      out.push_back(p);
+      continue;
+    }
+    const FacePoint& m = mapped[next++];
+    out.push_back(face_point(m.face, result.input_F.row(m.face).transpose(), m.bary));
+  }
+  return out;
+}
+
+const Eigen::MatrixXi& input_surface_faces(const FlattenResult& result) {
+  return result.flips.flips.empty() ? result.F : result.input_F;
 }
 
 void write_flatten_outputs(const FlattenResult& result, const std::string& obj_path, const std::string& report_path) {

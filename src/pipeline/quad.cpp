@@ -47,12 +47,17 @@ std::string format_factor(double factor) {
 std::string fold_site(const QuadResult& r) {
   const Mesh mesh(static_cast<int>(r.flat.V.rows()), r.flat.F);
   const std::vector<FaceDistortion> distortion = face_distortion(mesh, r.flat.V, r.flat.seamless_layout);
-  auto point_distortion = [&](const SurfacePoint& p) {
-    if (p.vertex < 0) return distortion[static_cast<std::size_t>(p.face)].ratio;
+  auto around_vertex = [&](int v) {
     double worst = 1;
-    for (Halfedge h : mesh.outgoingHalfedges(Vertex{p.vertex}))
+    for (Halfedge h : mesh.outgoingHalfedges(Vertex{v}))
       if (!mesh.isBoundary(h)) worst = std::max(worst, distortion[static_cast<std::size_t>(mesh.face(h).idx)].ratio);
     return worst;
+  };
+  const bool flipped = !r.flat.flips.flips.empty();   // then face points name input faces: use their corners
+  auto point_distortion = [&](const SurfacePoint& p) {
+    if (p.vertex >= 0) return around_vertex(p.vertex);
+    if (!flipped) return distortion[static_cast<std::size_t>(p.face)].ratio;
+    return std::max({around_vertex(p.corners[0]), around_vertex(p.corners[1]), around_vertex(p.corners[2])});
   };
   int worst = -1;
   double worst_distortion = 0;
@@ -75,7 +80,8 @@ std::string fold_site(const QuadResult& r) {
   if (nearest) out << ", nearest cone: vertex " << nearest->vertex << " (valence " << nearest->valence << ")";
   // A boundary corner whose prescribed angle is far from the input's: its quad must take the
   // input's angle there, whatever the map does.
-  const VertexData<double> angle = angle_sums(mesh, corner_angles(mesh, edge_lengths(mesh, r.flat.V)));
+  const Mesh surface(static_cast<int>(r.flat.V.rows()), input_surface_faces(r.flat));
+  const VertexData<double> angle = angle_sums(surface, corner_angles(surface, edge_lengths(surface, r.flat.V)));
   std::set<int> at_fold;   // input vertices that are corners of folded quads
   for (int q = 0; q < r.quads.Q.rows(); ++q)
     for (int j = 0; j < 4 && r.quality.scaled_jacobian[q] <= 0; ++j)
@@ -114,12 +120,24 @@ std::string unresolved_arc_message(const Skeleton& skeleton, double resolution) 
   return "";
 }
 
+/// The quad vertices of a flipped flattening moved from its intrinsic triangles to the input's.
+void place_on_input_surface(const FlattenResult& flat, QuadMesh& quads) {
+  quads.points = input_surface_points(flat, quads.points);
+  for (std::size_t v = 0; v < quads.points.size(); ++v)
+    quads.V.row(static_cast<Eigen::Index>(v)) = surface_position(quads.points[v], flat.V).transpose();
+}
+
+/// The skeleton with its polylines' points on the input surface (input_surface_points).
+Skeleton on_input_surface(const FlattenResult& flat, Skeleton skeleton) {
+  for (SkeletonArc& arc : skeleton.arcs) arc.points = input_surface_points(flat, arc.points);
+  return skeleton;
+}
+
 }  // namespace
 
-double uv_scale(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, const Eigen::MatrixXd& uv) {
-  const double surface = surface_area(V, F);
+double uv_scale(const Eigen::MatrixXd& uv, double surface) {
   double flat = 0;
-  for (int f = 0; f < F.rows(); ++f) {
+  for (Eigen::Index f = 0; f < uv.rows() / 3; ++f) {
     const Eigen::Vector2d p = uv.row(3 * f), q = uv.row(3 * f + 1), r = uv.row(3 * f + 2);
     const Eigen::Vector2d e1 = q - p, e2 = r - p;
     flat += 0.5 * std::abs(e1.x() * e2.y() - e1.y() * e2.x());
@@ -141,6 +159,10 @@ QuadResult quad_pipeline(const LoadedInput& input, const ConeSpec& cones, const 
   r.seconds = r.flat.seconds;
   StageClock clock(r.seconds);
   const Mesh mesh(static_cast<int>(r.flat.V.rows()), r.flat.F);
+  // After flips the quads are placed on the input's own triangles, and measured and untangled there.
+  const bool flipped = !r.flat.flips.flips.empty();
+  const Eigen::MatrixXi& surface_faces = input_surface_faces(r.flat);
+  const Mesh surface = flipped ? Mesh(static_cast<int>(r.flat.V.rows()), surface_faces) : mesh;
 
   if (progress) progress("skeleton: tracing the separatrices of " + std::to_string(r.flat.cones.cones.size()) + " cones");
   TraceOptions trace;
@@ -155,7 +177,7 @@ QuadResult quad_pipeline(const LoadedInput& input, const ConeSpec& cones, const 
   }
   clock.done("skeleton");
 
-  r.uv_per_input_unit = uv_scale(r.flat.V, r.flat.F, r.flat.uv);
+  r.uv_per_input_unit = uv_scale(r.flat.uv, surface_area(r.flat.V, surface_faces));
   const double requested = target_size(options, r.skeleton, r.uv_per_input_unit, static_cast<int>(input.F.rows()));
   const double area = skeleton_uv_area(r.skeleton);
   if (area / (requested * requested) > kMaxQuads)
@@ -180,15 +202,16 @@ QuadResult quad_pipeline(const LoadedInput& input, const ConeSpec& cones, const 
 
     if (progress) progress("extract: quad grids of " + std::to_string(r.skeleton.patches.size()) + " patches");
     r.quads = extract_quads(mesh, r.flat.V, r.flat.seamless_layout, r.skeleton, r.quantization);
+    if (flipped) place_on_input_surface(r.flat, r.quads);
     clock.done("extract");
 
-    r.quality = quad_quality(r.quads.V, r.quads.Q, quad_surface_normals(r.quads, mesh, r.flat.V));
+    r.quality = quad_quality(r.quads.V, r.quads.Q, quad_surface_normals(r.quads, surface, r.flat.V));
     clock.done("metrics");
     r.untangling = Untangling{};   // nothing at or below the target: nothing to move
     if (!(r.quality.min_scaled_jacobian > UntangleOptions().target_jacobian)) {
-      r.untangling = untangle_quads(r.quads, mesh, r.flat.V, r.flat.F);
+      r.untangling = untangle_quads(r.quads, surface, r.flat.V, surface_faces);
       clock.done("untangle");
-      r.quality = quad_quality(r.quads.V, r.quads.Q, quad_surface_normals(r.quads, mesh, r.flat.V));
+      r.quality = quad_quality(r.quads.V, r.quads.Q, quad_surface_normals(r.quads, surface, r.flat.V));
       clock.done("metrics");
     }
     if (raise == 1) r.inverted_at_requested_size = r.untangling.inverted_before;
@@ -257,7 +280,7 @@ void write_quad_outputs(const QuadResult& result, const std::string& quad_path, 
     write_mesh(quad_path, result.quads.V, result.quads.Q);
     written.push_back(quad_path);
     if (!skeleton_path.empty()) {
-      write_polylines_obj(skeleton_path, skeleton_polylines(result.skeleton, result.flat.V));
+      write_polylines_obj(skeleton_path, skeleton_polylines(on_input_surface(result.flat, result.skeleton), result.flat.V));
       written.push_back(skeleton_path);
     }
     if (!report_path.empty())

@@ -7,6 +7,7 @@
 #include <limits>
 #include <string>
 
+#include "ricciquad/conformal/degenerate_triangles.h"
 #include "ricciquad/core/error.h"
 #include "ricciquad/io/read_mesh.h"
 #include "ricciquad/mesh/intrinsic_geometry.h"
@@ -91,7 +92,7 @@ TEST(AdaptiveRicciFlow, NoRefinementWhenTheMetricIsFine) {
 }
 
 // The paper's "eight" experiment: one cone of valence 12 (6π, curvature −4π = 2πχ) at a vertex of
-// degree 6 is unreachable on the input triangulation and reached after refinement.
+// degree 6 is unreachable on the input triangulation and reached with intrinsic Delaunay flips.
 TEST(AdaptiveRicciFlow, ValenceTwelveConeOnTheEight) {
   const ValidatedMesh mesh = require_valid(read_mesh(test::shared_mesh("eight.off")));
   const Mesh input(static_cast<int>(mesh.V.rows()), mesh.F);
@@ -103,20 +104,32 @@ TEST(AdaptiveRicciFlow, ValenceTwelveConeOnTheEight) {
 
   const AdaptiveConeMetric result = adaptive_ricci_flow(mesh.V, mesh.F, {{cone, 6 * M_PI}});
   EXPECT_LE(worst_angle_error(result, {{cone, 6 * M_PI}}), 1e-9);
-  EXPECT_GE(result.refinement_rounds, 1);
+  EXPECT_EQ(result.refinement_rounds, 0);
+  EXPECT_EQ(result.mesh.V, mesh.V);
+  EXPECT_GT(result.flips.flips.size(), 0u);
+  EXPECT_EQ(result.metric.flips, static_cast<int>(result.flips.flips.size()));
+  EXPECT_TRUE(is_simplicial(Mesh(static_cast<int>(result.mesh.V.rows()), result.mesh.F)));
   EXPECT_LT(result.metric.iterations, 30);
 }
 
-TEST(AdaptiveRicciFlow, TooFewRoundsNameTheDegenerateFace) {
+// Bunny with 8 spread cones degenerates triangles on its own triangulation; the flips reach the
+// targets on the input's vertices alone.
+TEST(AdaptiveRicciFlow, FlipsInsteadOfRefinementOnTheBunny) {
   const ValidatedMesh mesh = require_valid(read_mesh(test::shared_mesh("bunny.off")));
   const Mesh input(static_cast<int>(mesh.V.rows()), mesh.F);
   const std::vector<std::pair<int, double>> cones = spread_cones(input, mesh.V);
-  try {
-    adaptive_ricci_flow(mesh.V, mesh.F, cones, {}, 0);
-    FAIL() << "bunny with 8 spread cones needs a refinement round";
-  } catch (const NumericalError& e) {
-    EXPECT_NE(std::string(e.what()).find("degenerates face"), std::string::npos) << e.what();
-  }
+  VertexData<double> targets(static_cast<std::size_t>(input.nVertices()), 2 * M_PI);
+  for (const auto& [v, angle] : cones) targets[v] = angle;
+  RicciFlowOptions unchecked;
+  unchecked.check_degenerate = false;
+  const ConeMetric fixed = ricci_flow(input, edge_lengths(input, mesh.V), targets, unchecked);
+  EXPECT_FALSE(flattened_corners(input, corner_angles(input, fixed.lengths)).empty());
+
+  const AdaptiveConeMetric result = adaptive_ricci_flow(mesh.V, mesh.F, cones, {}, 0);
+  EXPECT_EQ(result.refinement_rounds, 0);
+  EXPECT_EQ(result.mesh.V, mesh.V);
+  EXPECT_GT(result.metric.flips, 0);
+  EXPECT_LE(worst_angle_error(result, cones), 1e-9);
 }
 
 }  // namespace

@@ -74,7 +74,9 @@ TEST(LinearScaleFactor, APositiveConeHasTheLargestScale) {
     if (s.mesh.isBoundary(Vertex{v})) targets.emplace_back(v, s.sums[v] + 0.5 * M_PI / 40);   // 40 boundary vertices
   const VertexData<double> u = LinearScaleFactor(s.mesh, s.lengths).solve(targets);
   for (int v = 0; v < s.mesh.nVertices(); ++v)
-    if (v != centre) EXPECT_LT(u[v], u[centre]) << v;
+    if (v != centre) {
+      EXPECT_LT(u[v], u[centre]) << v;
+    }
 }
 
 }  // namespace

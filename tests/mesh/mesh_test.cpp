@@ -109,4 +109,74 @@ TEST(Mesh, RejectsBowTieVertex) {
 }
 
 }  // namespace
+/// Faces around every vertex are one fan, and a boundary vertex's halfedge starts it.
+void expect_fans(const Mesh& m) {
+  int corners = 0;
+  for (int v = 0; v < m.nVertices(); ++v) {
+    const Vertex x{v};
+    if (m.isBoundary(x)) {
+      EXPECT_TRUE(m.isBoundary(m.twin(m.halfedge(x))));
+    }
+    corners += static_cast<int>(m.outgoingHalfedges(x).size());
+  }
+  EXPECT_EQ(corners, m.nCorners());
+}
+
+TEST(Mesh, FlipTurnsTheDiagonalOfTwoTriangles) {
+  Eigen::MatrixXi F(2, 3);
+  F << 0, 1, 2,   // i = 0, j = 1, k = 2
+      1, 0, 3;    // l = 3
+  Mesh m(4, F);
+  Edge diagonal{-1};
+  for (int e = 0; e < m.nEdges(); ++e)
+    if (!m.isBoundary(Edge{e})) diagonal = Edge{e};
+  const int slot = m.halfedge(diagonal).idx;
+  ASSERT_TRUE(m.flip(diagonal));
+  expect_consistent(m);
+  expect_fans(m);
+  EXPECT_EQ(m.halfedge(diagonal).idx, slot);
+  EXPECT_EQ(m.tail(m.halfedge(diagonal)).idx, 2);   // now k → l
+  EXPECT_EQ(m.head(m.halfedge(diagonal)).idx, 3);
+  Eigen::MatrixXi expected(2, 3);
+  expected << 2, 3, 1,   // (k, l, j)
+      3, 2, 0;           // (l, k, i)
+  EXPECT_EQ(m.faces(), expected);
+  EXPECT_EQ(m.boundaryLoops().size(), 1u);
+  EXPECT_TRUE(m.flip(diagonal));   // and back
+  expect_consistent(m);
+  EXPECT_FALSE(m.flip(m.edge(m.twin(m.boundaryLoops()[0]))));   // a boundary edge does not flip
+}
+
+TEST(Mesh, ManyFlipsKeepTheHalfedgeStructure) {
+  const TriangleArrays g = grid_rectangle(6, 5, 1.0, 1.0);
+  Mesh m(static_cast<int>(g.V.rows()), g.F);
+  const Topology before = topology(m, g.V);
+  int flipped = 0;
+  for (int round = 0; round < 3; ++round)
+    for (int e = 0; e < m.nEdges(); e += 3) flipped += m.flip(Edge{e}) ? 1 : 0;
+  EXPECT_GT(flipped, 20);
+  expect_consistent(m);
+  expect_fans(m);
+  const Topology after = topology(m, g.V);
+  EXPECT_EQ(after.euler, before.euler);
+  EXPECT_EQ(after.boundary_loop_sizes, before.boundary_loop_sizes);
+}
+
+TEST(Mesh, FlipsOnACoarseClosedMeshKeepTheStructure) {
+  // The 12-triangle cube has vertices of degree 3: repeated flips reach faces sharing two edges
+  // and degree-2 vertices, where a flip would make a loop edge and is refused, changing nothing.
+  const TriangleArrays g = cube_surface(1, false);
+  Mesh m(static_cast<int>(g.V.rows()), g.F);
+  for (int round = 0; round < 4; ++round)
+    for (int e = 0; e < m.nEdges(); ++e) {
+      const Eigen::MatrixXi before = m.faces();
+      if (!m.flip(Edge{e})) {
+        EXPECT_EQ(m.faces(), before);
+      }
+      expect_consistent(m);
+      expect_fans(m);
+    }
+  EXPECT_EQ(topology(m, g.V).euler, 2);
+}
+
 }  // namespace rq

@@ -47,17 +47,22 @@ TEST(Flatten, RectangleWithAutoCornersLaysOutAsItself) {
   }
 }
 
-TEST(Flatten, ConesNeedingRefinementGetItAndKeepTheInputVerticesFirst) {
+TEST(Flatten, ConesTheTriangulationCannotCarryAreReachedWithFlips) {
   // Vertex 11 = (1,2) of a 4×4 grid has 4 faces: a cone angle of 4π would need a mean corner
-  // angle of π there, so the flow on the input degenerates and refinement must step in.
+  // angle of π there, so the flow on the input degenerates; intrinsic Delaunay flips reach it
+  // on the input's own vertices.
   const TriangleArrays grid = grid_rectangle(4, 4, 4.0, 4.0);
   ConeSpec spec;
   spec.cones = {ConeEntry{11, std::nullopt, 8}, ConeEntry{7, std::nullopt, 3}, ConeEntry{8, std::nullopt, 3},
                 ConeEntry{17, std::nullopt, 3}, ConeEntry{18, std::nullopt, 3}};
   const FlattenResult r = flatten(input_of(grid), spec);
-  EXPECT_GT(r.refinement_vertices, 0);
-  EXPECT_EQ(r.V.rows(), grid.V.rows() + r.refinement_vertices);
-  EXPECT_TRUE(r.V.topRows(grid.V.rows()).isApprox(grid.V));
+  EXPECT_EQ(r.refinement_vertices, 0);
+  EXPECT_GT(r.flips.flips.size(), 0u);
+  EXPECT_EQ(r.metric.flips, static_cast<int>(r.flips.flips.size()));
+  EXPECT_EQ(r.V, grid.V);
+  EXPECT_EQ(r.input_F, grid.F);
+  EXPECT_NE(r.F, grid.F);
+  EXPECT_EQ(&input_surface_faces(r), &r.input_F);
   EXPECT_NEAR(r.cones.target_angle[11], 4 * M_PI, 1e-15);
   EXPECT_NEAR(r.cones.target_angle[7], 3 * M_PI / 2, 1e-15);
   EXPECT_LE(r.metric.max_angle_error, 1e-10);

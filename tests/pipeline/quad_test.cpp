@@ -299,14 +299,11 @@ TEST(QuadPipeline, BadSizeOptionsAreInputErrors) {
 }
 
 TEST(QuadPipeline, UvScaleOfAScaledCopyIsTheScale) {
-  Eigen::MatrixXd V(3, 3);
-  V << 0, 0, 0, 2, 0, 0, 0, 2, 0;
-  Eigen::MatrixXi F(1, 3);
-  F << 0, 1, 2;
-  Eigen::MatrixXd uv(3, 2);
+  Eigen::MatrixXd uv(3, 2);   // the triangle (0,0), (2,0), (0,2) of area 2, scaled 3×
   uv << 0, 0, 6, 0, 0, 6;
-  EXPECT_NEAR(uv_scale(V, F, uv), 3.0, 1e-12);
-  EXPECT_THROW(uv_scale(V, F, Eigen::MatrixXd::Zero(3, 2)), NumericalError);
+  EXPECT_NEAR(uv_scale(uv, 2.0), 3.0, 1e-12);
+  EXPECT_THROW(uv_scale(Eigen::MatrixXd::Zero(3, 2), 2.0), NumericalError);
+  EXPECT_THROW(uv_scale(uv, 0.0), NumericalError);
 }
 
 }  // namespace

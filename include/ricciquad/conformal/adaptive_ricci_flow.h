@@ -1,4 +1,4 @@
-// Ricci flow on a triangulation refined until the flat metric has no degenerate triangle.
+// Ricci flow on the input triangulation, else with intrinsic Delaunay flips, else refined.
 #pragma once
 #include <Eigen/Core>
 #include <utility>
@@ -9,21 +9,31 @@
 
 namespace rq {
 
-/// The refined mesh (input vertices first, in their order) and its flat cone metric.
+/// The triangulation the metric lives on and its flat cone metric. Its vertices are the input's
+/// (in their order) and, after refinement, new ones on the input surface; after flips `mesh.F`
+/// is the intrinsic Delaunay triangulation of the metric over the input's vertices (its
+/// triangles are not the input's, so their points map back through `flips`).
 struct AdaptiveConeMetric {
   TriangleArrays mesh;
-  ConeMetric metric;
-  int refinement_rounds = 0;   // flows re-run after splitting degenerate triangles
+  ConeMetric metric;              // on Mesh(#V, mesh.F)
+  FlipHistory flips;              // empty unless the flow flipped edges
+  int refinement_rounds = 0;      // flows re-run after splitting degenerate triangles
 };
 
-/// ricci_flow on the input triangulation; when the converged metric has degenerate triangles,
-/// refine_around_cones and flow again; while it still has degenerate triangles, splits the edge opposite each flattened corner (flattened_corners) at its midpoint and
-/// re-runs, at most max_rounds times (a fixed-triangulation stand-in for Ptolemy flips, which
-/// a later issue adds). Targets: cone_targets (cones and boundary corners), 2π at the other
-/// interior and π at the other boundary vertices. Throws what ricci_flow throws, and its
-/// degenerate-triangle NumericalError when max_rounds do not suffice.
+/// ricci_flow on the input triangulation. When it fails or its metric has degenerate
+/// triangles, delaunay_ricci_flow (Ptolemy flips; design §5); its triangulation is kept when
+/// it is simplicial (no two edges join the same two vertices), as every later stage needs.
+/// Otherwise, as before flips: refine_around_cones and flow again; while the metric still has
+/// degenerate triangles, split the edge opposite each flattened corner (flattened_corners) at
+/// its midpoint and re-run, at most max_rounds times. Targets: cone_targets (cones and
+/// boundary corners), 2π at the other interior and π at the other boundary vertices. Throws
+/// what ricci_flow throws, and its degenerate-triangle NumericalError when max_rounds do not
+/// suffice.
 AdaptiveConeMetric adaptive_ricci_flow(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                                        const std::vector<std::pair<int, double>>& cone_targets,
                                        const RicciFlowOptions& options = {}, int max_rounds = 10);
+
+/// True when no two edges of `mesh` join the same two vertices and no edge is a loop.
+bool is_simplicial(const Mesh& mesh);
 
 }  // namespace rq

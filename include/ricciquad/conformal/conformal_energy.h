@@ -16,4 +16,11 @@ double lobachevsky(double theta);
 double conformal_energy(const Mesh& mesh, const EdgeData<double>& lengths, const CornerData<double>& angles,
                         const VertexData<double>& target_angles, const Eigen::VectorXd& u);
 
+/// −2π·Σ_e log l⁰_e of the base lengths: added to conformal_energy it makes the energy one
+/// function of u on every triangulation Ptolemy flips reach. The flip of a quadrilateral that
+/// is cocircular in the metric at u (where the Delaunay triangulation changes) changes the
+/// corner terms by 2π·log(l_kl / l_ij) and the −π·u terms by −π(u_k + u_l − u_i − u_j), which
+/// sum to 2π·log(l⁰_kl / l⁰_ij) (Springborn 2020, the energy of the Delaunay triangulation).
+double flip_invariant_offset(const Mesh& mesh, const EdgeData<double>& base_lengths);
+
 }  // namespace rq

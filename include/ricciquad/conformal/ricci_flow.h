@@ -2,6 +2,7 @@
 #pragma once
 #include <vector>
 
+#include "ricciquad/conformal/delaunay_flips.h"
 #include "ricciquad/conformal/sparse_cholesky.h"
 #include "ricciquad/core/diagnostics.h"
 #include "ricciquad/mesh/mesh.h"
@@ -25,7 +26,7 @@ struct ConeMetric {
   VertexData<double> u;
   EdgeData<double> lengths;
   int iterations = 0;
-  int flips = 0;
+  int flips = 0;                          // Ptolemy flips made (delaunay_ricci_flow)
   int factorizations = 0;                 // numeric Hessian factorizations (≤ iterations)
   std::vector<double> residual_history;   // max |angle error| after each iteration, first = initial
   double max_angle_error = 0;             // max |Θ̂ − Θ| over every vertex but the gauge vertices
@@ -51,5 +52,24 @@ struct ConeMetric {
 /// Gauss–Bonnet (Σ Θ̂ over a component ≠ π·#faces) by more than gauss_bonnet_tolerance.
 ConeMetric ricci_flow(const Mesh& mesh, const EdgeData<double>& initial_lengths,
                       const VertexData<double>& target_angles, const RicciFlowOptions& options = {});
+
+/// A flat cone metric on an intrinsic triangulation: `mesh` is the input's triangulation after
+/// the flips of `history`, `base_lengths` its Ptolemy-updated lengths (the input metric carried
+/// through the flips), and metric.lengths = e^((u_i+u_j)/2)·base_lengths on it.
+struct DelaunayConeMetric {
+  Mesh mesh;
+  EdgeData<double> base_lengths;
+  FlipHistory history;
+  ConeMetric metric;
+};
+
+/// ricci_flow with the triangulation kept intrinsically Delaunay: before every evaluation the
+/// edges that are not Delaunay in the metric at u are flipped with the Ptolemy length update
+/// (flip_to_delaunay). The energy is then C¹ and convex on all of R^V and Newton converges
+/// for any targets satisfying Gauss–Bonnet (Gu, Luo, Sun, Wu 2018; Springborn 2020;
+/// Gillespie, Springborn, Crane 2021), without the degenerate triangles a fixed triangulation
+/// may need. Boundary edges are never flipped. Throws as ricci_flow does.
+DelaunayConeMetric delaunay_ricci_flow(const Mesh& mesh, const EdgeData<double>& initial_lengths,
+                                       const VertexData<double>& target_angles, const RicciFlowOptions& options = {});
 
 }  // namespace rq

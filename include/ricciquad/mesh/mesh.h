@@ -99,6 +99,15 @@ class Mesh {
   /// #F×3 vertex indices (counter-clockwise per face).
   Eigen::MatrixXi faces() const;
 
+  /// Edge flip (docs/design.md §5, intrinsic Delaunay flips): interior edge e = (i, j) between
+  /// faces (i, j, k) and (j, i, l) becomes (k, l), between faces (k, l, j) and (l, k, i). The two
+  /// faces keep their indices, e keeps its index and halfedge(e) its slot, which now runs k → l;
+  /// the four outer halfedges move to the slots of their new corners. Returns false (and changes
+  /// nothing) for a boundary edge, for k = l (the new edge would be a loop) and when the two
+  /// faces share another edge. The result may have several edges between two vertices: an
+  /// intrinsic triangulation need not be simplicial.
+  bool flip(Edge e);
+
  private:
   int nFaces_ = 0;
   std::vector<int> twin_, next_, prev_, tail_, edge_;

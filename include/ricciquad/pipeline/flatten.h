@@ -16,6 +16,7 @@
 #include "ricciquad/pipeline/load_input.h"
 #include "ricciquad/seamless/distortion.h"
 #include "ricciquad/seamless/seamless.h"
+#include "ricciquad/trace/surface_point.h"
 
 namespace rq {
 
@@ -42,12 +43,18 @@ double target_quad_edge(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, doub
 /// the report states.
 struct FlattenResult {
   Eigen::MatrixXd V;              // #V×3: the input's vertices first, refinement vertices after
-  Eigen::MatrixXi F;              // #F×3
+  Eigen::MatrixXi F;              // #F×3; after flips, the intrinsic triangulation (see `flips`)
   Eigen::MatrixXd uv;             // #F·3 × 2, row 3f+j for corner j of face f
   std::string layout;             // the layout that made uv (FlattenOptions::layout)
   Topology input;                 // of the input mesh, before refinement
   int refinement_vertices = 0;    // vertices added around cones and where the metric degenerated
   int refinement_rounds = 0;      // flows re-run after splitting degenerate triangles
+  /// When the Ricci flow needed intrinsic Delaunay flips (design §5): F is then the intrinsic
+  /// Delaunay triangulation of the metric over the input's vertices, whose triangles are not
+  /// triangles of the input surface (their straight chords only approximate it); its points
+  /// lie on the input's faces `input_F` through input_surface_points.
+  FlipHistory flips;
+  Eigen::MatrixXi input_F;        // the input's faces, set when there were flips
   ConeSet cones;                  // on the final mesh
   std::string cones_source;       // ConeSpec::source: "auto", "none", "domain" or the cone file
   std::optional<AutoCones> auto_cones;   // how automatic cones were chosen
@@ -75,6 +82,15 @@ struct FlattenResult {
 /// which always admits a seamless map, instead of the rounded holonomy. Throws InputError for a bad
 /// cone spec or layout name, NumericalError when a stage fails or a result is not finite.
 FlattenResult flatten(const LoadedInput& input, const ConeSpec& cones, const FlattenOptions& options = {});
+
+/// Points of the flattened triangulation (result.F) as points of the input surface: the same
+/// points without flips, else face points mapped through the flips (map_through_flips, with
+/// the Ricci flow's scale factors) onto faces of result.input_F. Vertex points are kept.
+std::vector<SurfacePoint> input_surface_points(const FlattenResult& result, const std::vector<SurfacePoint>& points);
+
+/// The faces of the input surface that input_surface_points' face points name: result.F
+/// without flips, result.input_F with them.
+const Eigen::MatrixXi& input_surface_faces(const FlattenResult& result);
 
 /// Writes the uv mesh (OBJ, full precision) and, when `report_path` is not empty, the JSON
 /// report; both are checked for non-finite values first and written atomically.

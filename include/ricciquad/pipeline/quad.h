@@ -51,9 +51,10 @@ struct QuadResult {
   double total_seconds = 0;
 };
 
-/// sqrt(uv area / surface area) of the per-corner uv (#F·3×2) of the triangles V, F: the scale
-/// of the flat metric, so a length h on the surface is about h·scale in uv.
-double uv_scale(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, const Eigen::MatrixXd& uv);
+/// sqrt(uv area / surface area) of the per-corner uv (#F·3×2, row 3f+j for corner j of face f)
+/// of a surface of area `surface`: the scale of the flat metric, so a length h on the surface
+/// is about h·scale in uv.
+double uv_scale(const Eigen::MatrixXd& uv, double surface);
 
 /// Runs flatten (seamless), trace_skeleton, quantize_skeleton with the target size from
 /// `options` (size·uv_scale, target_size_for_faces, or default_target_size), extract_quads,
