@@ -24,8 +24,10 @@ endif()
 #   ricciquad_core    every algorithm: Eigen, CHOLMOD, Gmsh, GLPK, nlohmann_json; what a C++ user links
 #                     (find_package(ricciquad)) and what the Python module wraps;
 #   ricciquad_render  planar pictures and surface sketches drawn with cairo;
-#   ricciquad_viewer  the 3D HTML view (its script bundled by Node) and the picture requests of the CLI.
-# The CLI, the tests and the benchmarks need all three; the Python build (pyproject.toml) only the core
+#   ricciquad_viewer  the 3D HTML view (its script bundled by Node) and the picture requests of the CLI;
+#   ricciquad_server  the editor of `ricciquad serve`: its page (bundled like the viewer) and the HTTP API
+#                     (cpp-httplib), kept out of the core.
+# The CLI, the tests and the benchmarks need all of them; the Python build (pyproject.toml) only the core
 # and, when cairo is there, the render library.
 option(RICCIQUAD_CLI "Build the command-line tool with its pictures and 3D viewer (needs cairo and Node.js)" ON)
 option(RICCIQUAD_PYTHON "Build the Python module ricciquad._core with nanobind" OFF)
@@ -43,9 +45,9 @@ find_library(GMSH_LIBRARY gmsh REQUIRED)
 find_library(GLPK_LIBRARY glpk REQUIRED)
 find_package(Threads REQUIRED)
 
-# The core library: one folder per stage under src/, everything but the pictures and the viewer.
+# The core library: one folder per stage under src/, everything but the pictures, the viewer and the server.
 file(GLOB_RECURSE RICCIQUAD_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
-list(FILTER RICCIQUAD_SOURCES EXCLUDE REGEX "/src/(render|viewer)/")
+list(FILTER RICCIQUAD_SOURCES EXCLUDE REGEX "/src/(render|viewer|server)/")
 add_library(ricciquad_core STATIC ${RICCIQUAD_SOURCES})
 target_include_directories(ricciquad_core PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
                                                  $<INSTALL_INTERFACE:include>
@@ -93,12 +95,36 @@ if(RICCIQUAD_CLI)
   target_link_libraries(ricciquad_viewer PUBLIC ricciquad_render PRIVATE nlohmann_json::nlohmann_json)
   target_compile_options(ricciquad_viewer PRIVATE -Wall -Wextra)
 
+  # The editor of `ricciquad serve` (docs/cli.md): web/src/editor bundled and compiled in like the viewer, and
+  # the HTTP API over cpp-httplib (Debian's libcpp-httplib-dev, a shared library; scripts/setup installs it).
+  # Its pkg-config flags matter: the library is built with OpenSSL, zlib and brotli support, which change
+  # the layout of its classes.
+  pkg_check_modules(HTTPLIB IMPORTED_TARGET cpp-httplib)
+  if(NOT HTTPLIB_FOUND)
+    message(FATAL_ERROR "cpp-httplib not found (pkg-config cpp-httplib): `ricciquad serve` needs it. "
+                        "Install Debian's libcpp-httplib-dev (scripts/setup does).")
+  endif()
+  set(RQ_EDITOR_BUNDLE ${CMAKE_BINARY_DIR}/web/editor.js)
+  set(RQ_EDITOR_CPP ${CMAKE_BINARY_DIR}/generated/editor_script.cpp)
+  file(GLOB RQ_EDITOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/web/src/*.js ${CMAKE_SOURCE_DIR}/web/src/editor/*.ts)
+  add_custom_command(OUTPUT ${RQ_EDITOR_BUNDLE} ${RQ_EDITOR_CPP}
+    COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/web/build.mjs ${RQ_EDITOR_BUNDLE} editor/main.ts
+    COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/web/embed.mjs ${RQ_EDITOR_BUNDLE} ${RQ_EDITOR_CPP} editor_page.h editor_script
+    DEPENDS ${RQ_EDITOR_SOURCES} ${CMAKE_SOURCE_DIR}/web/build.mjs ${CMAKE_SOURCE_DIR}/web/embed.mjs
+            ${CMAKE_SOURCE_DIR}/web/package-lock.json
+    COMMENT "Bundling the editor (web/src/editor) into the server library")
+  file(GLOB RICCIQUAD_SERVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/server/*.cpp)
+  add_library(ricciquad_server STATIC ${RICCIQUAD_SERVER_SOURCES} ${RQ_EDITOR_CPP})
+  target_include_directories(ricciquad_server PUBLIC ${CMAKE_SOURCE_DIR}/src/server)
+  target_link_libraries(ricciquad_server PUBLIC ricciquad_viewer PRIVATE nlohmann_json::nlohmann_json Threads::Threads PkgConfig::HTTPLIB)
+  target_compile_options(ricciquad_server PRIVATE -Wall -Wextra)
+
   # The command-line front end.
   file(GLOB RICCIQUAD_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
   add_executable(ricciquad ${RICCIQUAD_APP_SOURCES})
   set(RICCIQUAD_PYTHON_EXECUTABLE "${CMAKE_SOURCE_DIR}/.venv/bin/python" CACHE FILEPATH "Python with the ricciquad package, run by `ricciquad batch`")
   target_compile_definitions(ricciquad PRIVATE RQ_PYTHON_EXECUTABLE="${RICCIQUAD_PYTHON_EXECUTABLE}")
-  target_link_libraries(ricciquad PRIVATE ricciquad_viewer CLI11::CLI11 nlohmann_json::nlohmann_json)
+  target_link_libraries(ricciquad PRIVATE ricciquad_server CLI11::CLI11 nlohmann_json::nlohmann_json)
   target_compile_options(ricciquad PRIVATE -Wall -Wextra)
 endif()
 

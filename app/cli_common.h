@@ -65,5 +65,6 @@ Command add_quad_command(CLI::App& root);
 Command add_cones_command(CLI::App& root);
 Command add_demo_command(CLI::App& root);
 Command add_batch_command(CLI::App& root);
+Command add_serve_command(CLI::App& root);
 
 }  // namespace rq::cli

@@ -13,7 +13,8 @@ int main(int argc, char** argv) {
     root.set_version_flag("--version", "ricciquad 0.1.0");
     const std::vector<Command> commands = {add_demo_command(root), add_info_command(root), add_domain_command(root),
                                            add_refine_command(root), add_flatten_command(root),
-                                           add_quad_command(root), add_cones_command(root), add_batch_command(root)};
+                                           add_quad_command(root), add_cones_command(root), add_batch_command(root),
+                                           add_serve_command(root)};
     try {
       root.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -34,6 +34,9 @@ foreach(dir ${RQ_TEST_DIRS})
   endif()
 endforeach()
 
+# The editor's API and server (tests/cli/serve_*_test.cpp) call src/server directly and over HTTP.
+target_link_libraries(test_cli PRIVATE ricciquad_server PkgConfig::HTTPLIB)
+
 # The finite-element round trips read .msh files back through the Gmsh API (tests/support/element_files.h).
 foreach(stage io cli)
   target_include_directories(test_${stage} PRIVATE ${GMSH_INCLUDE_DIR})

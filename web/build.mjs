@@ -1,10 +1,12 @@
-// Bundles web/src/viewer.js with three.js into ONE minified IIFE script (no network at view time):
-//   node web/build.mjs [OUTFILE]      (default: build/web/viewer.js at the repository root)
+// Bundles a page's script (web/src/viewer.js by default, or ENTRY relative to web/src, e.g. the
+// editor's editor/main.ts) with three.js into ONE minified IIFE script (no network at view time):
+//   node web/build.mjs [OUTFILE [ENTRY]]      (default: build/web/viewer.js at the repository root)
 import { fileURLToPath } from 'node:url';
 import path from 'node:path';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const outfile = path.resolve(process.argv[2] || path.join(here, '..', 'build', 'web', 'viewer.js'));
+const entry = path.join(here, 'src', process.argv[3] || 'viewer.js');
 
 let esbuild;
 try {
@@ -15,7 +17,7 @@ try {
 }
 
 await esbuild.build({
-  entryPoints: [path.join(here, 'src', 'viewer.js')],
+  entryPoints: [entry],
   bundle: true,
   minify: true,
   format: 'iife',

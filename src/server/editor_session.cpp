@@ -1,0 +1,125 @@
+// The editor's pipeline calls: resolve and check the page's cones, run quad_pipeline, export.
+#include "editor_session.h"
+
+#include <filesystem>
+
+#include "editor_files.h"
+#include "ricciquad/core/error.h"
+#include "ricciquad/pipeline/place_cones.h"
+#include "ricciquad/pipeline/report.h"
+#include "ricciquad/render/scene_of.h"
+#include "ricciquad/viewer/html_view.h"
+
+namespace rq::server {
+
+namespace {
+
+/// The scene JSON with every layer shown (the page has its own switches).
+std::string scene_json(const Scene& scene) { return html_scene_json(scene, SceneLayers{}); }
+
+nlohmann::json gauss_bonnet_json(const GaussBonnet& gb) {
+  return {{"prescribed", gb.prescribed}, {"required", gb.required}, {"ok", gb.ok()}};
+}
+
+}  // namespace
+
+nlohmann::json cones_json(const ConeSet& cones) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Cone& c : cones.cones) out.push_back({{"vertex", c.vertex}, {"valence", c.valence}, {"boundary", c.boundary}});
+  return out;
+}
+
+EditorSession::EditorSession(LoadedInput input, const ConeSpec& initial, std::string input_path, SessionSettings settings)
+    : input_(std::move(input)),
+      input_path_(std::move(input_path)),
+      settings_(std::move(settings)),
+      mesh_(static_cast<int>(input_.V.rows()), input_.F) {
+  ConeSpec spec = initial;
+  if (spec.automatic) {
+    PlaceConesOptions options;
+    options.size = settings_.size;
+    options.faces = settings_.faces;
+    options.auto_cones = settings_.auto_cones;
+    spec = place_cones(input_, options).cones.spec;
+  }
+  initial_ = resolve_cones(spec, mesh_, input_.V);
+}
+
+std::string EditorSession::input_json() const {
+  nlohmann::json boundary = nlohmann::json::array();
+  for (int v = 0; v < mesh_.nVertices(); ++v) boundary.push_back(mesh_.isBoundary(Vertex{v}) ? 1 : 0);
+  const int euler = topology(mesh_, input_.V).euler;
+  nlohmann::json info = {{"name", std::filesystem::path(input_path_).filename().string()},
+                         {"from_domain", input_.from_domain},
+                         {"euler", euler},
+                         {"required", 4 * euler},
+                         {"boundary", boundary},
+                         {"cones", cones_json(initial_)},
+                         {"settings", {{"size", settings_.size}, {"faces", settings_.faces}}}};
+  Scene surface;
+  surface.V = input_.V;
+  surface.F = input_.F;
+  std::string text = info.dump();
+  text.pop_back();   // the scene is large and already JSON: splice it in instead of parsing it again
+  return text + ",\"scene\":" + scene_json(surface) + "}";
+}
+
+QuadOptions EditorSession::quad_options(const ProgressSink& progress) const {
+  QuadOptions options;
+  options.size = settings_.size;
+  options.faces = settings_.faces;
+  options.flatten.auto_cones = settings_.auto_cones;
+  options.flatten.progress = progress;
+  return options;
+}
+
+const QuadResult& EditorSession::result_for(const ConeSpec& spec, const ProgressSink& progress) {
+  const std::string key = cone_spec_json(spec);
+  if (last_ && key == last_key_) return *last_;
+  last_.reset();   // a failure below must not leave the previous result under the new key
+  last_ = quad_pipeline(input_, spec, quad_options(progress));
+  last_key_ = key;
+  return *last_;
+}
+
+std::string EditorSession::compute_json(const ConeSpec& spec, const ProgressSink& progress) {
+  const QuadResult& r = result_for(spec, progress);
+  nlohmann::json reply = {{"ok", true},
+                          {"quads", r.quads.Q.rows()},
+                          {"singular", r.quads.singular_vertices.size()},
+                          {"cones", cones_json(r.flat.cones)},
+                          {"gauss_bonnet", gauss_bonnet_json(r.flat.gauss_bonnet)},
+                          {"summary", quad_summary_text(r)},
+                          {"seconds", r.total_seconds}};
+  std::string text = reply.dump();
+  text.pop_back();
+  return text + ",\"scene\":" + scene_json(scene_of(r)) + "}";
+}
+
+std::string EditorSession::automatic_cones_json() const {
+  PlaceConesOptions options;
+  options.size = settings_.size;
+  options.faces = settings_.faces;
+  options.auto_cones = settings_.auto_cones;
+  const PlacedCones placed = place_cones(input_, options);
+  return nlohmann::json{{"ok", true}, {"cones", cones_json(resolve_cones(placed.cones.spec, mesh_, input_.V))}}.dump();
+}
+
+std::string EditorSession::spec_file_text(const ConeSpec& spec) const {
+  const ConeSet resolved = resolve_cones(spec, mesh_, input_.V);
+  if (!input_.from_domain) return cone_spec_json(file_cone_spec(input_, resolved)) + "\n";
+  return domain_spec_with_cones(input_path_, input_, resolved) + "\n";
+}
+
+std::string EditorSession::mesh_file_text(const ConeSpec& spec, const std::string& extension,
+                                          const ProgressSink& progress) {
+  return quad_mesh_text(result_for(spec, progress), extension);
+}
+
+std::string EditorSession::report_text(const ConeSpec& spec, const ProgressSink& progress) {
+  return quad_report_json(result_for(spec, progress)) + "\n";
+}
+
+std::string EditorSession::stem() const { return std::filesystem::path(input_path_).stem().string(); }
+
+}  // namespace rq::server
