@@ -53,6 +53,13 @@ add_test(NAME browser_html_view
                  $<TARGET_FILE:rq_browser_pages> ${CMAKE_SOURCE_DIR}/examples)
 set_tests_properties(browser_html_view PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 
+# Browser test of the editor of `ricciquad serve` (docs/cli.md): node starts the server on a free port and drives
+# the page in headless Chromium; exit code 77 (skipped) when chromium is not installed.
+add_test(NAME browser_editor
+         COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/editor.test.mjs $<TARGET_FILE:ricciquad>
+                 ${CMAKE_SOURCE_DIR}/examples)
+set_tests_properties(browser_editor PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+
 # The fuzz drivers and their CTest cases (tests/fuzz/CMakeLists.txt).
 add_subdirectory(fuzz)
 

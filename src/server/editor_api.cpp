@@ -102,6 +102,7 @@ Reply EditorApi::route(const Request& q) {
     page.content_type = "text/html; charset=utf-8";
     return page;
   }
+  if (q.path == "/favicon.ico") return Reply{204, "image/x-icon", "", ""};   // browsers ask; there is none
   if (q.path == "/api/progress") return get ? progress_reply() : error_reply(405, "method", "use GET for " + q.path);
   if (q.path == "/api/input") {
     if (!get) return error_reply(405, "method", "use GET for " + q.path);

@@ -1,4 +1,5 @@
-// The editor page: a full-window canvas and a side panel the script fills (web/src/editor/panel.ts).
+// The editor page: a side panel the script fills (web/src/editor/panel.ts) and the canvas beside it,
+// so the panel never covers the model.
 #include "editor_page.h"
 
 namespace rq {
@@ -12,9 +13,9 @@ std::string editor_page() {
 <title>ricciquad editor</title>
 <style>
   html, body { margin: 0; height: 100%; overflow: hidden; font: 13px/1.4 system-ui, sans-serif; background: #fff; }
-  #view { position: absolute; inset: 0; }
-  #panel { position: absolute; top: 8px; left: 8px; width: 300px; max-height: calc(100% - 16px); overflow-y: auto;
-           background: rgba(255,255,255,0.93); border: 1px solid #ccc; border-radius: 4px; padding: 8px; box-sizing: border-box; }
+  #view { position: absolute; top: 0; bottom: 0; left: 316px; right: 0; }
+  #panel { position: absolute; top: 0; bottom: 0; left: 0; width: 316px; overflow-y: auto;
+           background: #f7f7f7; border-right: 1px solid #ccc; padding: 8px; box-sizing: border-box; }
   #panel h1 { font-size: 14px; margin: 0 0 6px; }
   #panel section { margin: 6px 0; }
   #panel button { margin: 2px 2px 2px 0; }
@@ -23,7 +24,7 @@ std::string editor_page() {
   #cone-list li { display: flex; justify-content: space-between; align-items: center; }
   #cone-list li.selected { background: #eef; }
   .swatch { display: inline-block; width: 10px; height: 10px; border-radius: 50%; margin-right: 4px; }
-  #progress { min-height: 1.4em; color: #555; }
+  #status { min-height: 1.4em; color: #555; }
   #error { white-space: pre-wrap; }
 </style>
 </head>
