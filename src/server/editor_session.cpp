@@ -21,6 +21,22 @@ nlohmann::json gauss_bonnet_json(const GaussBonnet& gb) {
   return {{"prescribed", gb.prescribed}, {"required", gb.required}, {"ok", gb.ok()}};
 }
 
+/// The holonomy the seamless deformation started from and reached (radians; report key `holonomy`).
+nlohmann::json holonomy_json(const FlattenResult& flat) {
+  return {{"rotation_error_before", flat.holonomy.max_rotation_error},
+          {"alignment_error_before", flat.holonomy.max_alignment_error},
+          {"rotation_error_after", flat.holonomy_after.max_rotation_error},
+          {"alignment_error_after", flat.holonomy_after.max_alignment_error}};
+}
+
+/// `object` as JSON text with "scene": scene_json(scene) spliced in as its last member (the scene
+/// is large and already JSON text: it is not parsed again).
+std::string with_scene(const nlohmann::json& object, const Scene& scene) {
+  std::string text = object.dump();
+  text.pop_back();
+  return text + ",\"scene\":" + scene_json(scene) + "}";
+}
+
 }  // namespace
 
 nlohmann::json cones_json(const ConeSet& cones) {
@@ -34,15 +50,7 @@ EditorSession::EditorSession(LoadedInput input, const ConeSpec& initial, std::st
       input_path_(std::move(input_path)),
       settings_(std::move(settings)),
       mesh_(static_cast<int>(input_.V.rows()), input_.F) {
-  ConeSpec spec = initial;
-  if (spec.automatic) {
-    PlaceConesOptions options;
-    options.size = settings_.size;
-    options.faces = settings_.faces;
-    options.auto_cones = settings_.auto_cones;
-    spec = place_cones(input_, options).cones.spec;
-  }
-  initial_ = resolve_cones(spec, mesh_, input_.V);
+  initial_ = resolve_cones(initial.automatic ? automatic_cones() : initial, mesh_, input_.V);
 }
 
 std::string EditorSession::input_json() const {
@@ -59,9 +67,7 @@ std::string EditorSession::input_json() const {
   Scene surface;
   surface.V = input_.V;
   surface.F = input_.F;
-  std::string text = info.dump();
-  text.pop_back();   // the scene is large and already JSON: splice it in instead of parsing it again
-  return text + ",\"scene\":" + scene_json(surface) + "}";
+  return with_scene(info, surface);
 }
 
 QuadOptions EditorSession::quad_options(const ProgressSink& progress) const {
@@ -89,20 +95,22 @@ std::string EditorSession::compute_json(const ConeSpec& spec, const ProgressSink
                           {"singular", r.quads.singular_vertices.size()},
                           {"cones", cones_json(r.flat.cones)},
                           {"gauss_bonnet", gauss_bonnet_json(r.flat.gauss_bonnet)},
+                          {"holonomy", holonomy_json(r.flat)},
                           {"summary", quad_summary_text(r)},
                           {"seconds", r.total_seconds}};
-  std::string text = reply.dump();
-  text.pop_back();
-  return text + ",\"scene\":" + scene_json(scene_of(r)) + "}";
+  return with_scene(reply, scene_of(r));
 }
 
-std::string EditorSession::automatic_cones_json() const {
+ConeSpec EditorSession::automatic_cones() const {
   PlaceConesOptions options;
   options.size = settings_.size;
   options.faces = settings_.faces;
   options.auto_cones = settings_.auto_cones;
-  const PlacedCones placed = place_cones(input_, options);
-  return nlohmann::json{{"ok", true}, {"cones", cones_json(resolve_cones(placed.cones.spec, mesh_, input_.V))}}.dump();
+  return place_cones(input_, options).cones.spec;
+}
+
+std::string EditorSession::automatic_cones_json() const {
+  return nlohmann::json{{"ok", true}, {"cones", cones_json(resolve_cones(automatic_cones(), mesh_, input_.V))}}.dump();
 }
 
 std::string EditorSession::spec_file_text(const ConeSpec& spec) const {

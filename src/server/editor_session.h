@@ -36,7 +36,8 @@ class EditorSession {
   std::string input_json() const;
 
   /// The quad pipeline on `spec` (cached: the same spec is not recomputed) as {"ok": true, "quads",
-  /// "singular", "cones", "gauss_bonnet", "summary", "seconds", "scene"}. `progress` receives the
+  /// "singular", "cones", "gauss_bonnet", "holonomy" (before and after the seamless deformation),
+  /// "summary", "seconds", "scene"}. `progress` receives the
   /// stages. Throws InputError or NumericalError when a stage refuses.
   std::string compute_json(const ConeSpec& spec, const ProgressSink& progress);
 
@@ -63,6 +64,7 @@ class EditorSession {
 
  private:
   const QuadResult& result_for(const ConeSpec& spec, const ProgressSink& progress);
+  ConeSpec automatic_cones() const;   // place_cones at the settings' target size (served vertices)
   QuadOptions quad_options(const ProgressSink& progress) const;
 
   LoadedInput input_;

@@ -31,6 +31,8 @@ export interface ComputeResult {
   singular?: number;
   cones?: Cone[];
   summary?: string;
+  holonomy?: { rotation_error_before: number; rotation_error_after: number;
+               alignment_error_before: number; alignment_error_after: number };
   seconds?: number;
   scene?: Scene;
 }

@@ -41,6 +41,7 @@ class Editor {
       return;
     }
     this.panel.showError('');
+    this.panel.showStatus('computing', 'computing…');   // at once: the shown result is stale from now on
     this.timer = window.setTimeout(() => this.run(), RECOMPUTE_DELAY_MS);
   }
 
@@ -60,7 +61,6 @@ class Editor {
     const id = this.request, controller = new AbortController();
     this.abort = controller;
     this.started = performance.now();
-    this.panel.showStatus('computing', 'computing…');
     void this.poll(id);
     try {
       const result = await compute(this.spec, controller.signal);
@@ -69,8 +69,11 @@ class Editor {
         this.quads = result.quads ?? null;
         this.singular = result.cones ?? [];
         this.view.showResult(result.scene ?? null);
+        const h = result.holonomy;
         this.panel.showStatus('done', `${result.quads} quads, ${result.singular} singular vertices ` +
-                                      `(${(result.seconds ?? 0).toFixed(2)} s)`);
+                                      `(${(result.seconds ?? 0).toFixed(2)} s)` +
+                                      (h ? `; holonomy: rotation error ${h.rotation_error_before.toExponential(1)} → ` +
+                                           `${h.rotation_error_after.toExponential(1)} rad` : ''));
         this.panel.showError('');
       } else if (result.kind !== 'superseded') {
         this.fail(result.error || 'the computation failed');
