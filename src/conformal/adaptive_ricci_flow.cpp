@@ -9,6 +9,7 @@
 #include "ricciquad/conformal/degenerate_triangles.h"
 #include "ricciquad/core/error.h"
 #include "ricciquad/mesh/intrinsic_geometry.h"
+#include "ricciquad/mesh/topology.h"
 
 namespace rq {
 
@@ -47,19 +48,6 @@ std::optional<AdaptiveConeMetric> delaunay_flow(const TriangleArrays& input, con
 }
 
 }  // namespace
-
-bool is_simplicial(const Mesh& mesh) {
-  std::vector<std::pair<int, int>> ends;
-  ends.reserve(static_cast<std::size_t>(mesh.nEdges()));
-  for (int e = 0; e < mesh.nEdges(); ++e) {
-    const Halfedge h = mesh.halfedge(Edge{e});
-    const int a = mesh.tail(h).idx, b = mesh.head(h).idx;
-    if (a == b) return false;
-    ends.emplace_back(std::min(a, b), std::max(a, b));
-  }
-  std::sort(ends.begin(), ends.end());
-  return std::adjacent_find(ends.begin(), ends.end()) == ends.end();
-}
 
 AdaptiveConeMetric adaptive_ricci_flow(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                                        const std::vector<std::pair<int, double>>& cone_targets,

@@ -2,6 +2,7 @@
 #include "ricciquad/conformal/delaunay_flips.h"
 
 #include <cmath>
+#include <algorithm>
 #include <deque>
 #include <string>
 
@@ -43,26 +44,33 @@ double ptolemy_length(double ij, double jk, double ki, double il, double lj) {
   return (il / ij) * jk + (lj / ij) * ki;
 }
 
-bool ptolemy_flip(Mesh& mesh, EdgeData<double>& base_lengths, Edge e, FlipHistory& history) {
+namespace {
+
+/// Flips edge e with the new diagonal's length `diagonal(ij, jk, ki, il, lj)`, recording it.
+template <class Diagonal>
+bool record_flip(Mesh& mesh, EdgeData<double>& lengths, Edge e, FlipHistory& history, const Diagonal& diagonal) {
   const Halfedge h = mesh.halfedge(e), t = mesh.twin(h);
   FlipRecord record;
   record.face_a = mesh.face(h).idx;
   record.slot_a = h.idx % 3;
   record.face_b = mesh.face(t).idx;
   record.slot_b = t.idx % 3;
-  record.ij = base_lengths[e];
-  record.jk = base_lengths[mesh.edge(mesh.next(h))];
-  record.ki = base_lengths[mesh.edge(mesh.prev(h))];
-  record.il = base_lengths[mesh.edge(mesh.next(t))];
-  record.lj = base_lengths[mesh.edge(mesh.prev(t))];
-  record.kl = ptolemy_length(record.ij, record.jk, record.ki, record.il, record.lj);
+  record.ij = lengths[e];
+  record.jk = lengths[mesh.edge(mesh.next(h))];
+  record.ki = lengths[mesh.edge(mesh.prev(h))];
+  record.il = lengths[mesh.edge(mesh.next(t))];
+  record.lj = lengths[mesh.edge(mesh.prev(t))];
+  record.kl = diagonal(record.ij, record.jk, record.ki, record.il, record.lj);
   if (!mesh.flip(e)) return false;
-  base_lengths[e] = record.kl;
+  lengths[e] = record.kl;
   history.flips.push_back(record);
   return true;
 }
 
-int flip_to_delaunay(Mesh& mesh, EdgeData<double>& base_lengths, const Eigen::VectorXd& u, FlipHistory& history) {
+/// The edge-flip algorithm: flip(e) for every interior edge whose cosine sum under `length` is
+/// below −1e-12, until none is left.
+template <class Length, class Flip>
+int flip_queue(Mesh& mesh, const Length& length, const Flip& flip) {
   std::deque<int> queue;
   std::vector<char> queued(static_cast<std::size_t>(mesh.nEdges()), 0);
   for (int e = 0; e < mesh.nEdges(); ++e)
@@ -72,7 +80,6 @@ int flip_to_delaunay(Mesh& mesh, EdgeData<double>& base_lengths, const Eigen::Ve
     }
   const long long limit = 50LL * mesh.nEdges() + 100;
   int flips = 0;
-  auto length = [&](Edge x) { return scaled_length(mesh, base_lengths, u, x); };
   while (!queue.empty()) {
     const Edge e{queue.front()};
     queue.pop_front();
@@ -83,7 +90,7 @@ int flip_to_delaunay(Mesh& mesh, EdgeData<double>& base_lengths, const Eigen::Ve
     // sides that break the triangle inequality can leave it non-Delaunay.
     const Edge touched[5] = {mesh.edge(mesh.next(h)), mesh.edge(mesh.prev(h)), mesh.edge(mesh.next(t)),
                              mesh.edge(mesh.prev(t)), e};
-    if (!ptolemy_flip(mesh, base_lengths, e, history)) continue;
+    if (!flip(e)) continue;
     if (++flips > limit)
       throw NumericalError("conformal: " + std::to_string(flips) +
                            " Delaunay flips did not reach a Delaunay triangulation; the metric is degenerate");
@@ -94,6 +101,37 @@ int flip_to_delaunay(Mesh& mesh, EdgeData<double>& base_lengths, const Eigen::Ve
       }
   }
   return flips;
+}
+
+}  // namespace
+
+bool ptolemy_flip(Mesh& mesh, EdgeData<double>& base_lengths, Edge e, FlipHistory& history) {
+  return record_flip(mesh, base_lengths, e, history, ptolemy_length);
+}
+
+int flip_to_delaunay(Mesh& mesh, EdgeData<double>& base_lengths, const Eigen::VectorXd& u, FlipHistory& history) {
+  return flip_queue(
+      mesh, [&](Edge x) { return scaled_length(mesh, base_lengths, u, x); },
+      [&](Edge e) { return ptolemy_flip(mesh, base_lengths, e, history); });
+}
+
+PlanarQuad planar_quad(double ij, double jk, double ki, double il, double lj) {
+  auto apex = [&](double from_i, double from_j, double side) {
+    const double x = 0.5 * (ij + (from_i - from_j) * (from_i + from_j) / ij);
+    return Eigen::Vector2d(x, side * std::sqrt(std::max(0.0, from_i * from_i - x * x)));
+  };
+  return {Eigen::Vector2d::Zero(), Eigen::Vector2d(ij, 0), apex(ki, jk, 1), apex(il, lj, -1)};
+}
+
+double euclidean_diagonal(double ij, double jk, double ki, double il, double lj) {
+  const PlanarQuad q = planar_quad(ij, jk, ki, il, lj);
+  return (q.k - q.l).norm();
+}
+
+int flip_to_delaunay(Mesh& mesh, EdgeData<double>& lengths, FlipHistory& history) {
+  return flip_queue(
+      mesh, [&](Edge x) { return lengths[x]; },
+      [&](Edge e) { return record_flip(mesh, lengths, e, history, euclidean_diagonal); });
 }
 
 }  // namespace rq

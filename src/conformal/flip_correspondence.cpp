@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace rq {
 
@@ -23,27 +24,20 @@ Eigen::Vector3d fourth_vertex(const FlipRecord& r) {
 /// w scaled to sum 1 (a ray's coordinates are defined up to a positive factor).
 Eigen::Vector3d normalized(const Eigen::Vector3d& w) { return w / w.sum(); }
 
-/// A point as the weights of its ray on the quadrilateral's vertices i, j, k, l.
+/// A point as its weights on the quadrilateral's vertices i, j, k, l.
 struct QuadWeights {
   double i = 0, j = 0, k = 0, l = 0;
 };
 
-}  // namespace
-
-std::vector<FacePoint> map_through_flips(const Mesh& flipped, const FlipHistory& history, const Eigen::VectorXd& u,
-                                         const std::vector<FacePoint>& points) {
-  // Ray coordinates over the scale-free vectors p: w_a = bary_a·e^{u_a}.
-  std::vector<FacePoint> out = points;
-  std::vector<std::vector<int>> in_face(static_cast<std::size_t>(flipped.nFaces()));
-  for (std::size_t p = 0; p < out.size(); ++p) {
-    FacePoint& x = out[p];
-    if (x.face < 0 || x.face >= flipped.nFaces()) throw std::logic_error("map_through_flips: point outside the mesh");
-    double top = -INFINITY;
-    for (int k = 0; k < 3; ++k) top = std::max(top, u[flipped.vertex(Face{x.face}, k).idx]);
-    x.bary = x.bary.cwiseMax(0.0);   // round-off of a point on an edge
-    for (int k = 0; k < 3; ++k) x.bary[k] *= std::exp(u[flipped.vertex(Face{x.face}, k).idx] - top);
-    x.bary = normalized(x.bary);
-    in_face[static_cast<std::size_t>(x.face)].push_back(static_cast<int>(p));
+/// Undoes the flips of `history` in reverse order on points grouped by face; `reexpress(record,
+/// weights on i, j, k, l)` gives a point of the flipped quadrilateral as weights over the old
+/// face (i, j, k) or (j, i, l) in the order (i, j, k) or (j, i, l), and which face.
+template <class Reexpress>
+void undo_flips(int faces, const FlipHistory& history, std::vector<FacePoint>& points, const Reexpress& reexpress) {
+  std::vector<std::vector<int>> in_face(static_cast<std::size_t>(faces));
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    if (points[p].face < 0 || points[p].face >= faces) throw std::logic_error("map_through_flips: point outside the mesh");
+    in_face[static_cast<std::size_t>(points[p].face)].push_back(static_cast<int>(p));
   }
   for (auto r = history.flips.rbegin(); r != history.flips.rend(); ++r) {
     const int a = r->face_a, b = r->face_b, sa = r->slot_a, sb = r->slot_b;
@@ -51,10 +45,8 @@ std::vector<FacePoint> map_through_flips(const Mesh& flipped, const FlipHistory&
     moving.insert(moving.end(), in_face[static_cast<std::size_t>(b)].begin(), in_face[static_cast<std::size_t>(b)].end());
     in_face[static_cast<std::size_t>(a)].clear();
     in_face[static_cast<std::size_t>(b)].clear();
-    const Eigen::Vector3d coefficients = fourth_vertex(*r);
-    const double alpha = coefficients[0], beta = coefficients[1], gamma = coefficients[2];
     for (int p : moving) {
-      FacePoint& x = out[static_cast<std::size_t>(p)];
+      FacePoint& x = points[static_cast<std::size_t>(p)];
       // After the flip face a is (k, l, j) from slot sa on, face b is (l, k, i) from slot sb on.
       QuadWeights w;
       if (x.face == a) {
@@ -63,19 +55,59 @@ std::vector<FacePoint> map_through_flips(const Mesh& flipped, const FlipHistory&
         w.l = x.bary[sb], w.k = x.bary[(sb + 1) % 3], w.i = x.bary[(sb + 2) % 3];
       }
       // Before it face a was (i, j, k) from slot sa on, face b (j, i, l) from slot sb on.
-      const Eigen::Vector3d over_a(w.i + w.l * alpha, w.j + w.l * beta, w.k + w.l * gamma);   // p_l eliminated
-      const Eigen::Vector3d over_b(w.i - w.k * alpha / gamma, w.j - w.k * beta / gamma, w.l + w.k / gamma);   // p_k
-      if (over_a.minCoeff() >= over_b.minCoeff()) {
-        x.face = a;
-        x.bary[sa] = over_a[0], x.bary[(sa + 1) % 3] = over_a[1], x.bary[(sa + 2) % 3] = over_a[2];
-      } else {
-        x.face = b;
-        x.bary[sb] = over_b[1], x.bary[(sb + 1) % 3] = over_b[0], x.bary[(sb + 2) % 3] = over_b[2];
-      }
+      const auto [in_a, old] = reexpress(*r, w);
+      const int slot = in_a ? sa : sb;
+      x.face = in_a ? a : b;
+      for (int k = 0; k < 3; ++k) x.bary[(slot + k) % 3] = old[k];
       x.bary = normalized(x.bary.cwiseMax(0.0));
       in_face[static_cast<std::size_t>(x.face)].push_back(p);
     }
   }
+}
+
+/// Barycentric coordinates of p in the triangle (a, b, c) of the plane.
+Eigen::Vector3d planar_barycentric(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                                   const Eigen::Vector2d& p) {
+  auto cross = [](const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); };
+  const double area = cross(b - a, c - a);
+  return Eigen::Vector3d(cross(b - p, c - p), cross(c - p, a - p), cross(a - p, b - p)) / area;
+}
+
+}  // namespace
+
+std::vector<FacePoint> map_through_flips(const Mesh& flipped, const FlipHistory& history, const Eigen::VectorXd& u,
+                                         const std::vector<FacePoint>& points) {
+  // Ray coordinates over the scale-free vectors p: w_a = bary_a·e^{u_a}.
+  std::vector<FacePoint> out = points;
+  for (FacePoint& x : out) {
+    if (x.face < 0 || x.face >= flipped.nFaces()) throw std::logic_error("map_through_flips: point outside the mesh");
+    double top = -INFINITY;
+    for (int k = 0; k < 3; ++k) top = std::max(top, u[flipped.vertex(Face{x.face}, k).idx]);
+    x.bary = x.bary.cwiseMax(0.0);   // round-off of a point on an edge
+    for (int k = 0; k < 3; ++k) x.bary[k] *= std::exp(u[flipped.vertex(Face{x.face}, k).idx] - top);
+    x.bary = normalized(x.bary);
+  }
+  undo_flips(flipped.nFaces(), history, out, [](const FlipRecord& r, const QuadWeights& w) {
+    const Eigen::Vector3d coefficients = fourth_vertex(r);
+    const double alpha = coefficients[0], beta = coefficients[1], gamma = coefficients[2];
+    const Eigen::Vector3d over_a(w.i + w.l * alpha, w.j + w.l * beta, w.k + w.l * gamma);   // p_l eliminated
+    const Eigen::Vector3d over_b(w.j - w.k * beta / gamma, w.i - w.k * alpha / gamma, w.l + w.k / gamma);   // p_k
+    const bool in_a = over_a.minCoeff() >= over_b.minCoeff();
+    return std::pair<bool, Eigen::Vector3d>(in_a, in_a ? over_a : over_b);
+  });
+  return out;
+}
+
+std::vector<FacePoint> map_through_metric_flips(int faces, const FlipHistory& history, const std::vector<FacePoint>& points) {
+  std::vector<FacePoint> out = points;
+  for (FacePoint& x : out) x.bary = normalized(x.bary.cwiseMax(0.0));
+  undo_flips(faces, history, out, [](const FlipRecord& r, const QuadWeights& w) {
+    const PlanarQuad q = planar_quad(r.ij, r.jk, r.ki, r.il, r.lj);
+    const Eigen::Vector2d x = w.i * q.i + w.j * q.j + w.k * q.k + w.l * q.l;
+    const Eigen::Vector3d over_a = planar_barycentric(q.i, q.j, q.k, x), over_b = planar_barycentric(q.j, q.i, q.l, x);
+    const bool in_a = over_a.minCoeff() >= over_b.minCoeff();
+    return std::pair<bool, Eigen::Vector3d>(in_a, in_a ? over_a : over_b);
+  });
   return out;
 }
 

@@ -1,7 +1,9 @@
 // Euler characteristic, genus, components, boundary loops.
 #include "ricciquad/mesh/topology.h"
 
+#include <algorithm>
 #include <numeric>
+#include <utility>
 
 namespace rq {
 
@@ -45,6 +47,19 @@ Topology topology(const Mesh& mesh, const Eigen::MatrixXd& V) {
   const int b = static_cast<int>(t.boundary_loop_sizes.size());
   t.genus = (2 * t.components - t.euler - b) / 2;
   return t;
+}
+
+bool is_simplicial(const Mesh& mesh) {
+  std::vector<std::pair<int, int>> ends;
+  ends.reserve(static_cast<std::size_t>(mesh.nEdges()));
+  for (int e = 0; e < mesh.nEdges(); ++e) {
+    const Halfedge h = mesh.halfedge(Edge{e});
+    const int a = mesh.tail(h).idx, b = mesh.head(h).idx;
+    if (a == b) return false;
+    ends.emplace_back(std::min(a, b), std::max(a, b));
+  }
+  std::sort(ends.begin(), ends.end());
+  return std::adjacent_find(ends.begin(), ends.end()) == ends.end();
 }
 
 }  // namespace rq

@@ -105,8 +105,9 @@ FlattenResult flatten(const LoadedInput& input, const ConeSpec& spec, const Flat
   r.refinement_rounds = adaptive.refinement_rounds;
   if (!adaptive.flips.flips.empty()) {
     if (progress) progress("conformal: " + std::to_string(adaptive.flips.flips.size()) + " intrinsic Delaunay flips");
-    r.flips = std::move(adaptive.flips);
-    r.input_F = input.F;
+    r.retriangulation.ricci = std::move(adaptive.flips);
+    r.retriangulation.input_F = input.F;
+    r.retriangulation.ricci_F = adaptive.mesh.F;
     mesh = Mesh(static_cast<int>(adaptive.mesh.V.rows()), adaptive.mesh.F);
     cones = resolve_cones(explicit_spec(cones), mesh, adaptive.mesh.V);
   } else if (adaptive.mesh.F.rows() != input.F.rows()) {
@@ -150,10 +151,23 @@ FlattenResult flatten(const LoadedInput& input, const ConeSpec& spec, const Flat
                           "the handle and boundary rotations are rounded instead");
     }
     r.seamless_metric = seamless_metric(mesh, r.metric.lengths, cones.target_angle, deformation);
-    r.seamless_layout = layout(mesh, r.seamless_metric.lengths, cut, singular);
+    if (!r.seamless_metric.flips.flips.empty()) {
+      // The deformation moved to its own triangulation: cut and lay out that one.
+      if (progress) progress("seamless: " + std::to_string(r.seamless_metric.flips.flips.size()) + " Delaunay flips");
+      if (!r.retriangulation.flipped()) {
+        r.retriangulation.input_F = r.F;
+        r.retriangulation.ricci_F = r.F;
+      }
+      r.retriangulation.seamless = r.seamless_metric.flips;
+      mesh = seamless_mesh(mesh, r.seamless_metric);
+      cones = resolve_cones(explicit_spec(cones), mesh, r.V);
+      r.F = mesh.faces();
+      r.cut = cut_graph(mesh, r.seamless_metric.lengths, interior_cones);
+    }
+    r.seamless_layout = layout(mesh, r.seamless_metric.lengths, r.cut, singular);
     const Layout& seamless = r.seamless_layout;
     r.uv = corner_uv_matrix(mesh, seamless);
-    r.holonomy_after = holonomy(mesh, cut, seamless, singular);
+    r.holonomy_after = holonomy(mesh, r.cut, seamless, singular);
     r.distortion = conformal_distortion(mesh, r.V, seamless);
     r.seamless = true;
     if (r.distortion.inverted > 0)
@@ -168,14 +182,16 @@ FlattenResult flatten(const LoadedInput& input, const ConeSpec& spec, const Flat
 }
 
 std::vector<SurfacePoint> input_surface_points(const FlattenResult& result, const std::vector<SurfacePoint>& points) {
-  if (result.flips.flips.empty()) return points;
-  const Mesh flipped(static_cast<int>(result.V.rows()), result.F);
+  const Retriangulation& t = result.retriangulation;
+  if (!t.flipped()) return points;
   std::vector<FacePoint> on_faces;
   for (const SurfacePoint& p : points)
     if (p.vertex < 0) on_faces.push_back({p.face, p.bary});
-  Eigen::VectorXd u(flipped.nVertices());
-  for (int v = 0; v < flipped.nVertices(); ++v) u[v] = result.metric.u[v];
-  const std::vector<FacePoint> mapped = map_through_flips(flipped, result.flips, u, on_faces);
+  on_faces = map_through_metric_flips(static_cast<int>(result.F.rows()), t.seamless, on_faces);
+  const Mesh ricci(static_cast<int>(result.V.rows()), t.ricci_F);
+  Eigen::VectorXd u(ricci.nVertices());
+  for (int v = 0; v < ricci.nVertices(); ++v) u[v] = result.metric.u[v];
+  const std::vector<FacePoint> mapped = map_through_flips(ricci, t.ricci, u, on_faces);
   std::vector<SurfacePoint> out;
   out.reserve(points.size());
   std::size_t next = 0;
@@ -185,13 +201,13 @@ std::vector<SurfacePoint> input_surface_points(const FlattenResult& result, cons
       continue;
     }
     const FacePoint& m = mapped[next++];
-    out.push_back(face_point(m.face, result.input_F.row(m.face).transpose(), m.bary));
+    out.push_back(face_point(m.face, t.input_F.row(m.face).transpose(), m.bary));
   }
   return out;
 }
 
 const Eigen::MatrixXi& input_surface_faces(const FlattenResult& result) {
-  return result.flips.flips.empty() ? result.F : result.input_F;
+  return result.retriangulation.flipped() ? result.retriangulation.input_F : result.F;
 }
 
 void write_flatten_outputs(const FlattenResult& result, const std::string& obj_path, const std::string& report_path) {

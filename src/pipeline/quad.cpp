@@ -53,7 +53,7 @@ std::string fold_site(const QuadResult& r) {
       if (!mesh.isBoundary(h)) worst = std::max(worst, distortion[static_cast<std::size_t>(mesh.face(h).idx)].ratio);
     return worst;
   };
-  const bool flipped = !r.flat.flips.flips.empty();   // then face points name input faces: use their corners
+  const bool flipped = r.flat.retriangulation.flipped();   // then face points name input faces: use their corners
   auto point_distortion = [&](const SurfacePoint& p) {
     if (p.vertex >= 0) return around_vertex(p.vertex);
     if (!flipped) return distortion[static_cast<std::size_t>(p.face)].ratio;
@@ -160,7 +160,7 @@ QuadResult quad_pipeline(const LoadedInput& input, const ConeSpec& cones, const 
   StageClock clock(r.seconds);
   const Mesh mesh(static_cast<int>(r.flat.V.rows()), r.flat.F);
   // After flips the quads are placed on the input's own triangles, and measured and untangled there.
-  const bool flipped = !r.flat.flips.flips.empty();
+  const bool flipped = r.flat.retriangulation.flipped();
   const Eigen::MatrixXi& surface_faces = input_surface_faces(r.flat);
   const Mesh surface = flipped ? Mesh(static_cast<int>(r.flat.V.rows()), surface_faces) : mesh;
 

@@ -78,6 +78,7 @@ nlohmann::json flatten_report(const FlattenResult& r) {
     const SeamlessMetric& s = r.seamless_metric;
     report["seamless"] = {{"inverted_triangles", r.distortion.inverted},
                           {"iterations", s.iterations},
+                          {"flips", static_cast<int>(s.flips.flips.size())},
                           {"handle_loops", s.handle_loops},
                           {"boundary_paths", s.boundary_paths},
                           {"holonomy_source", r.holonomy_source},

@@ -1,7 +1,9 @@
 // Tree–cotree basis of handle loops and boundary-to-boundary dual paths (docs/design.md §7).
 #include "ricciquad/seamless/holonomy_loops.h"
 
+#include <algorithm>
 #include <numeric>
+#include <stdexcept>
 #include <queue>
 #include <string>
 
@@ -155,6 +157,75 @@ std::vector<HolonomyLoop> holonomy_loops(const Mesh& mesh) {
     result.push_back(std::move(loop));
   }
   return result;
+}
+
+namespace {
+
+/// A strip step by face and crossed edges, which a flip keeps (halfedge slots it moves).
+struct EdgeStep {
+  int face, enter, leave;
+};
+
+/// The halfedge of face f on edge e.
+Halfedge face_halfedge(const Mesh& mesh, int f, int e) {
+  for (int k = 0; k < 3; ++k)
+    if (mesh.edge(Halfedge{3 * f + k}).idx == e) return Halfedge{3 * f + k};
+  throw std::logic_error("internal error: seamless: a transported loop leaves face " + std::to_string(f) +
+                         " through an edge it does not have");
+}
+
+/// The steps of one strip after flipping edge e between faces a and b; new face a holds the
+/// sides in_a, new face b the others.
+std::vector<EdgeStep> rerouted(std::vector<EdgeStep> steps, bool closed, int a, int b, int e, const int in_a[2]) {
+  auto in_quad = [&](const EdgeStep& s) { return s.face == a || s.face == b; };
+  if (closed) {   // start outside the quadrilateral so no run wraps around the end
+    const auto outside = std::find_if_not(steps.begin(), steps.end(), in_quad);
+    if (outside == steps.end()) return steps;
+    std::rotate(steps.begin(), outside, steps.end());
+  }
+  std::vector<EdgeStep> out;
+  for (std::size_t i = 0; i < steps.size();) {
+    if (!in_quad(steps[i])) {
+      out.push_back(steps[i++]);
+      continue;
+    }
+    const int enter = steps[i].enter;
+    while (i + 1 < steps.size() && in_quad(steps[i + 1])) ++i;
+    const int leave = steps[i++].leave;
+    const bool enter_a = enter == in_a[0] || enter == in_a[1], leave_a = leave == in_a[0] || leave == in_a[1];
+    if (enter_a == leave_a) {
+      out.push_back({enter_a ? a : b, enter, leave});
+    } else {
+      out.push_back({enter_a ? a : b, enter, e});
+      out.push_back({enter_a ? b : a, e, leave});
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+void transport_loops(Mesh& mesh, const FlipHistory& history, std::size_t first, std::vector<HolonomyLoop>& loops) {
+  for (std::size_t r = first; r < history.flips.size(); ++r) {
+    const FlipRecord& flip = history.flips[r];
+    const Halfedge h{3 * flip.face_a + flip.slot_a};
+    const Halfedge t = mesh.twin(h);
+    const int e = mesh.edge(h).idx;
+    // New face a is (k, l, j): sides l–j and j–k; new face b is (l, k, i).
+    const int in_a[2] = {mesh.edge(mesh.prev(t)).idx, mesh.edge(mesh.next(h)).idx};
+    std::vector<std::vector<EdgeStep>> steps(loops.size());
+    for (std::size_t i = 0; i < loops.size(); ++i)
+      for (const HolonomyLoop::Step& s : loops[i].strip)
+        steps[i].push_back({mesh.face(s.enter).idx, mesh.edge(s.enter).idx, mesh.edge(s.leave).idx});
+    if (!mesh.flip(Edge{e})) throw std::logic_error("internal error: seamless: a recorded flip cannot be replayed");
+    for (std::size_t i = 0; i < loops.size(); ++i) {
+      const bool closed = loops[i].kind == HolonomyLoop::Kind::Handle;
+      loops[i].strip.clear();
+      for (const EdgeStep& s : rerouted(std::move(steps[i]), closed, flip.face_a, flip.face_b, e, in_a))
+        loops[i].strip.push_back({face_halfedge(mesh, s.face, s.enter), face_halfedge(mesh, s.face, s.leave)});
+    }
+  }
+  for (HolonomyLoop& loop : loops) loop.terms = strip_terms(mesh, loop.strip);
 }
 
 double loop_rotation(const HolonomyLoop& loop, const CornerData<double>& angles) {

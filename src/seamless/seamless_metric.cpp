@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -10,8 +11,10 @@
 #include <utility>
 
 #include "ricciquad/conformal/degenerate_triangles.h"
+#include "ricciquad/conformal/delaunay_flips.h"
 #include "ricciquad/core/error.h"
 #include "ricciquad/mesh/intrinsic_geometry.h"
+#include "ricciquad/mesh/topology.h"
 #include "ricciquad/seamless/angle_barrier.h"
 #include "ricciquad/seamless/angle_jacobian.h"
 #include "ricciquad/seamless/field_holonomy.h"
@@ -32,6 +35,8 @@ constexpr double kChordReduction = 0.25;
 constexpr double kStepNormIdentityWeight = 1e-2;
 // Corner angles below this are pushed open by a barrier (angle_barrier.h), 10°.
 constexpr double kBarrierAngle = M_PI / 18;
+// A fresh step cut this many times because triangles would degenerate triggers Delaunay flips.
+constexpr int kThinHalvingsBeforeFlips = 6;
 // Below this max |constraint| (radians) the barrier only shapes the step norm.
 constexpr double kBarrierResidual = 1e-6;
 
@@ -160,10 +165,13 @@ std::string failure_message(const Constraints& k, const Eigen::VectorXd& F, int 
 }
 
 /// Newton's method from the Ricci-flow lengths and their corner `angles` (see seamless_metric).
-SeamlessMetric newton(const Mesh& mesh, const EdgeData<double>& ricci_lengths, CornerData<double> angles,
+/// When a full step would degenerate a triangle, the triangulation is made intrinsically
+/// Delaunay by metric-preserving flips (recorded in result.flips) and the loops are carried
+/// through them, keeping their targets.
+SeamlessMetric newton(Mesh& mesh, const EdgeData<double>& ricci_lengths, CornerData<double> angles,
                       const VertexData<double>& target_angles, const SeamlessOptions& options,
-                      const std::vector<HolonomyLoop>& loops, const Constraints& k) {
-  VertexSpaceSolver solver;
+                      std::vector<HolonomyLoop> loops, Constraints k) {
+  auto solver = std::make_unique<VertexSpaceSolver>();
   SeamlessMetric result;
   for (const HolonomyLoop& loop : loops) ++(loop.kind == HolonomyLoop::Kind::Handle ? result.handle_loops : result.boundary_paths);
   EdgeData<double> lengths = ricci_lengths;
@@ -199,9 +207,9 @@ SeamlessMetric newton(const Mesh& mesh, const EdgeData<double>& ricci_lengths, C
     Eigen::VectorXd step;
     try {
       if (fresh)
-        solver.factorize(diagonal_angle_change_norm(D, (barrier.curvature.array() + 1.0).matrix(), kStepNormIdentityWeight),
-                         k.C * D, static_cast<int>(loops.size()));
-      step = solver.solve(g, F);
+        solver->factorize(diagonal_angle_change_norm(D, (barrier.curvature.array() + 1.0).matrix(), kStepNormIdentityWeight),
+                          k.C * D, static_cast<int>(loops.size()));
+      step = solver->solve(g, F);
     } catch (const NumericalError&) {
       throw NumericalError(failure_message(k, F, result.iterations,
                                            "the constraint Jacobian lost rank (the linearized holonomy "
@@ -212,13 +220,15 @@ SeamlessMetric newton(const Mesh& mesh, const EdgeData<double>& ricci_lengths, C
 
     double t = 1;
     int halvings = 0, thin_face = -1;
-    bool accepted = false;
+    int thin_halvings = 0;   // halvings because a triangle degenerated
+    bool accepted = false, plain_step = g.isZero();
     for (; halvings <= (fresh ? kMaxHalvings : kMaxChordHalvings); t *= 0.5, ++halvings) {
       const Eigen::VectorXd trial = lambda + t * step;
       EdgeData<double> trial_lengths = lengths_from_logs(trial);
       const auto [face, margin] = thinnest_triangle(mesh, trial_lengths);
       if (margin < min_triangle_margin) {
         thin_face = face;
+        ++thin_halvings;
         continue;
       }
       CornerData<double> trial_angles = corner_angles(mesh, trial_lengths);
@@ -233,10 +243,43 @@ SeamlessMetric newton(const Mesh& mesh, const EdgeData<double>& ricci_lengths, C
         accepted = true;
         break;
       }
+      if (halvings == 0 && !plain_step) {
+        // The barrier's push along the constraints' null space overshot: try the plain Newton
+        // step (no gradient) from t = 1 before backtracking, or the iteration crawls at t = 1/2.
+        plain_step = true;
+        step = solver->solve(Eigen::VectorXd::Zero(mesh.nEdges()), F);
+        t = 2;
+        halvings = -1;
+      }
     }
     if (!accepted && !fresh) {
       fresh_jacobian_needed = true;
       continue;
+    }
+    // Triangles degenerating in the way cut the step to 1/64 or less: flip to the intrinsic
+    // Delaunay triangulation of the current metric (it stays the same flat surface) and go on
+    // there. Milder cuts are left to the barrier, so the input triangulation is kept wherever
+    // it carries the deformation.
+    if (fresh && thin_halvings >= kThinHalvingsBeforeFlips) {
+      Mesh before = mesh;
+      const std::size_t first_flip = result.flips.flips.size();
+      if (flip_to_delaunay(mesh, lengths, result.flips) > 0) {
+        for (int e = 0; e < mesh.nEdges(); ++e) lambda[e] = std::log(lengths[e]);
+        angles = corner_angles(mesh, lengths);
+        transport_loops(before, result.flips, first_flip, loops);
+        const Eigen::VectorXd targets = k.target;
+        k = build_constraints(mesh, target_angles, loops, angles, std::nullopt);
+        k.target = targets;   // the same curves: the same rotations to reach
+        // The flips keep the metric and the loops keep their curves, so no residual may change.
+        const Eigen::VectorXd moved = residual(k, angles);
+        if (!(max_abs(moved - F) <= 1e-9 * (1 + max_abs(F))))
+          throw std::logic_error("internal error: seamless: the Delaunay flips changed the constraints by " +
+                                 std::to_string(max_abs(moved - F)));
+        F = moved;
+        solver = std::make_unique<VertexSpaceSolver>();
+        fresh_jacobian_needed = true;
+        if (!accepted) continue;
+      }
     }
     if (!accepted) {
       const std::string why = thin_face >= 0 ? "every step toward the rounded targets degenerates face " +
@@ -271,16 +314,35 @@ SeamlessMetric newton(const Mesh& mesh, const EdgeData<double>& ricci_lengths, C
 
 }  // namespace
 
+Mesh seamless_mesh(const Mesh& input, const SeamlessMetric& metric) {
+  return metric.flips.flips.empty() ? input : Mesh(input.nVertices(), metric.faces);
+}
+
 double nearest_quarter_turn(double angle) { return M_PI_2 * std::round(angle / M_PI_2); }
 
 SeamlessMetric seamless_metric(const Mesh& mesh, const EdgeData<double>& ricci_lengths,
                                const VertexData<double>& target_angles, const SeamlessOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   check_inputs(mesh, ricci_lengths, target_angles);
-  const std::vector<HolonomyLoop> loops = holonomy_loops(mesh);
+  std::vector<HolonomyLoop> loops = holonomy_loops(mesh);
   CornerData<double> angles = corner_angles(mesh, ricci_lengths);
-  const Constraints k = build_constraints(mesh, target_angles, loops, angles, options.holonomy_field);
-  SeamlessMetric result = newton(mesh, ricci_lengths, std::move(angles), target_angles, options, loops, k);
+  Constraints k = build_constraints(mesh, target_angles, loops, angles, options.holonomy_field);
+  Mesh working = mesh;
+  SeamlessMetric result =
+      newton(working, ricci_lengths, std::move(angles), target_angles, options, std::move(loops), std::move(k));
+  if (!result.flips.flips.empty()) {
+    if (!is_simplicial(working))
+      throw NumericalError("seamless: the Delaunay flips that kept the deformation from degenerating a triangle "
+                           "joined two vertices by two edges, which the later stages cannot take; refine the mesh "
+                           "(loop_subdivision) or move the cones");
+    // Renumbered for Mesh(#V, faces): same faces and corners, so interior halfedge h is edge(h) in both.
+    result.faces = working.faces();
+    const Mesh renumbered(mesh.nVertices(), result.faces);
+    EdgeData<double> lengths(static_cast<std::size_t>(renumbered.nEdges()));
+    for (int h = 0; h < renumbered.nInteriorHalfedges(); ++h)
+      lengths[renumbered.edge(Halfedge{h})] = result.lengths[working.edge(Halfedge{h})];
+    result.lengths = std::move(lengths);
+  }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

@@ -9,6 +9,7 @@
 #include "ricciquad/core/error.h"
 #include "ricciquad/mesh/generators.h"
 #include "ricciquad/mesh/intrinsic_geometry.h"
+#include "cone_sets.h"
 #include "test_support.h"
 #include "uv_checks.h"
 
@@ -57,17 +58,45 @@ TEST(Flatten, ConesTheTriangulationCannotCarryAreReachedWithFlips) {
                 ConeEntry{17, std::nullopt, 3}, ConeEntry{18, std::nullopt, 3}};
   const FlattenResult r = flatten(input_of(grid), spec);
   EXPECT_EQ(r.refinement_vertices, 0);
-  EXPECT_GT(r.flips.flips.size(), 0u);
-  EXPECT_EQ(r.metric.flips, static_cast<int>(r.flips.flips.size()));
+  EXPECT_GT(r.retriangulation.ricci.flips.size(), 0u);
+  EXPECT_EQ(r.metric.flips, static_cast<int>(r.retriangulation.ricci.flips.size()));
   EXPECT_EQ(r.V, grid.V);
-  EXPECT_EQ(r.input_F, grid.F);
+  EXPECT_EQ(r.retriangulation.input_F, grid.F);
   EXPECT_NE(r.F, grid.F);
-  EXPECT_EQ(&input_surface_faces(r), &r.input_F);
+  EXPECT_EQ(&input_surface_faces(r), &r.retriangulation.input_F);
   EXPECT_NEAR(r.cones.target_angle[11], 4 * M_PI, 1e-15);
   EXPECT_NEAR(r.cones.target_angle[7], 3 * M_PI / 2, 1e-15);
   EXPECT_LE(r.metric.max_angle_error, 1e-10);
   expect_angle_sums_match_targets(r);
   expect_no_inverted_triangle(r);
+}
+
+// Farthest-point cones on the head: on its own triangulation the seamless deformation would
+// degenerate triangles; it flips to the intrinsic Delaunay triangulation of its metric, and the
+// result is a seamless layout of that triangulation whose corners map back onto the input.
+TEST(Flatten, TheSeamlessStageFlipsWhereAStepWouldDegenerateATriangle) {
+  const LoadedInput input = load_input(test::shared_mesh("head.off"));
+  const FlattenResult r = flatten(input, test::farthest_point_cones(input));
+  const Retriangulation& t = r.retriangulation;
+  EXPECT_TRUE(t.ricci.flips.empty());
+  ASSERT_GT(t.seamless.flips.size(), 0u);
+  EXPECT_EQ(t.seamless.flips.size(), r.seamless_metric.flips.flips.size());
+  EXPECT_EQ(t.input_F, input.F);
+  EXPECT_EQ(t.ricci_F, input.F);
+  EXPECT_NE(r.F, input.F);
+  EXPECT_LT(r.holonomy_after.max_rotation_error, 1e-9);
+  EXPECT_LT(r.holonomy_after.max_alignment_error, 1e-9);
+  EXPECT_EQ(r.distortion.inverted, 0);
+  expect_angle_sums_match_targets(r);
+  // Every corner of the flipped triangulation maps back onto its own vertex of the input.
+  std::vector<SurfacePoint> corners;
+  for (int f = 0; f < r.F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) corners.push_back(face_point(f, r.F.row(f).transpose(), Eigen::Vector3d::Unit(k)));
+  const std::vector<SurfacePoint> mapped = input_surface_points(r, corners);
+  double worst = 0;
+  for (std::size_t c = 0; c < corners.size(); ++c)
+    worst = std::max(worst, (surface_position(mapped[c], input.V) - input.V.row(r.F(c / 3, c % 3)).transpose()).norm());
+  EXPECT_LE(worst, 1e-9);
 }
 
 TEST(Flatten, GaussBonnetViolationIsAnInputError) {

@@ -6,7 +6,10 @@
 #include <cmath>
 #include <numeric>
 
+#include "ricciquad/conformal/delaunay_flips.h"
 #include "ricciquad/core/error.h"
+#include "ricciquad/pipeline/load_input.h"
+#include "bad_triangulations.h"
 #include "ricciquad/mesh/generators.h"
 #include "ricciquad/mesh/intrinsic_geometry.h"
 #include "ricciquad/seamless/seamless.h"
@@ -115,6 +118,32 @@ TEST(HolonomyLoops, DisconnectedMeshIsRefused) {
   Eigen::MatrixXi F(2, 3);
   F << 0, 1, 2, 3, 4, 5;
   EXPECT_THROW(holonomy_loops(Mesh(6, F)), InputError);
+}
+
+// Metric-preserving flips keep the surface and transport_loops keeps each strip's curve, so every
+// loop's rotation is unchanged, for any metric (here a torus and a disk with holes with their own
+// edge lengths, badly triangulated so that many edges flip).
+TEST(HolonomyLoops, TransportedThroughFlipsKeepTheirRotations) {
+  const TriangleArrays torus_mesh = test::randomly_flipped(torus(16, 8, 2.0, 0.7), 0.3, 4);
+  const LoadedInput holes = load_input(test::shared_mesh("3holes.off"));
+  for (const TriangleArrays& g : {torus_mesh, test::randomly_flipped({holes.V, holes.F}, 0.3, 2)}) {
+    Mesh mesh = mesh_of(g);
+    EdgeData<double> lengths = edge_lengths(mesh, g.V);
+    std::vector<HolonomyLoop> loops = holonomy_loops(mesh);
+    ASSERT_FALSE(loops.empty());
+    std::vector<double> before;
+    for (const HolonomyLoop& loop : loops) before.push_back(loop_rotation(loop, corner_angles(mesh, lengths)));
+    Mesh replay = mesh;
+    FlipHistory history;
+    ASSERT_GT(flip_to_delaunay(mesh, lengths, history), 10);
+    transport_loops(replay, history, 0, loops);
+    EXPECT_EQ(replay.faces(), mesh.faces());   // the replay reaches the same triangulation
+    const CornerData<double> angles = corner_angles(mesh, lengths);
+    for (std::size_t i = 0; i < loops.size(); ++i) {
+      expect_consistent_strip(mesh, loops[i]);
+      EXPECT_NEAR(loop_rotation(loops[i], angles), before[i], 1e-10) << i;
+    }
+  }
 }
 
 }  // namespace

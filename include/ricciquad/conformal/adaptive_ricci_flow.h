@@ -33,7 +33,4 @@ AdaptiveConeMetric adaptive_ricci_flow(const Eigen::MatrixXd& V, const Eigen::Ma
                                        const std::vector<std::pair<int, double>>& cone_targets,
                                        const RicciFlowOptions& options = {}, int max_rounds = 10);
 
-/// True when no two edges of `mesh` join the same two vertices and no edge is a loop.
-bool is_simplicial(const Mesh& mesh);
-
 }  // namespace rq

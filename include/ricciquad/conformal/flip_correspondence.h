@@ -26,4 +26,12 @@ struct FacePoint {
 std::vector<FacePoint> map_through_flips(const Mesh& flipped, const FlipHistory& history, const Eigen::VectorXd& u,
                                          const std::vector<FacePoint>& points);
 
+/// Maps points of a triangulation reached by Euclidean flips of a flat metric (the
+/// flip_to_delaunay that keeps the metric) to the triangulation it started from: each undone flip
+/// lays its quadrilateral out in the plane with the lengths it had then and re-expresses the point
+/// in the old triangle holding it. Barycentric coordinates in and out; `faces` is the face count.
+/// The map is affine on each piece of the two triangulations' common subdivision and continuous.
+std::vector<FacePoint> map_through_metric_flips(int faces, const FlipHistory& history,
+                                                const std::vector<FacePoint>& points);
+
 }  // namespace rq

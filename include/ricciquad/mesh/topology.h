@@ -24,4 +24,8 @@ Topology topology(const Mesh& mesh, const Eigen::MatrixXd& V);
 /// Connected component id per vertex (face-edge connectivity), ids 0..k−1.
 std::vector<int> vertex_components(const Mesh& mesh);
 
+/// True when no two edges of `mesh` join the same two vertices and no edge is a loop (a mesh
+/// built from a face list always is; one reached by intrinsic flips may not be).
+bool is_simplicial(const Mesh& mesh);
+
 }  // namespace rq

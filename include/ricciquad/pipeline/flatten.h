@@ -39,6 +39,15 @@ double default_quad_edge(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, dou
 /// pipeline's default count). Throws InputError when both are given or one is negative.
 double target_quad_edge(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, double size, int faces);
 
+/// The flips between the input's triangulation and the one flatten's uv is on (design §5, §7).
+struct Retriangulation {
+  Eigen::MatrixXi input_F;   // the surface's faces when there were flips: the input's (or its refinement's)
+  FlipHistory ricci;         // Ptolemy flips of the Ricci flow, from input_F to ricci_F
+  Eigen::MatrixXi ricci_F;   // the Ricci flow's triangulation
+  FlipHistory seamless;      // metric-preserving flips of the seamless stage, from ricci_F to F
+  bool flipped() const { return !ricci.flips.empty() || !seamless.flips.empty(); }
+};
+
 /// Everything flatten computed: the (possibly refined) mesh with per-corner uv and the facts
 /// the report states.
 struct FlattenResult {
@@ -49,20 +58,18 @@ struct FlattenResult {
   Topology input;                 // of the input mesh, before refinement
   int refinement_vertices = 0;    // vertices added around cones and where the metric degenerated
   int refinement_rounds = 0;      // flows re-run after splitting degenerate triangles
-  /// When the Ricci flow needed intrinsic Delaunay flips (design §5): F is then the intrinsic
-  /// Delaunay triangulation of the metric over the input's vertices, whose triangles are not
-  /// triangles of the input surface (their straight chords only approximate it); its points
-  /// lie on the input's faces `input_F` through input_surface_points.
-  FlipHistory flips;
-  Eigen::MatrixXi input_F;        // the input's faces, set when there were flips
+  /// When the Ricci flow or the seamless stage flipped edges: F is then an intrinsic
+  /// triangulation over the input's vertices (its straight chords only approximate the
+  /// surface), whose points lie on the input's own faces through input_surface_points.
+  Retriangulation retriangulation;
   ConeSet cones;                  // on the final mesh
   std::string cones_source;       // ConeSpec::source: "auto", "none", "domain" or the cone file
   std::optional<AutoCones> auto_cones;   // how automatic cones were chosen
   std::string holonomy_source;    // "field": the cones' cross field set the loop targets; "rounded"
   GaussBonnet gauss_bonnet;
-  ConeMetric metric;
+  ConeMetric metric;              // the Ricci flow's, on retriangulation.ricci_F after flips (else on F)
   double flow_tolerance = 0;      // the stop criterion the metric was computed with
-  CutGraph cut;                    // the cut the layouts were made on (kept for the quad pipeline)
+  CutGraph cut;                    // the cut of F the written layout was made on (kept for the quad pipeline)
   Holonomy holonomy;               // of the Ricci-flow layout ("before")
   bool seamless = false;           // uv is the seamless layout (then the three fields below are set)
   SeamlessMetric seamless_metric;
@@ -84,12 +91,13 @@ struct FlattenResult {
 FlattenResult flatten(const LoadedInput& input, const ConeSpec& cones, const FlattenOptions& options = {});
 
 /// Points of the flattened triangulation (result.F) as points of the input surface: the same
-/// points without flips, else face points mapped through the flips (map_through_flips, with
-/// the Ricci flow's scale factors) onto faces of result.input_F. Vertex points are kept.
+/// points without flips, else face points mapped back through the seamless stage's flips
+/// (map_through_metric_flips) and the Ricci flow's (map_through_flips, with its scale factors)
+/// onto faces of the input. Vertex points are kept.
 std::vector<SurfacePoint> input_surface_points(const FlattenResult& result, const std::vector<SurfacePoint>& points);
 
 /// The faces of the input surface that input_surface_points' face points name: result.F
-/// without flips, result.input_F with them.
+/// without flips, the input's with them.
 const Eigen::MatrixXi& input_surface_faces(const FlattenResult& result);
 
 /// Writes the uv mesh (OBJ, full precision) and, when `report_path` is not empty, the JSON

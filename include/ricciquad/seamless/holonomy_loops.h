@@ -3,6 +3,7 @@
 #pragma once
 #include <vector>
 
+#include "ricciquad/conformal/delaunay_flips.h"
 #include "ricciquad/mesh/mesh.h"
 
 namespace rq {
@@ -33,6 +34,13 @@ struct HolonomyLoop {
 /// gives the 2g handle loops, the dual tree gives the b−1 boundary paths (Capouellez–Zorin 2024).
 /// Throws InputError when the mesh is not connected.
 std::vector<HolonomyLoop> holonomy_loops(const Mesh& mesh);
+
+/// Carries `loops` through the flips history.flips[first..] as they were made on `mesh` (the
+/// triangulation before them; it is flipped along): each strip keeps its curve — a run of steps
+/// inside a flipped quadrilateral enters and leaves it through the same sides, crossing the new
+/// diagonal when those sides lie in different new triangles — so its homotopy class, and with
+/// it the rotation target, is unchanged; its terms are recomputed.
+void transport_loops(Mesh& mesh, const FlipHistory& history, std::size_t first, std::vector<HolonomyLoop>& loops);
 
 /// Rotation of `loop` under corner angles `angles`: Σ sign·angle, the turn of the crossed edge
 /// (oriented left to right of the strip) along it; for a boundary path it is π plus the turn

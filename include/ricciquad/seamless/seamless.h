@@ -4,6 +4,7 @@
 #include <optional>
 #include <vector>
 
+#include "ricciquad/conformal/delaunay_flips.h"
 #include "ricciquad/core/diagnostics.h"
 #include "ricciquad/field/cross_field.h"
 #include "ricciquad/mesh/mesh.h"
@@ -21,9 +22,12 @@ struct SeamlessOptions {
 };
 
 /// Edge lengths of a flat cone metric with the target angle sums whose handle holonomies and
-/// boundary-loop alignments are multiples of π/2, on the input triangulation.
+/// boundary-loop alignments are multiples of π/2, on the input triangulation or, when the
+/// deformation flipped edges, on the triangulation `faces`.
 struct SeamlessMetric {
-  EdgeData<double> lengths;
+  EdgeData<double> lengths;               // per edge of the input mesh, or of Mesh(#V, faces) after flips
+  Eigen::MatrixXi faces;                  // after flips (empty without): the metric's triangulation
+  FlipHistory flips;                      // the metric-preserving flips from the input triangulation
   int iterations = 0;                     // Newton steps (fresh or chord)
   int handle_loops = 0;                   // 2g
   int boundary_paths = 0;                 // b − 1
@@ -46,12 +50,20 @@ struct SeamlessMetric {
 /// (Jacobi) approximation, solved in the space of the constraint multipliers
 /// (vertex_space_step.h; 4–7× faster than the full norm in the edge space was, bench/RESULTS.md);
 /// chord steps re-use the factorization while they converge fast; backtracking on ‖F‖ rejects
-/// degenerate triangles. Start from the Ricci-flow lengths so the rounding is meaningful.
+/// degenerate triangles. When degenerating triangles cut a fresh step to 1/64 or less, the
+/// triangulation is made intrinsically Delaunay in the current metric by metric-preserving
+/// flips (flip_to_delaunay) and the loops are carried through them (transport_loops), keeping
+/// their targets; the result then names its triangulation (`faces`, `flips`; seamless_mesh).
+/// Start from the Ricci-flow lengths so the rounding is meaningful.
 /// Throws InputError on mismatched sizes, non-positive lengths, a disconnected mesh or targets
 /// that violate Gauss–Bonnet; NumericalError, naming the worst constraint, when the rounded
 /// holonomy cannot be reached on this triangulation (never returns a metric that misses it).
 SeamlessMetric seamless_metric(const Mesh& mesh, const EdgeData<double>& ricci_lengths,
                                const VertexData<double>& target_angles, const SeamlessOptions& options = {});
+
+/// The triangulation `metric.lengths` is on: `input` itself, or Mesh(#V, metric.faces) when the
+/// deformation flipped edges.
+Mesh seamless_mesh(const Mesh& input, const SeamlessMetric& metric);
 
 /// The multiple of π/2 nearest to `angle`.
 double nearest_quarter_turn(double angle);
