@@ -24,7 +24,7 @@ export function balanceOf(cones: Cone[], required: number): Balance {
 
 /// The balance in words with the fix it needs ("add 2 units of valence below 4 …").
 export function balanceText(b: Balance): string {
-  const totals = `Σ(4 − k) = ${b.prescribed}, 4χ = ${b.required}`;
+  const totals = `prescribed ${b.prescribed}, required 4χ = ${b.required}, in units of π/2`;
   const missing = b.required - b.prescribed;
   if (missing === 0) return `Gauss–Bonnet holds (${totals})`;
   const units = (n: number) => `${n} unit${n === 1 ? '' : 's'}`;
