@@ -2,9 +2,9 @@
 #include "editor_session.h"
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "editor_files.h"
-#include "ricciquad/core/error.h"
 #include "ricciquad/pipeline/place_cones.h"
 #include "ricciquad/pipeline/report.h"
 #include "ricciquad/render/scene_of.h"
@@ -13,6 +13,13 @@
 namespace rq::server {
 
 namespace {
+
+/// The cones of a resolved set as [{"vertex", "valence", "boundary"}] (vertices of the served mesh).
+nlohmann::json cones_json(const ConeSet& cones) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Cone& c : cones.cones) out.push_back({{"vertex", c.vertex}, {"valence", c.valence}, {"boundary", c.boundary}});
+  return out;
+}
 
 /// The scene JSON with every layer shown (the page has its own switches).
 std::string scene_json(const Scene& scene) { return html_scene_json(scene, SceneLayers{}); }
@@ -38,12 +45,6 @@ std::string with_scene(const nlohmann::json& object, const Scene& scene) {
 }
 
 }  // namespace
-
-nlohmann::json cones_json(const ConeSet& cones) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const Cone& c : cones.cones) out.push_back({{"vertex", c.vertex}, {"valence", c.valence}, {"boundary", c.boundary}});
-  return out;
-}
 
 EditorSession::EditorSession(LoadedInput input, const ConeSpec& initial, std::string input_path, SessionSettings settings)
     : input_(std::move(input)),

@@ -1,7 +1,6 @@
 // The pipeline side of `ricciquad serve` (docs/cli.md): one served input, the cone sets the page
 // sends, the quad pipeline run on them and the files the page downloads. Knows no HTTP.
 #pragma once
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
@@ -75,8 +74,5 @@ class EditorSession {
   std::string last_key_;
   std::optional<QuadResult> last_;
 };
-
-/// The cones of a resolved set as [{"vertex", "valence", "boundary"}] (vertices of the served mesh).
-nlohmann::json cones_json(const ConeSet& cones);
 
 }  // namespace rq::server
