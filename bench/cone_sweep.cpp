@@ -5,7 +5,7 @@
 // (not counted against `quad`).
 //
 // Usage: build/bench/cone_sweep [--placements 20] [--seed 1] [--only NAME] [--faces-only N] [--dump DIR]
-// (--dump writes every case `quad` refuses as a file the CLI takes: DIR/NAME.json, a domain spec
+// (--dump writes every case `quad` or `flatten` refuses as a file the CLI takes: DIR/NAME.json, a domain spec
 // or a mesh's cone spec.)
 #include <Eigen/Core>
 #include <chrono>
@@ -71,7 +71,7 @@ void run_case(const Case& c, int faces, Tally& tally, const std::string& dump) {
       flatten_ok = false;
     }
     (flatten_ok ? tally.refused : tally.flatten_refused) += 1;
-    if (!dump.empty() && flatten_ok) {
+    if (!dump.empty()) {
       std::filesystem::create_directories(dump);
       rq::test::write_text(dump + "/" + c.name + ".json", c.spec_json);
     }

@@ -10,22 +10,14 @@
 import assert from 'node:assert/strict';
 import { execFileSync, spawn } from 'node:child_process';
 import fs from 'node:fs';
-import { createRequire } from 'node:module';
 import os from 'node:os';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
 
-const CHROMIUM = '/usr/bin/chromium';
-if (!fs.existsSync(CHROMIUM)) {
-  console.log(`browser_editor skipped: Debian's chromium is not installed at ${CHROMIUM} (apt install chromium; scripts/setup does)`);
-  process.exit(77);
-}
-const [cli, examples] = process.argv.slice(2);
-if (!cli || !examples) {
-  console.error('usage: node tests/browser/editor.test.mjs PATH/TO/ricciquad EXAMPLES_DIR');
-  process.exit(2);
-}
-const { chromium } = createRequire(new URL('../../web/package.json', import.meta.url))('playwright-core');
+import { CHROMIUM, browserTestSetup } from './browser_setup.mjs';
+
+const { chromium, args: [cli, examples] } = browserTestSetup(
+  'browser_editor', 'node tests/browser/editor.test.mjs PATH/TO/ricciquad EXAMPLES_DIR');
 
 const DOMAIN = path.join(examples, 'rect-holes-4.json');
 const FACES = '600';

@@ -7,23 +7,15 @@
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
-import { createRequire } from 'node:module';
 import os from 'node:os';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
 import { pathToFileURL } from 'node:url';
 
-const CHROMIUM = '/usr/bin/chromium';
-if (!fs.existsSync(CHROMIUM)) {
-  console.log(`browser_html_view skipped: Debian's chromium is not installed at ${CHROMIUM} (apt install chromium; scripts/setup does)`);
-  process.exit(77);
-}
-const [writer, examples] = process.argv.slice(2);
-if (!writer || !examples) {
-  console.error('usage: node tests/browser/html_view.test.mjs PATH/TO/rq_browser_pages EXAMPLES_DIR');
-  process.exit(2);
-}
-const { chromium } = createRequire(new URL('../../web/package.json', import.meta.url))('playwright-core');
+import { CHROMIUM, browserTestSetup } from './browser_setup.mjs';
+
+const { chromium, args: [writer, examples] } = browserTestSetup(
+  'browser_html_view', 'node tests/browser/html_view.test.mjs PATH/TO/rq_browser_pages EXAMPLES_DIR');
 
 const VIEWPORT = { width: 800, height: 600 };
 const HIDE_PANEL = '#panel { visibility: hidden; }';

@@ -22,6 +22,24 @@ inline std::string grid_obj_text(int nx, int ny) {
   return out.str();
 }
 
+/// OBJ text (`v` and `f` lines only, as grid_obj_text writes) with `first_vertex` ("v x y z") put
+/// before its vertices: every face index moves up by one, so the file's vertex k + 1 is the
+/// text's vertex k.
+inline std::string with_extra_first_vertex(const std::string& obj, const std::string& first_vertex) {
+  std::istringstream in(obj);
+  std::string out = first_vertex + "\n";
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("f ", 0) == 0) {
+      std::istringstream f(line.substr(2));
+      int a, b, c;
+      f >> a >> b >> c;
+      line = "f " + std::to_string(a + 1) + " " + std::to_string(b + 1) + " " + std::to_string(c + 1);
+    }
+    out += line + "\n";
+  }
+  return out;
+}
+
 /// Writes `text` as `name` inside `dir` and returns the path.
 inline std::string put_file(const std::string& dir, const std::string& name, const std::string& text) {
   const std::string path = dir + "/" + name;

@@ -73,20 +73,7 @@ TEST(CommandFlatten, MeshWithoutConesUsesAutoCorners) {
 TEST(CommandFlatten, ConeIndicesReferToTheFileEvenWhenValidationDropsVertices) {
   // File vertex 0 is unreferenced (dropped with a warning), so grid vertex k is file vertex k + 1.
   const std::string dir = temp_dir();
-  const std::string mesh = put_file(dir, "grid.obj", "v 9 9 9\n" + [] {
-    std::string shifted;
-    std::istringstream in(kGrid);
-    for (std::string line; std::getline(in, line);) {
-      if (line.rfind("f ", 0) == 0) {
-        std::istringstream ls(line.substr(2));
-        int a, b, c;
-        ls >> a >> b >> c;
-        line = "f " + std::to_string(a + 1) + " " + std::to_string(b + 1) + " " + std::to_string(c + 1);
-      }
-      shifted += line + "\n";
-    }
-    return shifted;
-  }());
+  const std::string mesh = put_file(dir, "grid.obj", with_extra_first_vertex(kGrid, "v 9 9 9"));
   const std::string cones = put_file(dir, "cones.json", R"({"cones": [{"vertex": 13, "valence": 5}, {"vertex": 7, "valence": 3}]})");
   const CliResult r = run_cli({"flatten", mesh, "--cones", cones, "-o", dir + "/flat.obj", "--report", dir + "/r.json", "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -25,25 +25,11 @@ using server::Request;
 /// (validated) mesh numbers every vertex one less than the file does.
 struct GridServer {
   std::string dir = test::temp_dir();
-  std::string path = test::put_file(dir, "grid.obj", "v -5 -5 0\n" + shifted_grid());
+  std::string path = test::put_file(dir, "grid.obj", test::with_extra_first_vertex(test::grid_obj_text(12, 6), "v -5 -5 0"));
   LoadedInput input = load_input(path);
   EditorSession session{input, cone_spec_for(input, "none"), path, settings()};
   EditorApi api{session, limits(), {}};
 
-  static std::string shifted_grid() {
-    std::istringstream in(test::grid_obj_text(12, 6));
-    std::string out;
-    for (std::string line; std::getline(in, line);) {
-      if (line.rfind("f ", 0) == 0) {   // face indices move up by one past the extra vertex
-        std::istringstream f(line.substr(2));
-        int a, b, c;
-        f >> a >> b >> c;
-        line = "f " + std::to_string(a + 1) + " " + std::to_string(b + 1) + " " + std::to_string(c + 1);
-      }
-      out += line + "\n";
-    }
-    return out;
-  }
   static server::SessionSettings settings() {
     server::SessionSettings s;
     s.faces = 200;
