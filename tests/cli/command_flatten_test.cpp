@@ -100,8 +100,9 @@ nlohmann::json flatten_report(std::vector<std::string> args) {
   return r.exit_code == 0 ? nlohmann::json::parse(read_text(dir + "/r.json")) : nlohmann::json{};
 }
 
-// Issue 3, done when: symmetric cones on the rectangle with two holes give rotations in {k·π/2};
-// the eight with one cone of valence 12 gives rotations far from them (the paper's counter-example).
+// The paper's holonomy observations (docs/design.md §6): symmetric cones on the rectangle with
+// two holes give rotations in {k·π/2}; the eight with one cone of valence 12 gives rotations far
+// from them (the paper's counter-example).
 TEST(CommandFlatten, PapersHolonomyObservations) {
   const nlohmann::json rect = flatten_report({example("rect-holes-1.json"), "--layout", "ricci"});
   ASSERT_FALSE(rect.empty());

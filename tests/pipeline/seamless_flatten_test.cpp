@@ -1,4 +1,4 @@
-// Issue 4, done when: the seamless layout written by flatten on the paper's experiments and on
+// The seamless layout (docs/design.md §7) written by flatten on the paper's experiments and on
 // shared meshes — quarter-turn transitions, axis-aligned boundaries, target angle sums, no
 // inverted triangle — checked from the uv alone; the eight's single valence-12 cone is refused.
 #include <gtest/gtest.h>
