@@ -103,15 +103,17 @@ FlattenResult flatten(const LoadedInput& input, const ConeSpec& spec, const Flat
   AdaptiveConeMetric adaptive = adaptive_ricci_flow(input.V, input.F, cone_targets, flow);
   r.refinement_vertices = static_cast<int>(adaptive.mesh.V.rows() - input.V.rows());
   r.refinement_rounds = adaptive.refinement_rounds;
-  if (!adaptive.flips.flips.empty()) {
-    if (progress) progress("conformal: " + std::to_string(adaptive.flips.flips.size()) + " intrinsic Delaunay flips");
-    r.retriangulation.ricci = std::move(adaptive.flips);
-    r.retriangulation.input_F = input.F;
-    r.retriangulation.ricci_F = adaptive.mesh.F;
-    mesh = Mesh(static_cast<int>(adaptive.mesh.V.rows()), adaptive.mesh.F);
-    cones = resolve_cones(explicit_spec(cones), mesh, adaptive.mesh.V);
-  } else if (adaptive.mesh.F.rows() != input.F.rows()) {
-    if (progress) progress("conformal: added " + std::to_string(r.refinement_vertices) + " vertices where the metric needed them");
+  const bool flipped = !adaptive.flips.flips.empty();
+  if (flipped || adaptive.mesh.F.rows() != input.F.rows()) {   // flipped or refined: another triangulation
+    if (progress)
+      progress(flipped ? "conformal: " + std::to_string(adaptive.flips.flips.size()) + " intrinsic Delaunay flips"
+                       : "conformal: added " + std::to_string(r.refinement_vertices) +
+                             " vertices where the metric needed them");
+    if (flipped) {
+      r.retriangulation.ricci = std::move(adaptive.flips);
+      r.retriangulation.input_F = input.F;
+      r.retriangulation.ricci_F = adaptive.mesh.F;
+    }
     mesh = Mesh(static_cast<int>(adaptive.mesh.V.rows()), adaptive.mesh.F);
     cones = resolve_cones(explicit_spec(cones), mesh, adaptive.mesh.V);
   }
