@@ -24,7 +24,7 @@ Command add_cones_command(CLI::App& root) {
       "cones", "Place cone singularities automatically: the singularities of the smoothest boundary-aligned cross "
                "field, cleaned up at the scale of the target quad size and refined where the flat metric is "
                "stretched. Writes them as a cone spec (for --cones of flatten and quad).");
-  app->add_option("INPUT", opt->input, "Mesh file (.obj .off .ply .stl) or planar domain spec (.json; its cones are ignored)")
+  app->add_option("INPUT", opt->input, "Mesh file (.obj .off .ply .stl), CAD model (.step .stp .iges .igs .brep .geo) or planar domain spec (.json; its cones are ignored)")
       ->required();
   app->add_option("-o,--output", opt->out,
                   "Output cone spec (.json): vertex indices of the file for a mesh, positions for a domain spec")
@@ -40,7 +40,7 @@ Command add_cones_command(CLI::App& root) {
             options.faces = opt->faces;
             opt->auto_cones.apply(options.auto_cones);
             options.auto_cones.progress = stderr_progress("cones", opt->quiet);
-            const LoadedInput input = load_input(opt->input, options.auto_cones.progress);
+            const LoadedInput input = load_input(opt->input, options.auto_cones.progress, {opt->size, opt->faces});
             print_warnings("cones", input.warnings.messages);
             const PictureRequest pictures = checked_picture_request(opt->pictures, input.V);
             const PlacedCones placed = place_cones(input, options);

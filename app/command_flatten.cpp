@@ -22,7 +22,7 @@ Command add_flatten_command(CLI::App& root) {
   CLI::App* app = root.add_subcommand(
       "flatten", "Compute the flat cone metric with the prescribed cones by discrete Ricci flow, cut the surface "
                  "to a disk, lay it out and measure its holonomy. Writes the mesh with per-corner uv.");
-  app->add_option("INPUT", opt->input, "Mesh file (.obj .off .ply .stl) or planar domain spec with its cones (.json)")
+  app->add_option("INPUT", opt->input, "Mesh file (.obj .off .ply .stl), CAD model (.step .stp .iges .igs .brep .geo) or planar domain spec with its cones (.json)")
       ->required();
   app->add_option("--cones", opt->cones, kConesOptionHelp);
   app->add_option("-o,--output", opt->out, "Output OBJ with per-corner uv (full precision), written atomically")

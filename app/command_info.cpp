@@ -17,7 +17,7 @@ Command add_info_command(CLI::App& root) {
   CLI::App* app = root.add_subcommand(
       "info", "Validate a mesh (or triangulate a domain spec) and print counts, Euler characteristic, genus, "
               "boundary loops and every finding. Exits 3 after printing when the pipeline would refuse the mesh.");
-  app->add_option("MESH", opt->path, "Mesh file (.obj .off .ply .stl) or planar domain spec (.json)")->required();
+  app->add_option("MESH", opt->path, "Mesh file (.obj .off .ply .stl), CAD model (.step .stp .iges .igs .brep .geo) or planar domain spec (.json)")->required();
   app->add_flag("--json", opt->json,
                 "Print JSON: vertices, faces, edges, euler, genus, components, boundary_loops [{edges, length}], "
                 "valid, findings [{severity, message}]");

@@ -26,7 +26,7 @@ Command add_quad_command(CLI::App& root) {
       "quad", "Generate a conforming quad mesh: flatten with the prescribed cones (seamless layout), trace the "
               "separatrices into a skeleton of rectangles, give every arc an integer length (integer program) "
               "and subdivide every patch into a grid of quads on the input surface.");
-  app->add_option("INPUT", opt->input, "Mesh file (.obj .off .ply .stl) or planar domain spec with its cones (.json)")
+  app->add_option("INPUT", opt->input, "Mesh file (.obj .off .ply .stl), CAD model (.step .stp .iges .igs .brep .geo) or planar domain spec with its cones (.json)")
       ->required();
   app->add_option("--cones", opt->cones, kConesOptionHelp);
   app->add_option("-o,--output", opt->out,
@@ -45,7 +45,7 @@ Command add_quad_command(CLI::App& root) {
             options.faces = opt->faces;
             options.flatten.progress = stderr_progress("quad", opt->quiet);
             opt->auto_cones.apply(options.flatten.auto_cones);
-            const LoadedInput input = load_input(opt->input, options.flatten.progress);
+            const LoadedInput input = load_input(opt->input, options.flatten.progress, {opt->size, opt->faces});
             print_warnings("quad", input.warnings.messages);   // before a later stage may fail
             const PictureRequest pictures = checked_picture_request(opt->pictures, input.V);
             const QuadResult result = quad_pipeline(input, cone_spec_for(input, opt->cones), options);

@@ -20,7 +20,7 @@ Command add_refine_command(CLI::App& root) {
       "refine", "Loop subdivision: each round splits every triangle in four. Boundaries stay boundaries, the "
                 "input's vertices keep their indices (so a cone spec by vertex index stays valid), new vertices "
                 "follow them.");
-  app->add_option("MESH", opt->mesh, "Mesh file (.obj .off .ply .stl) or planar domain spec (.json)")->required();
+  app->add_option("MESH", opt->mesh, "Mesh file (.obj .off .ply .stl), CAD model (.step .stp .iges .igs .brep .geo) or planar domain spec (.json)")->required();
   app->add_option("-o,--output", opt->out,
                   "Output mesh (.obj .off .ply, or .msh .vtk .vtu .inp with named boundary groups), "
                   "written atomically")

@@ -25,7 +25,7 @@ Command add_serve_command(CLI::App& root) {
   CLI::App* app = root.add_subcommand(
       "serve", "Edit the cones of INPUT in the browser: serves an editor page and a JSON API over the quad "
                "pipeline; the quads recompute whenever Gauss-Bonnet holds. Only INPUT is ever read.");
-  app->add_option("INPUT", opt->input, "Mesh file (.obj .off .ply .stl) or planar domain spec (.json)")->required();
+  app->add_option("INPUT", opt->input, "Mesh file (.obj .off .ply .stl), CAD model (.step .stp .iges .igs .brep .geo) or planar domain spec (.json)")->required();
   app->add_option("--cones", opt->cones, kConesOptionHelp);
   app->add_option("--port", opt->port, "TCP port (0: any free port)")->check(CLI::Range(0, 65535))->capture_default_str();
   app->add_option("--host", opt->host, "Address to listen on (the default is loopback only)")->capture_default_str();
@@ -37,7 +37,7 @@ Command add_serve_command(CLI::App& root) {
   add_quiet_flag(*app, opt->quiet);
   return {app, [opt] {
             const ProgressSink progress = stderr_progress("serve", opt->quiet);
-            LoadedInput input = load_input(opt->input, progress);
+            LoadedInput input = load_input(opt->input, progress, {opt->size, opt->faces});
             print_warnings("serve", input.warnings.messages);
             server::SessionSettings settings;
             settings.size = opt->size;

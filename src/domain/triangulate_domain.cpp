@@ -3,11 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <mutex>
 #include <string>
 #include <vector>
 
 #include "../cones/spec_json.h"
+#include "../io/gmsh_session.h"
 #include "ricciquad/core/error.h"
 #include "ricciquad/domain/domain.h"
 #include "ricciquad/domain/polygon.h"
@@ -101,52 +101,10 @@ BoundaryLoop circle_loop(const DomainHole& h, const std::vector<Eigen::Vector2d>
   return loop;
 }
 
-/// Gmsh's global state for the duration of one triangulation: serialized, silent, finalized.
-class GmshSession {
- public:
-  GmshSession() : lock_(mutex()) {
-    gmsh::initialize(0, nullptr, false);
-    gmsh::option::setNumber("General.Terminal", 0);
-    gmsh::option::setNumber("General.Verbosity", 0);
-    gmsh::option::setNumber("General.NumThreads", 1);
-    // Gmsh meshes surfaces inside OpenMP regions, where a thrown exception terminates the process:
-    // let it abort meshing and record the error instead, and read the error after each step.
-    gmsh::option::setNumber("General.AbortOnError", 1);
-  }
-  ~GmshSession() { gmsh::finalize(); }
-  GmshSession(const GmshSession&) = delete;
-  GmshSession& operator=(const GmshSession&) = delete;
-
- private:
-  static std::mutex& mutex() {
-    static std::mutex m;
-    return m;
-  }
-  std::lock_guard<std::mutex> lock_;
-};
-
-/// Gmsh's last recorded error, or "" when there is none.
-std::string gmsh_error() {
-  std::string message;
-  try {
-    gmsh::logger::getLastError(message);
-  } catch (...) {
-    message = "unknown Gmsh error";
-  }
-  return message;
-}
-
 /// Runs `step`; anything Gmsh throws or records as an error becomes an E that says what failed.
 template <class E, class Step>
 void guarded(const std::string& what, Step step) {
-  std::string message;
-  try {
-    step();
-    message = gmsh_error();
-  } catch (...) {
-    message = gmsh_error();
-    if (message.empty()) message = "no message from Gmsh";
-  }
+  const std::string message = gmsh_failure(step);
   if (!message.empty())
     throw E("domain: Gmsh failed to " + what + " (" + message +
             "): check that holes, cones and corners are well separated compared to the mesh size");

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <ostream>
+#include <stdexcept>
 
 #include "ricciquad/core/error.h"
 #include "ricciquad/io/element_formats.h"
@@ -103,7 +104,8 @@ void write_text(const std::string& path, const std::string& text) {
 
 }  // namespace
 
-void write_mesh(const std::string& path, const Eigen::MatrixXd& V, const Eigen::MatrixXi& F) {
+void write_mesh(const std::string& path, const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+                const std::vector<int>& surface_tags) {
   const std::string extension = lowercase_extension(path);
   const bool element_format = is_element_format(extension);
   if (extension != ".obj" && extension != ".off" && extension != ".ply" && !element_format)
@@ -112,8 +114,12 @@ void write_mesh(const std::string& path, const Eigen::MatrixXd& V, const Eigen::
                      " (use .obj .off .ply .msh .vtk .vtu .inp)");
   require_finite(path, V, 3, "vertex");
   require_faces(path, F, V.rows());
+  if (!surface_tags.empty() && surface_tags.size() != static_cast<std::size_t>(F.rows()))
+    throw std::logic_error("internal error: cannot write " + path + ": " + std::to_string(surface_tags.size()) +
+                           " CAD surface tags for " + std::to_string(F.rows()) + " faces");
   if (element_format) {
-    const MeshGroups groups = group_boundary_loops(path, V, F);
+    MeshGroups groups = group_boundary_loops(path, V, F);
+    groups.face_surface = surface_tags;
     if (extension == ".msh")
       write_text(path, msh_text(V, groups));
     else if (extension == ".vtk")

@@ -1,4 +1,6 @@
-// Gmsh MSH 4.1 ASCII text of a polygon mesh with its boundary loops as physical curves.
+// Gmsh MSH 4.1 ASCII text of a polygon mesh with its boundary loops as physical curves and, for a
+// mesh of a CAD model, one physical surface per CAD surface.
+#include <algorithm>
 #include <vector>
 
 #include "ricciquad/io/element_formats.h"
@@ -46,7 +48,7 @@ void append_node_block(std::string& out, const Eigen::MatrixXd& V, int dim, int 
 std::string msh_text(const Eigen::MatrixXd& V, const MeshGroups& groups) {
   const Eigen::MatrixXi& F = groups.F;
   const long long nLoops = static_cast<long long>(groups.loops.size());
-  const long long surfaceTag = nLoops + 1;
+  const long long surfacePhysical = nLoops + 1;
   std::vector<std::vector<int>> loopNodes(groups.loops.size());
   std::vector<char> onLoop(static_cast<std::size_t>(V.rows()), 0);
   long long nLines = 0;
@@ -57,46 +59,97 @@ std::string msh_text(const Eigen::MatrixXd& V, const MeshGroups& groups) {
     }
     nLines += static_cast<long long>(groups.loops[l].halfedges.size());
   }
-  std::vector<int> surfaceNodes, allNodes;
-  for (int v = 0; v < V.rows(); ++v) {
-    if (!onLoop[v]) surfaceNodes.push_back(v);
-    allNodes.push_back(v);
+
+  // Surface entities: one (tag 1) holding every face, or one per CAD surface tag, in increasing tag order.
+  std::vector<int> entityTags{1};
+  std::vector<int> entityOfFace(static_cast<std::size_t>(F.rows()), 0);
+  if (!groups.face_surface.empty()) {
+    entityTags = groups.face_surface;
+    std::sort(entityTags.begin(), entityTags.end());
+    entityTags.erase(std::unique(entityTags.begin(), entityTags.end()), entityTags.end());
+    for (Eigen::Index f = 0; f < F.rows(); ++f)
+      entityOfFace[f] = static_cast<int>(std::lower_bound(entityTags.begin(), entityTags.end(), groups.face_surface[f]) -
+                                         entityTags.begin());
   }
+  const bool perCad = !groups.face_surface.empty();
+  const std::size_t nEntities = entityTags.size();
+  std::vector<std::vector<int>> entityFaces(nEntities), entityVertices(nEntities), entityNodes(nEntities),
+      entityLoops(nEntities);
+  std::vector<char> classified(static_cast<std::size_t>(V.rows()), 0);
+  for (Eigen::Index f = 0; f < F.rows(); ++f) entityFaces[entityOfFace[f]].push_back(static_cast<int>(f));
+  for (std::size_t e = 0; e < nEntities; ++e)
+    for (int f : entityFaces[e])
+      for (Eigen::Index k = 0; k < F.cols(); ++k) {
+        const int v = F(f, k);
+        entityVertices[e].push_back(v);
+        if (!onLoop[v] && !classified[v]) entityNodes[e].push_back(v), classified[v] = 1;   // on its first surface
+      }
+  for (int v = 0; v < V.rows(); ++v)   // vertices of no face go with the first surface
+    if (!onLoop[v] && !classified[v]) entityNodes[0].push_back(v);
+  if (!perCad) {   // the whole surface's box and nodes: every vertex, in index order
+    entityVertices[0].resize(static_cast<std::size_t>(V.rows()));
+    for (int v = 0; v < V.rows(); ++v) entityVertices[0][v] = v;
+    std::sort(entityNodes[0].begin(), entityNodes[0].end());
+  }
+  for (std::size_t l = 0; l < groups.loops.size(); ++l)
+    for (std::size_t e = 0; e < nEntities; ++e) {
+      const bool touches = !perCad || std::any_of(groups.loops[l].halfedges.begin(), groups.loops[l].halfedges.end(),
+                                                  [&](int h) { return entityOfFace[h / F.cols()] == static_cast<int>(e); });
+      if (touches) entityLoops[e].push_back(static_cast<int>(l + 1));
+    }
 
   std::string out = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$PhysicalNames\n";
-  append_line(out, {nLoops + 1});
+  append_line(out, {nLoops + 1 + (perCad ? static_cast<long long>(nEntities) : 0)});
   for (long long l = 0; l < nLoops; ++l) out += "1 " + std::to_string(l + 1) + " \"" + groups.loops[l].name + "\"\n";
-  out += "2 " + std::to_string(surfaceTag) + " \"" + groups.surface_name + "\"\n$EndPhysicalNames\n$Entities\n";
-  append_line(out, {0, nLoops, 1, 0});
+  out += "2 " + std::to_string(surfacePhysical) + " \"" + groups.surface_name + "\"\n";
+  if (perCad)
+    for (std::size_t e = 0; e < nEntities; ++e)
+      out += "2 " + std::to_string(surfacePhysical + 1 + static_cast<long long>(e)) + " \"cad_surface_" +
+             std::to_string(entityTags[e]) + "\"\n";
+  out += "$EndPhysicalNames\n$Entities\n";
+  append_line(out, {0, nLoops, static_cast<long long>(nEntities), 0});
   for (long long l = 0; l < nLoops; ++l) {
     append_integer(out, l + 1);
     append_box(out, V, loopNodes[l]);
     out += " 1 " + std::to_string(l + 1) + " 0\n";
   }
-  out += '1';
-  append_box(out, V, allNodes);
-  out += " 1 " + std::to_string(surfaceTag) + " " + std::to_string(nLoops);
-  for (long long l = 0; l < nLoops; ++l) out += " " + std::to_string(l + 1);
-  out += "\n$EndEntities\n$Nodes\n";
-
-  const long long nodeBlocks = nLoops + (surfaceNodes.empty() ? 0 : 1);
-  append_line(out, {nodeBlocks, static_cast<long long>(V.rows()), V.rows() > 0 ? 1 : 0, V.rows()});
-  for (long long l = 0; l < nLoops; ++l) append_node_block(out, V, 1, static_cast<int>(l + 1), loopNodes[l]);
-  if (!surfaceNodes.empty()) append_node_block(out, V, 2, 1, surfaceNodes);
-  out += "$EndNodes\n$Elements\n";
-
-  const long long nElements = F.rows() + nLines;
-  append_line(out, {nLoops + 1, nElements, nElements > 0 ? 1 : 0, nElements});
-  append_line(out, {2, 1, F.cols() == 4 ? 3 : 2, F.rows()});
-  long long tag = 1;
-  for (Eigen::Index f = 0; f < F.rows(); ++f) {
-    append_integer(out, tag++);
-    for (Eigen::Index k = 0; k < F.cols(); ++k) {
-      out += ' ';
-      append_integer(out, F(f, k) + 1LL);
-    }
+  for (std::size_t e = 0; e < nEntities; ++e) {
+    append_integer(out, entityTags[e]);
+    append_box(out, V, entityVertices[e]);
+    out += perCad ? " 2 " + std::to_string(surfacePhysical) + " " + std::to_string(surfacePhysical + 1 + static_cast<long long>(e))
+                  : " 1 " + std::to_string(surfacePhysical);
+    out += " " + std::to_string(entityLoops[e].size());
+    for (int l : entityLoops[e]) out += " " + std::to_string(l);
     out += '\n';
   }
+  out += "$EndEntities\n$Nodes\n";
+
+  long long nodeBlocks = nLoops;
+  for (const std::vector<int>& nodes : entityNodes) nodeBlocks += nodes.empty() ? 0 : 1;
+  append_line(out, {nodeBlocks, static_cast<long long>(V.rows()), V.rows() > 0 ? 1 : 0, V.rows()});
+  for (long long l = 0; l < nLoops; ++l) append_node_block(out, V, 1, static_cast<int>(l + 1), loopNodes[l]);
+  for (std::size_t e = 0; e < nEntities; ++e)
+    if (!entityNodes[e].empty()) append_node_block(out, V, 2, entityTags[e], entityNodes[e]);
+  out += "$EndNodes\n$Elements\n";
+
+  // Face f is element f + 1 whichever entity holds it; the loops' lines follow.
+  const long long nElements = F.rows() + nLines;
+  long long faceBlocks = 0;
+  for (const std::vector<int>& faces : entityFaces) faceBlocks += faces.empty() && perCad ? 0 : 1;
+  append_line(out, {nLoops + faceBlocks, nElements, nElements > 0 ? 1 : 0, nElements});
+  for (std::size_t e = 0; e < nEntities; ++e) {
+    if (entityFaces[e].empty() && perCad) continue;
+    append_line(out, {2, entityTags[e], F.cols() == 4 ? 3 : 2, static_cast<long long>(entityFaces[e].size())});
+    for (int f : entityFaces[e]) {
+      append_integer(out, f + 1LL);
+      for (Eigen::Index k = 0; k < F.cols(); ++k) {
+        out += ' ';
+        append_integer(out, F(f, k) + 1LL);
+      }
+      out += '\n';
+    }
+  }
+  long long tag = F.rows() + 1;
   for (long long l = 0; l < nLoops; ++l) {
     append_line(out, {1, l + 1, 1, static_cast<long long>(groups.loops[l].halfedges.size())});
     for (int h : groups.loops[l].halfedges)

@@ -1,12 +1,15 @@
-// Loading a mesh file or a domain spec into a validated triangle mesh.
+// Loading a mesh file, a CAD model or a domain spec into a validated triangle mesh.
 #include "ricciquad/pipeline/load_input.h"
 
+#include <Eigen/Geometry>
 #include <chrono>
 #include <numeric>
+#include <stdexcept>
 
 #include "ricciquad/core/error.h"
 #include "ricciquad/io/file_extension.h"
 #include "ricciquad/io/read_mesh.h"
+#include "ricciquad/mesh/mesh.h"
 #include "ricciquad/mesh/validate.h"
 
 namespace rq {
@@ -35,8 +38,47 @@ LoadedInput load_domain(const DomainSpec& spec, const ProgressSink& progress) {
   return input;
 }
 
-LoadedInput load_input(const std::string& path, const ProgressSink& progress) {
+LoadedInput load_cad(const std::string& path, const CadMeshSize& size, const ProgressSink& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  CadMesh cad = read_cad(path, size, progress);
+  PolygonSoup soup;
+  soup.V = cad.V;
+  soup.faces.reserve(static_cast<std::size_t>(cad.F.rows()));
+  for (Eigen::Index f = 0; f < cad.F.rows(); ++f) soup.faces.push_back({cad.F(f, 0), cad.F(f, 1), cad.F(f, 2)});
+  soup.warnings = cad.warnings;
+  LoadedInput input;
+  try {
+    input = load_soup(soup);
+  } catch (const InputError& e) {
+    throw InputError(path + ": the triangulated CAD model is not one manifold, oriented surface: " + e.what());
+  }
+  if (input.F.rows() != cad.F.rows())
+    throw std::logic_error("internal error: validation dropped triangles of the CAD mesh of " + path);
+  // Validation keeps the triangles in order and maps kept vertices to Gmsh's (input_vertex).
+  std::vector<int> kept(static_cast<std::size_t>(cad.V.rows()), -1);
+  for (std::size_t v = 0; v < input.input_vertex.size(); ++v) kept[static_cast<std::size_t>(input.input_vertex[v])] = static_cast<int>(v);
+  for (CadCurve& curve : cad.curves)
+    for (std::array<int, 2>& e : curve.edges)
+      for (int& v : e) v = kept[static_cast<std::size_t>(v)];
+  // A closed part: outward normals (positive enclosed volume), as a solid's faces are in CAD.
+  if (Mesh(static_cast<int>(input.V.rows()), input.F).boundaryLoops().empty()) {
+    double volume = 0;
+    for (Eigen::Index f = 0; f < input.F.rows(); ++f) {
+      const Eigen::Vector3d a = input.V.row(input.F(f, 0)), b = input.V.row(input.F(f, 1)), c = input.V.row(input.F(f, 2));
+      volume += a.dot(b.cross(c));
+    }
+    if (volume < 0) input.F.col(1).swap(input.F.col(2));
+  }
+  input.cad_surface = std::move(cad.face_surface);
+  input.cad_surfaces = std::move(cad.surfaces);
+  input.cad_curves = std::move(cad.curves);
+  input.seconds = seconds_since(start);
+  return input;
+}
+
+LoadedInput load_input(const std::string& path, const ProgressSink& progress, const CadMeshSize& cad_size) {
   if (is_domain_spec_path(path)) return load_domain(read_domain_spec(path), progress);
+  if (is_cad_path(path)) return load_cad(path, cad_size, progress);
   const auto start = std::chrono::steady_clock::now();
   if (progress) progress("reading " + path);
   LoadedInput input = load_soup(read_mesh(path));

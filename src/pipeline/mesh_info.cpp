@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "json_support.h"
+#include "ricciquad/io/read_cad.h"
 #include "ricciquad/io/read_mesh.h"
 #include "ricciquad/mesh/mesh.h"
 #include "ricciquad/pipeline/load_input.h"
@@ -37,6 +38,18 @@ MeshInfo mesh_info(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F) {
 }
 
 MeshInfo input_info(const std::string& path, const ProgressSink& progress) {
+  if (is_cad_path(path)) {
+    const CadMesh cad = read_cad(path, {}, progress);
+    PolygonSoup soup;
+    soup.V = cad.V;
+    for (Eigen::Index f = 0; f < cad.F.rows(); ++f) soup.faces.push_back({cad.F(f, 0), cad.F(f, 1), cad.F(f, 2)});
+    soup.warnings = cad.warnings;
+    MeshInfo info = mesh_info(soup);
+    info.from_cad = true;
+    info.cad_surfaces = static_cast<int>(cad.surfaces.size());
+    info.cad_curves = static_cast<int>(cad.curves.size());
+    return info;
+  }
   if (!is_domain_spec_path(path)) {
     if (progress) progress("reading " + path);
     return mesh_info(read_mesh(path));
@@ -48,6 +61,10 @@ MeshInfo input_info(const std::string& path, const ProgressSink& progress) {
 std::string mesh_info_json(const MeshInfo& info) {
   nlohmann::json j = info.topology ? topology_json(*info.topology)
                                    : nlohmann::json{{"vertices", info.file_vertices}, {"faces", info.file_faces}};
+  if (info.from_cad) {
+    j["cad_surfaces"] = info.cad_surfaces;
+    j["cad_curves"] = info.cad_curves;
+  }
   j["valid"] = info.valid();
   j["findings"] = nlohmann::json::array();
   for (const Finding& f : info.findings) j["findings"].push_back({{"severity", severity_name(f.severity)}, {"message", f.message}});
@@ -66,6 +83,7 @@ std::string mesh_info_text(const MeshInfo& info) {
   } else {
     out << "as read: vertices " << info.file_vertices << ", faces " << info.file_faces << " (not a valid mesh)\n";
   }
+  if (info.from_cad) out << "CAD surfaces " << info.cad_surfaces << ", CAD curves " << info.cad_curves << "\n";
   for (const Finding& f : info.findings) out << severity_name(f.severity) << ": " << f.message << "\n";
   return out.str();
 }

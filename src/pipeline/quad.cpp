@@ -230,6 +230,7 @@ QuadResult quad_pipeline(const LoadedInput& input, const ConeSpec& cones, const 
 
   r.total_seconds = r.flat.total_seconds + clock.total();
   require_valid_quad_mesh(r);
+  r.quad_cad_surface = quad_cad_surfaces(r.quads, input);
   return r;
 }
 
@@ -277,7 +278,7 @@ void write_quad_outputs(const QuadResult& result, const std::string& quad_path, 
   const std::string report = quad_report_json(result);   // refuses non-finite values before any write
   std::vector<std::string> written;
   try {
-    write_mesh(quad_path, result.quads.V, result.quads.Q);
+    write_mesh(quad_path, result.quads.V, result.quads.Q, result.quad_cad_surface);
     written.push_back(quad_path);
     if (!skeleton_path.empty()) {
       write_polylines_obj(skeleton_path, skeleton_polylines(on_input_surface(result.flat, result.skeleton), result.flat.V));

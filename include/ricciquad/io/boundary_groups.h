@@ -20,6 +20,9 @@ struct MeshGroups {
   bool planar = false;              // every vertex has z = 0 exactly (a domain spec's mesh)
   std::string surface_name;         // the group of all faces: "domain" (planar) or "surface"
   std::vector<BoundaryLoop> loops;  // planar: "outer" then "hole_1", "hole_2", …; else "boundary_1", …
+  /// Empty, or per face (row of F) the tag of the CAD surface it lies on: the MSH writer then
+  /// writes one surface entity per tag, each also in its physical surface "cad_surface_<tag>".
+  std::vector<int> face_surface;
 };
 
 /// The boundary loops of the #F×k polygons F over the #V×3 vertices V, traced along their

@@ -19,8 +19,11 @@ void write_file_atomically(const std::string& path, const std::function<void(std
 /// boundary loops as named groups (group_boundary_loops, element_formats.h). Values are written
 /// at full double precision (17 significant digits); non-finite values, and for the
 /// finite-element formats a mesh without well-defined boundary loops, are refused with
-/// InputError before anything is written.
-void write_mesh(const std::string& path, const Eigen::MatrixXd& V, const Eigen::MatrixXi& F);
+/// InputError before anything is written. `surface_tags` is empty or holds per face the CAD
+/// surface it lies on (MeshGroups::face_surface): .msh then writes a physical surface per CAD
+/// surface besides the whole surface's; the other formats ignore it.
+void write_mesh(const std::string& path, const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+                const std::vector<int>& surface_tags = {});
 
 /// Writes an OBJ with per-corner texture coordinates: #F·k × 2 `uv`, row 3f+j (k·f+j) for
 /// corner j of face f, emitted as `vt` lines and `f v/vt` faces. A finite-element extension

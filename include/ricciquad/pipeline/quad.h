@@ -47,6 +47,8 @@ struct QuadResult {
   int inverted_at_requested_size = 0;   // folded quads as extracted at the requested size
   Untangling untangling;                // of the final grid's folded quads (untangle_quads)
   Warnings warnings;                    // of the quad stages (a density raise)
+  /// For a CAD input, the CAD surface tag of each quad (quad_cad_surfaces); empty otherwise.
+  std::vector<int> quad_cad_surface;
   std::vector<std::pair<std::string, double>> seconds;   // flatten's stages, then the quad stages
   double total_seconds = 0;
 };
@@ -68,13 +70,19 @@ double uv_scale(const Eigen::MatrixXd& uv, double surface);
 /// is not all rectangles or a stage fails.
 QuadResult quad_pipeline(const LoadedInput& input, const ConeSpec& cones, const QuadOptions& options = {});
 
+/// The CAD surface tag of each quad of a CAD input (empty when `input` is not CAD): that of the
+/// input triangle nearest to the quad's centre (the mean of its four vertices). Quads are not
+/// aligned to the CAD curves yet, so a quad across a CAD edge goes to the side holding its centre.
+std::vector<int> quad_cad_surfaces(const QuadMesh& quads, const LoadedInput& input);
+
 /// Throws NumericalError saying what is wrong unless the quad mesh is conforming and manifold,
 /// has the input's Euler characteristic and boundary-loop count and no inverted quad (naming
 /// where they fold and what to change); std::logic_error (a bug) when its singular vertices
 /// are not exactly the cones and corners.
 void require_valid_quad_mesh(const QuadResult& result);
 
-/// Writes the quad mesh (by extension, write_mesh: .obj .off .ply .msh .vtk .vtu .inp) and, when
+/// Writes the quad mesh (by extension, write_mesh: .obj .off .ply .msh .vtk .vtu .inp; a .msh of a
+/// CAD input with a physical surface per CAD surface, quad_cad_surface) and, when
 /// the paths are not empty, the skeleton polylines (OBJ) and the JSON report; the report is
 /// checked for non-finite values first, every file is written atomically and a failure removes
 /// the files already written.
