@@ -50,6 +50,14 @@ class QuietStdout {
   int saved_ = -1;
 };
 
+/// "a STEP file", "an IGES file", … for the messages.
+std::string format_name(const std::string& extension) {
+  if (extension == ".step" || extension == ".stp") return "a STEP file";
+  if (extension == ".iges" || extension == ".igs") return "an IGES file";
+  if (extension == ".brep") return "an OpenCASCADE BRep file";
+  return "a Gmsh .geo script";
+}
+
 std::string text(double x) {
   std::string out;
   append_real(out, x, 6);
@@ -106,7 +114,7 @@ double model_area(const std::string& path, const std::vector<int>& surfaces) {
     area = mesh_area(surfaces);
     gmsh::model::mesh::clear();
   });
-  if (!failure.empty()) throw InputError(path + ": Gmsh could not measure the model's area (" + failure + ")");
+  if (!failure.empty()) throw InputError(path + ": Gmsh could not mesh the CAD surfaces (" + failure + ")");
   return area;
 }
 
@@ -133,8 +141,8 @@ CadMesh read_cad(const std::string& path, const CadMeshSize& size, const Progres
     });
   }
   if (!failure.empty())
-    throw InputError(path + ": Gmsh could not read it as a CAD model (" + failure + "): is it truncated, or not a " +
-                     extension.substr(1) + " file?");
+    throw InputError(path + ": Gmsh could not read it as a CAD model (" + failure + "): is it truncated, or not " +
+                     format_name(extension) + "?");
 
   CadMesh out;
   gmsh::vectorpair entities;
