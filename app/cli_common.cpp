@@ -102,6 +102,24 @@ void add_auto_cone_flags(CLI::App& app, AutoConeFlags& flags) {
       ->check(CLI::PositiveNumber);
 }
 
+RemeshRequest RemeshFlags::request() const {
+  RemeshRequest request;
+  request.enabled = enabled;
+  if (length_option && length_option->count() > 0) request.length = length;
+  return request;
+}
+
+void add_remesh_flags(CLI::App& app, RemeshFlags& flags, const std::string& default_length) {
+  CLI::Option* remesh = app.add_flag(
+      "--remesh", flags.enabled,
+      "Remesh a mesh input isotropically first (Botsch & Kobbelt 2004), keeping its boundary, sharp edges (above "
+      "35 degrees) and cone vertices; not for a domain spec (.json)");
+  flags.length_option =
+      app.add_option("--remesh-length", flags.length, "Target edge length of --remesh in input units (default: " +
+                                                          default_length + ")")
+          ->needs(remesh);
+}
+
 const char* const kConesOptionHelp =
     "Cone spec (.json); \"auto\" (the default for a mesh file, and for a domain spec without cones): "
     "automatic cones from a cross field; \"none\": no interior cones, corners \"auto\"";

@@ -8,6 +8,7 @@
 
 #include "ricciquad/cones/auto_cones.h"
 #include "ricciquad/core/diagnostics.h"
+#include "ricciquad/pipeline/remesh_input.h"
 
 namespace rq::cli {
 
@@ -53,6 +54,18 @@ struct AutoConeFlags {
 
 /// Adds --align and --max-spread (automatic cones, docs/cli.md).
 void add_auto_cone_flags(CLI::App& app, AutoConeFlags& flags);
+
+/// --remesh and --remesh-length L of the commands that flatten (docs/cli.md).
+struct RemeshFlags {
+  bool enabled = false;
+  double length = 0;
+  const CLI::Option* length_option = nullptr;   // set by add_remesh_flags, to tell whether the length was given
+  /// The request for FlattenOptions::remesh (its length unset when --remesh-length was not given).
+  RemeshRequest request() const;
+};
+
+/// Adds --remesh and --remesh-length (which needs --remesh); the length is checked by the stage (exit 3).
+void add_remesh_flags(CLI::App& app, RemeshFlags& flags, const std::string& default_length);
 
 /// Help text of --cones for the commands that flatten.
 extern const char* const kConesOptionHelp;

@@ -1,5 +1,5 @@
-// `ricciquad flatten INPUT [--cones C.json] -o OUT.obj [--report R.json] [--svg S] [--png P] [--draw L]`:
-// the flat cone metric (docs/design.md §1) and its pictures (§11).
+// `ricciquad flatten INPUT [--cones C.json] -o OUT.obj [--report R.json] [--remesh [--remesh-length L]]
+// [--svg S] [--png P] [--draw L]`: the flat cone metric (docs/design.md §1) and its pictures (§11).
 #include <iostream>
 #include <memory>
 
@@ -17,6 +17,7 @@ Command add_flatten_command(CLI::App& root) {
     bool quiet = false;
     PictureOptions pictures;
     AutoConeFlags auto_cones;
+    RemeshFlags remesh;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* app = root.add_subcommand(
@@ -35,12 +36,14 @@ Command add_flatten_command(CLI::App& root) {
       ->capture_default_str();
   add_picture_options(*app, opt->pictures, "checkerboard,cones");
   add_auto_cone_flags(*app, opt->auto_cones);
+  add_remesh_flags(*app, opt->remesh, "the mean edge length of the input");
   add_quiet_flag(*app, opt->quiet);
   return {app, [opt] {
             FlattenOptions options;
             options.layout = opt->layout;
             options.progress = stderr_progress("flatten", opt->quiet);
             opt->auto_cones.apply(options.auto_cones);
+            options.remesh = opt->remesh.request();
             const LoadedInput input = load_input(opt->input, options.progress);
             print_warnings("flatten", input.warnings.messages);   // before a later stage may fail
             const PictureRequest pictures = checked_picture_request(opt->pictures, input.V);

@@ -1,6 +1,6 @@
 // `ricciquad quad INPUT [--cones C.json] -o QUAD.obj [--size H | --faces N] [--report R.json]
-// [--skeleton S.obj] [--svg S] [--png P] [--draw L]`: the conforming quad mesh (docs/design.md §1) and its
-// pictures (§11).
+// [--skeleton S.obj] [--remesh [--remesh-length L]] [--svg S] [--png P] [--draw L]`: the conforming quad
+// mesh (docs/design.md §1) and its pictures (§11).
 #include <iostream>
 #include <memory>
 
@@ -20,6 +20,7 @@ Command add_quad_command(CLI::App& root) {
     bool quiet = false;
     PictureOptions pictures;
     AutoConeFlags auto_cones;
+    RemeshFlags remesh;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* app = root.add_subcommand(
@@ -38,6 +39,7 @@ Command add_quad_command(CLI::App& root) {
   app->add_option("--skeleton", opt->skeleton, "Skeleton separatrices as OBJ polylines, written atomically");
   add_picture_options(*app, opt->pictures, "quads,skeleton,cones");
   add_auto_cone_flags(*app, opt->auto_cones);
+  add_remesh_flags(*app, opt->remesh, "half the target quad edge");
   add_quiet_flag(*app, opt->quiet);
   return {app, [opt] {
             QuadOptions options;
@@ -45,6 +47,7 @@ Command add_quad_command(CLI::App& root) {
             options.faces = opt->faces;
             options.flatten.progress = stderr_progress("quad", opt->quiet);
             opt->auto_cones.apply(options.flatten.auto_cones);
+            options.flatten.remesh = opt->remesh.request();
             const LoadedInput input = load_input(opt->input, options.flatten.progress, {opt->size, opt->faces});
             print_warnings("quad", input.warnings.messages);   // before a later stage may fail
             const PictureRequest pictures = checked_picture_request(opt->pictures, input.V);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -25,9 +26,12 @@ using remesh::VertexKind;
 double length(const RemeshMesh& m, int a, int b) { return (m.position[a] - m.position[b]).norm(); }
 
 void check_options(const Eigen::MatrixXd& V, const RemeshOptions& o) {
-  if (!std::isfinite(o.target_length) || !(o.target_length > 0))
-    throw InputError("remesh: the target edge length must be a positive number, got " + std::to_string(o.target_length) +
-                     "; pass --remesh-length L with L > 0 in input units, or leave it out for the default");
+  if (!std::isfinite(o.target_length) || !(o.target_length > 0)) {
+    std::ostringstream message;
+    message << "remesh: the target edge length must be a positive number, got " << o.target_length
+            << "; pass --remesh-length L with L > 0 in input units, or leave it out for the default";
+    throw InputError(message.str());
+  }
   if (o.rounds < 1) throw InputError("remesh: the number of rounds must be at least 1, got " + std::to_string(o.rounds));
   if (!(o.sharp_angle_degrees > 0 && o.sharp_angle_degrees < 180))
     throw InputError("remesh: the sharp-edge angle must lie strictly between 0 and 180 degrees");

@@ -11,6 +11,7 @@
 #include "ricciquad/io/write_mesh.h"
 #include "ricciquad/metrics/face_arrays.h"
 #include "ricciquad/mesh/intrinsic_geometry.h"
+#include "ricciquad/mesh/isotropic_remesh.h"
 #include "ricciquad/pipeline/report.h"
 #include "stage_clock.h"
 
@@ -51,6 +52,20 @@ Eigen::MatrixXd corner_uv_matrix(const Mesh& mesh, const Layout& layout) {
   return uv;
 }
 
+/// flatten of the remeshed input (FlattenOptions::remesh, remesh_input), its cones re-indexed;
+/// the remeshing's time follows the load's.
+FlattenResult flatten_remeshed(const LoadedInput& input, const ConeSpec& spec, FlattenOptions options) {
+  const double length = options.remesh.length ? *options.remesh.length : mean_edge_length(input.V, input.F);
+  const RemeshedInput remeshed = remesh_input(input, spec, length, options.progress);
+  options.remesh = {};
+  FlattenResult r = flatten(remeshed.input, remeshed.cones, options);
+  r.remesh = remeshed.summary;
+  r.input = topology(Mesh(static_cast<int>(input.V.rows()), input.F), input.V);   // of the file's mesh
+  r.seconds.insert(r.seconds.begin() + 1, {"remesh", remeshed.summary.seconds});
+  r.total_seconds += remeshed.summary.seconds;
+  return r;
+}
+
 }  // namespace
 
 double default_quad_edge(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, double quads) {
@@ -71,6 +86,7 @@ double target_quad_edge(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, doub
 FlattenResult flatten(const LoadedInput& input, const ConeSpec& spec, const FlattenOptions& options) {
   if (options.layout != "ricci" && options.layout != "seamless")
     throw InputError("flatten: unknown layout \"" + options.layout + "\"; use seamless or ricci");
+  if (options.remesh.enabled) return flatten_remeshed(input, spec, options);
   const ProgressSink& progress = options.progress;
   FlattenResult r;
   r.warnings = input.warnings;

@@ -155,6 +155,8 @@ QuadResult quad_pipeline(const LoadedInput& input, const ConeSpec& cones, const 
   FlattenOptions flatten_options = options.flatten;
   if (!(flatten_options.auto_cones.target_edge > 0))   // automatic cones at the scale of the quads
     flatten_options.auto_cones.target_edge = quad_edge;
+  if (flatten_options.remesh.enabled && !flatten_options.remesh.length)   // triangles half the quads' size
+    flatten_options.remesh.length = quad_edge / 2;
   r.flat = flatten(input, cones, flatten_options);
   r.seconds = r.flat.seconds;
   StageClock clock(r.seconds);

@@ -55,6 +55,17 @@ nlohmann::json histogram_json(const std::map<int, int>& histogram) {
   return out;
 }
 
+/// The --remesh line of the summaries ("" when the input was not remeshed).
+std::string remesh_text(const FlattenResult& r) {
+  if (!r.remesh) return "";
+  const RemeshSummary& m = *r.remesh;
+  std::ostringstream out;
+  out << "remeshed the input: " << m.vertices_before << " vertices, " << m.faces_before << " faces -> "
+      << m.vertices_after << " vertices, " << m.faces_after << " faces (edge length " << m.target_length << ", "
+      << m.sharp_edges << " sharp edges kept)\n";
+  return out.str();
+}
+
 nlohmann::json flatten_report(const FlattenResult& r) {
   const ConeMetric& m = r.metric;
   nlohmann::json report = {
@@ -74,6 +85,11 @@ nlohmann::json flatten_report(const FlattenResult& r) {
       {"seconds", seconds_json(r.seconds, r.total_seconds)},
       {"warnings", r.warnings.messages}};
   if (r.auto_cones) report["auto_cones"] = auto_cones_json(*r.auto_cones);
+  if (r.remesh)
+    report["remesh"] = {{"target_length", r.remesh->target_length}, {"vertices_before", r.remesh->vertices_before},
+                        {"faces_before", r.remesh->faces_before},     {"vertices_after", r.remesh->vertices_after},
+                        {"faces_after", r.remesh->faces_after},       {"sharp_edges", r.remesh->sharp_edges},
+                        {"fixed_vertices", r.remesh->fixed_vertices}, {"seconds", r.remesh->seconds}};
   if (r.seamless) {
     const SeamlessMetric& s = r.seamless_metric;
     report["seamless"] = {{"inverted_triangles", r.distortion.inverted},
@@ -166,7 +182,7 @@ std::string quad_report_json(const QuadResult& r) {
 
 std::string quad_summary_text(const QuadResult& r) {
   std::ostringstream out;
-  out << "skeleton: " << r.skeleton.patches.size() << " patches, " << r.skeleton.arcs.size() << " arcs, "
+  out << remesh_text(r.flat) << "skeleton: " << r.skeleton.patches.size() << " patches, " << r.skeleton.arcs.size() << " arcs, "
       << r.skeleton.t_junctions << " T-junctions, " << r.skeleton.critical_arcs << " critical arcs\n"
       << "quantization: target size " << r.quantization.target_size / r.uv_per_input_unit
       << " (input units), max relative error " << r.quantization.max_relative_error
@@ -181,7 +197,7 @@ std::string quad_summary_text(const QuadResult& r) {
 
 std::string flatten_summary_text(const FlattenResult& r) {
   std::ostringstream out;
-  out << "flattened " << r.V.rows() << " vertices, " << r.F.rows() << " faces (" << r.refinement_vertices
+  out << remesh_text(r) << "flattened " << r.V.rows() << " vertices, " << r.F.rows() << " faces (" << r.refinement_vertices
       << " added by refinement), " << r.cones.cones.size() << " cones\n"
       << "conformal: " << r.metric.iterations << " Newton iterations, max angle error " << r.metric.max_angle_error
       << ", " << r.metric.seconds << " s\n"

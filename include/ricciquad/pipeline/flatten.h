@@ -14,6 +14,7 @@
 #include "ricciquad/layout/layout.h"
 #include "ricciquad/mesh/topology.h"
 #include "ricciquad/pipeline/load_input.h"
+#include "ricciquad/pipeline/remesh_input.h"
 #include "ricciquad/seamless/distortion.h"
 #include "ricciquad/seamless/seamless.h"
 #include "ricciquad/trace/surface_point.h"
@@ -28,6 +29,9 @@ struct FlattenOptions {
   /// For automatic cones (ConeSpec::automatic); a target_edge ≤ 0 means default_quad_edge for
   /// about half as many quads as the input has triangles.
   AutoConeOptions auto_cones;
+  /// --remesh: flatten remeshes the input first (remesh_input) to `remesh.length`, by default
+  /// the input's mean edge length (the quad pipeline sets half its quad edge).
+  RemeshRequest remesh;
 };
 
 /// Quad edge length in input units for about `quads` quads on the triangles V, F:
@@ -79,6 +83,8 @@ struct FlattenResult {
   std::vector<std::pair<std::string, double>> seconds;   // per stage, in pipeline order
   double total_seconds = 0;
   Warnings warnings;
+  /// When the input was remeshed first (FlattenOptions::remesh): V and F are the remeshed surface.
+  std::optional<RemeshSummary> remesh;
 };
 
 /// Runs the pipeline on a loaded input: auto_cones when the spec asks for them, resolve_cones, require_gauss_bonnet,
