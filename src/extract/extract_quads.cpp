@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "ricciquad/core/error.h"
@@ -48,8 +49,8 @@ int node_rank(NodeKind kind) {
 
 /// One quad vertex per node (the cones' and corners' appended to `singular`); the two ends of
 /// every arc with 0 segments are added to `glued` (Quantization::may_be_zero: a boundary feature
-/// and its neighbour, or the short sides of a collapsed thin patch). Throws InputError for a
-/// zero count elsewhere.
+/// and its neighbour, or the short sides of a collapsed thin patch). A zero count elsewhere is a
+/// broken quantization contract (std::logic_error).
 std::vector<int> node_vertices(const Skeleton& skeleton, const Quantization& quantization, VertexPool& pool,
                                std::vector<int>& singular, std::vector<std::pair<int, int>>& glued) {
   std::vector<int> id;
@@ -61,9 +62,10 @@ std::vector<int> node_vertices(const Skeleton& skeleton, const Quantization& qua
     const int n = quantization.segments[static_cast<std::size_t>(a)];
     if (n > 0) continue;
     if (n < 0 || quantization.may_be_zero.size() != skeleton.arcs.size() || !quantization.may_be_zero[static_cast<std::size_t>(a)])
-      throw InputError("extract: skeleton arc " + std::to_string(a) + " has " + std::to_string(n) +
-                       " segments; only boundary arcs at a boundary feature and the short sides of a thin patch "
-                       "may have none (quantize_skeleton)");
+      throw std::logic_error("internal error: extract: skeleton arc " + std::to_string(a) + " has " +
+                             std::to_string(n) +
+                             " segments; only boundary arcs at a boundary feature and the short sides of a thin "
+                             "patch may have none (quantize_skeleton)");
     const SkeletonArc& arc = skeleton.arcs[static_cast<std::size_t>(a)];
     glued.emplace_back(id[static_cast<std::size_t>(arc.from)], id[static_cast<std::size_t>(arc.to)]);
   }
@@ -147,14 +149,15 @@ PatchFrame patch_frame(const Mesh& mesh, const CornerData<Eigen::Vector2d>& uv, 
 
 }  // namespace
 
-QuadMesh extract_quads(const Mesh& mesh, const Eigen::MatrixXd& V, const Layout& seamless_uv,
-                       const Skeleton& skeleton, const Quantization& quantization) {
-  const CornerData<Eigen::Vector2d>& uv = seamless_uv.uv;
+QuadMesh extract_quads(const SeamlessMap& map, const Eigen::MatrixXd& V, const Skeleton& skeleton,
+                       const Quantization& quantization) {
+  const Mesh& mesh = map.mesh;
+  const CornerData<Eigen::Vector2d>& uv = map.layout.uv;
   if (quantization.segments.size() != skeleton.arcs.size())
-    throw InputError("extract: the quantization has " + std::to_string(quantization.segments.size()) +
-                     " arc lengths for " + std::to_string(skeleton.arcs.size()) + " skeleton arcs");
+    throw std::logic_error("internal error: extract: the quantization has " + std::to_string(quantization.segments.size()) +
+                           " arc lengths for " + std::to_string(skeleton.arcs.size()) + " skeleton arcs");
   if (uv.size() != static_cast<std::size_t>(mesh.nCorners()) || V.rows() != mesh.nVertices() || V.cols() != 3)
-    throw InputError("extract: the seamless map or the positions do not fit the mesh");
+    throw std::logic_error("internal error: extract: the seamless map or the positions do not fit the mesh");
   if (skeleton.patches.empty())
     throw InputError("extract: the skeleton has no patches (a closed surface without cones has no separatrices); "
                      "prescribe cones so the surface splits into rectangles");
@@ -204,8 +207,8 @@ QuadMesh extract_quads(const Mesh& mesh, const Eigen::MatrixXd& V, const Layout&
     }
     const int a = static_cast<int>(grid[0].ids.size()) - 1, b = static_cast<int>(grid[1].ids.size()) - 1;
     if (static_cast<int>(grid[2].ids.size()) - 1 != a || static_cast<int>(grid[3].ids.size()) - 1 != b)
-      throw InputError("extract: opposite sides of patch " + std::to_string(p) +
-                       " have different integer lengths; quantize the skeleton with quantize_skeleton()");
+      throw std::logic_error("internal error: extract: opposite sides of patch " + std::to_string(p) +
+                             " have different integer lengths; quantize the skeleton with quantize_skeleton()");
     if (a == 0 || b == 0) {   // a collapsed thin patch (collapsible_arcs): its long sides are one line
       if (a == 0 && b == 0)
         throw NumericalError("extract: patch " + std::to_string(p) + " collapsed to a point; use a smaller --size");
@@ -249,6 +252,7 @@ QuadMesh extract_quads(const Mesh& mesh, const Eigen::MatrixXd& V, const Layout&
     }
     for (int j = 0; j < b; ++j)
       for (int i = 0; i < a; ++i) quads.emplace_back(at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+    out.grids.push_back({p, a, b, std::move(id)});
   }
   const std::vector<int> index = glue_vertices(pool, glued, out.singular_vertices);
   out.V.resize(static_cast<Eigen::Index>(pool.positions.size()), 3);
@@ -257,6 +261,8 @@ QuadMesh extract_quads(const Mesh& mesh, const Eigen::MatrixXd& V, const Layout&
   out.Q.resize(static_cast<Eigen::Index>(quads.size()), 4);
   for (std::size_t q = 0; q < quads.size(); ++q)
     for (int k = 0; k < 4; ++k) out.Q(static_cast<Eigen::Index>(q), k) = index[static_cast<std::size_t>(quads[q][k])];
+  for (PatchGrid& g : out.grids)
+    for (int& v : g.vertex) v = index[static_cast<std::size_t>(v)];
   return out;
 }
 

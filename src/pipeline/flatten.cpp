@@ -143,8 +143,7 @@ FlattenResult flatten(const LoadedInput& input, const ConeSpec& spec, const Flat
   std::vector<int> interior_cones;   // boundary corners already lie on the cut surface's boundary
   for (const Cone& c : cones.cones)
     if (!c.boundary) interior_cones.push_back(c.vertex);
-  r.cut = cut_graph(mesh, r.metric.lengths, interior_cones);
-  const CutGraph& cut = r.cut;
+  CutGraph cut = cut_graph(mesh, r.metric.lengths, interior_cones);
   clock.done("cut");
 
   if (progress) progress("layout: laying out the cut surface");
@@ -180,17 +179,17 @@ FlattenResult flatten(const LoadedInput& input, const ConeSpec& spec, const Flat
       mesh = seamless_mesh(mesh, r.seamless_metric);
       cones = resolve_cones(explicit_spec(cones), mesh, r.V);
       r.F = mesh.faces();
-      r.cut = cut_graph(mesh, r.seamless_metric.lengths, interior_cones);
+      cut = cut_graph(mesh, r.seamless_metric.lengths, interior_cones);
     }
-    r.seamless_layout = layout(mesh, r.seamless_metric.lengths, r.cut, singular);
-    const Layout& seamless = r.seamless_layout;
+    Layout seamless = layout(mesh, r.seamless_metric.lengths, cut, singular);
     r.uv = corner_uv_matrix(mesh, seamless);
-    r.holonomy_after = holonomy(mesh, r.cut, seamless, singular);
+    r.holonomy_after = holonomy(mesh, cut, seamless, singular);
     r.distortion = conformal_distortion(mesh, r.V, seamless);
     r.seamless = true;
     if (r.distortion.inverted > 0)
       throw NumericalError("seamless: " + std::to_string(r.distortion.inverted) +
                            " triangles are inverted in the seamless layout; refine the mesh or move the cones");
+    r.map = seamless_map(std::move(mesh), std::move(cut), std::move(seamless), r.holonomy_after);
     clock.done("seamless");
   }
 

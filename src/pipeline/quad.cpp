@@ -45,8 +45,8 @@ std::string format_factor(double factor) {
 /// to change. Strong distortion comes from cones far from where the surface's own holonomy puts
 /// them; it is scale-free at a cone, so a finer grid does not unfold the quads there.
 std::string fold_site(const QuadResult& r) {
-  const Mesh mesh(static_cast<int>(r.flat.V.rows()), r.flat.F);
-  const std::vector<FaceDistortion> distortion = face_distortion(mesh, r.flat.V, r.flat.seamless_layout);
+  const Mesh& mesh = r.flat.map->mesh;
+  const std::vector<FaceDistortion> distortion = face_distortion(mesh, r.flat.V, r.flat.map->layout);
   auto around_vertex = [&](int v) {
     double worst = 1;
     for (Halfedge h : mesh.outgoingHalfedges(Vertex{v}))
@@ -160,7 +160,9 @@ QuadResult quad_pipeline(const LoadedInput& input, const ConeSpec& cones, const 
   r.flat = flatten(input, cones, flatten_options);
   r.seconds = r.flat.seconds;
   StageClock clock(r.seconds);
-  const Mesh mesh(static_cast<int>(r.flat.V.rows()), r.flat.F);
+  if (!r.flat.map) throw std::logic_error("internal error: quad: flatten returned no seamless map");
+  const SeamlessMap& map = *r.flat.map;
+  const Mesh& mesh = map.mesh;
   // After flips the quads are placed on the input's own triangles, and measured and untangled there.
   const bool flipped = r.flat.retriangulation.flipped();
   const Eigen::MatrixXi& surface_faces = input_surface_faces(r.flat);
@@ -169,7 +171,7 @@ QuadResult quad_pipeline(const LoadedInput& input, const ConeSpec& cones, const 
   if (progress) progress("skeleton: tracing the separatrices of " + std::to_string(r.flat.cones.cones.size()) + " cones");
   TraceOptions trace;
   trace.boundary_features = boundary_features(mesh, r.flat.V, r.flat.cones.valence);
-  r.skeleton = trace_skeleton(mesh, r.flat.seamless_layout, r.flat.cut, r.flat.cones.valence, trace);
+  r.skeleton = trace_skeleton(map, r.flat.cones.valence, trace);
   if (!r.skeleton.all_rectangles) {
     int others = 0;
     for (const SkeletonPatch& p : r.skeleton.patches) others += p.rectangle ? 0 : 1;
@@ -196,14 +198,14 @@ QuadResult quad_pipeline(const LoadedInput& input, const ConeSpec& cones, const 
     try {
       r.quantization = quantize_skeleton(r.skeleton, h);
     } catch (const std::logic_error&) {
-      const std::string unresolved = unresolved_arc_message(r.skeleton, median_uv_edge_length(mesh, r.flat.seamless_layout.uv));
+      const std::string unresolved = unresolved_arc_message(r.skeleton, median_uv_edge_length(mesh, map.layout.uv));
       if (unresolved.empty()) throw;   // a skeleton of resolved arcs always has integer lengths
       throw NumericalError(unresolved);
     }
     clock.done("quantize");
 
     if (progress) progress("extract: quad grids of " + std::to_string(r.skeleton.patches.size()) + " patches");
-    r.quads = extract_quads(mesh, r.flat.V, r.flat.seamless_layout, r.skeleton, r.quantization);
+    r.quads = extract_quads(map, r.flat.V, r.skeleton, r.quantization);
     if (flipped) place_on_input_surface(r.flat, r.quads);
     clock.done("extract");
 
@@ -225,6 +227,7 @@ QuadResult quad_pipeline(const LoadedInput& input, const ConeSpec& cones, const 
                    " quads folded at the requested size; raised the density " + format_factor(r.density_raise) +
                    "x in length to " + std::to_string(r.quads.Q.rows()) + " quads");
 
+  r.transitions = grid_transitions(r.quads);   // a broken integer grid is a bug of the extractor
   if (progress) progress("metrics: topology and Hausdorff distance of " + std::to_string(r.quads.Q.rows()) + " quads");
   r.topology = quad_topology(r.quads.V, r.quads.Q);
   r.hausdorff = hausdorff_distance(r.quads.V, r.quads.Q, input.V, input.F);

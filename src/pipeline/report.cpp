@@ -163,6 +163,7 @@ std::string quad_report_json(const QuadResult& r) {
                             {"inverted_at_requested_size", r.inverted_at_requested_size},
                             {"seconds", stage_seconds(r, "quantize")}};
   report["quad_mesh"] = quad_mesh_json(r);
+  report["integer_map"] = {{"grids", r.quads.grids.size()}, {"transitions", r.transitions.size()}};
   report["untangle"] = {{"inverted_before", r.untangling.inverted_before},
                         {"inverted_after", r.untangling.inverted_after},
                         {"target_jacobian", UntangleOptions().target_jacobian},

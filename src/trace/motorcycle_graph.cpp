@@ -78,7 +78,7 @@ std::vector<std::vector<PieceRef>> pieces_by_face(const TraceInput& in, const st
       if (piece.edge.idx < 0 || m.isBoundary(m.edge(piece.edge))) continue;
       const Halfedge tw = m.twin(piece.edge);   // the same edge seen from the other face
       PieceRef other = ref;
-      other.axis = (piece.axis + chart_rotation(m, in.uv, in.cut, piece.edge)) % 4;
+      other.axis = (piece.axis + in.quarter_turns[piece.edge]) % 4;
       other.level = axis_level(in.uv[m.next(tw).idx], other.axis);
       other.along0 = axis_along(in.uv[m.next(tw).idx], other.axis);
       other.along1 = axis_along(in.uv[tw.idx], other.axis);

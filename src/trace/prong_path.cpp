@@ -90,7 +90,7 @@ class ProngTracer {
         finish_boundary(h, t, axis);
         return false;
       }
-      const int next_axis = (axis + chart_rotation(m, in_.uv, in_.cut, h)) % 4;
+      const int next_axis = (axis + in_.quarter_turns[h]) % 4;
       const Eigen::Vector2d& a = in_.uv[m.next(tw).idx];   // tail(h) in the next chart
       const Eigen::Vector2d& b = in_.uv[tw.idx];           // head(h) in the next chart
       double level = axis_level(x, axis);

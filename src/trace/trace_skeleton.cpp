@@ -158,10 +158,11 @@ std::vector<char> seeds_for(const Mesh& mesh, const Skeleton& skeleton) {
 
 }  // namespace
 
-Skeleton trace_skeleton(const Mesh& mesh, const Layout& seamless_uv, const CutGraph& cut,
-                        const VertexData<int>& valence, const TraceOptions& options) {
-  require_sizes(mesh, seamless_uv, cut, valence);
-  TraceInput in{mesh, seamless_uv.uv, cut, valence};
+Skeleton trace_skeleton(const SeamlessMap& map, const VertexData<int>& valence, const TraceOptions& options) {
+  const Mesh& mesh = map.mesh;
+  const Layout& seamless_uv = map.layout;
+  require_sizes(mesh, seamless_uv, map.cut, valence);
+  TraceInput in{mesh, seamless_uv.uv, map.cut, map.quarter_turns, valence};
   Skeleton skeleton = trace_once(in, seamless_uv, options);
   if (skeleton.all_rectangles) return skeleton;
   in.seed = seeds_for(mesh, skeleton);

@@ -6,7 +6,6 @@
 #include <string>
 
 #include "ricciquad/core/error.h"
-#include "ricciquad/layout/layout.h"
 #include "ricciquad/trace/robust_predicates.h"
 
 namespace rq {
@@ -57,14 +56,6 @@ int axis_side(const Eigen::Vector2d& e, int q) {
 bool axis_in_wedge(const Eigen::Vector2d& e1, const Eigen::Vector2d& e2, int q) {
   // Left of (or along) e1 and strictly right of e2; for a convex wedge this also excludes −e1.
   return axis_side(e1, q) >= 0 && axis_side(e2, q) < 0;
-}
-
-int chart_rotation(const Mesh& mesh, const CornerData<Eigen::Vector2d>& uv, const CutGraph& cut, Halfedge h) {
-  if (!cut.is_cut[mesh.edge(h)]) return 0;
-  const Halfedge t = mesh.twin(h);
-  const Eigen::Vector2d here = uv[mesh.next(h).idx] - uv[h.idx];
-  const Eigen::Vector2d there = uv[t.idx] - uv[mesh.next(t).idx];
-  return nearest_quarter_turns(std::atan2(cross(here, there), here.dot(there)));
 }
 
 VertexFan vertex_fan(const Mesh& mesh, const CornerData<Eigen::Vector2d>& uv, Vertex v) {

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 #include <cmath>
 
 #include "../quantize/quantize_cases.h"
@@ -16,7 +18,7 @@ namespace {
 
 QuadMesh extract(const test::TracedCase& c, double h) {
   const Quantization q = quantize_skeleton(c.skeleton, h);
-  return extract_quads(c.map.mesh, c.map.V, c.map.uv, c.skeleton, q);
+  return extract_quads(map_of(c.map), c.map.V, c.skeleton, q);
 }
 
 /// Σ over patches of the product of two adjacent integer side lengths.
@@ -110,7 +112,7 @@ TEST(ExtractQuads, EveryCaseGivesAConformingQuadMeshWithTheRightSingularities) {
     for (double h : {0.3, 0.11}) {
       SCOPED_TRACE(c.name + " h=" + std::to_string(h));
       const Quantization quant = quantize_skeleton(c.skeleton, h);
-      const QuadMesh q = extract_quads(c.map.mesh, c.map.V, c.map.uv, c.skeleton, quant);
+      const QuadMesh q = extract_quads(map_of(c.map), c.map.V, c.skeleton, quant);
       EXPECT_EQ(q.Q.rows(), expected_quads(c.skeleton, quant));
       expect_valid_quad_mesh(c, q);
     }
@@ -144,13 +146,13 @@ TEST(ExtractQuads, RejectsQuantizationsThatDoNotFit) {
   Quantization q = quantize_skeleton(c.skeleton, 0.2);
   Quantization short_list = q;
   short_list.segments.pop_back();
-  EXPECT_THROW(extract_quads(c.map.mesh, c.map.V, c.map.uv, c.skeleton, short_list), InputError);
+  EXPECT_THROW(extract_quads(map_of(c.map), c.map.V, c.skeleton, short_list), std::logic_error);
   Quantization zero = q;
   zero.segments[0] = 0;
-  EXPECT_THROW(extract_quads(c.map.mesh, c.map.V, c.map.uv, c.skeleton, zero), InputError);
+  EXPECT_THROW(extract_quads(map_of(c.map), c.map.V, c.skeleton, zero), std::logic_error);
   Quantization unequal = q;
   unequal.segments[0] += 1;
-  EXPECT_THROW(extract_quads(c.map.mesh, c.map.V, c.map.uv, c.skeleton, unequal), InputError);
+  EXPECT_THROW(extract_quads(map_of(c.map), c.map.V, c.skeleton, unequal), std::logic_error);
 }
 
 TEST(ExtractQuads, CoarseGridOnAFineMeshLocatesEveryPoint) {
@@ -168,7 +170,7 @@ TEST(ExtractQuads, CoarseGridOnAFineMeshLocatesEveryPoint) {
 TEST(ExtractQuads, RejectsAnEmptySkeleton) {
   const test::TracedCase c = test::traced("square", test::cell_domain(1, 1, 4, [](int, int) { return true; }));
   const Skeleton empty;
-  EXPECT_THROW(extract_quads(c.map.mesh, c.map.V, c.map.uv, empty, Quantization()), InputError);
+  EXPECT_THROW(extract_quads(map_of(c.map), c.map.V, empty, Quantization()), InputError);
 }
 
 TEST(ExtractQuads, VanishedArcsAtBoundaryFeaturesShareOneVertex) {
@@ -176,7 +178,7 @@ TEST(ExtractQuads, VanishedArcsAtBoundaryFeaturesShareOneVertex) {
   // share the corner's quad vertex; the mesh stays the conforming 3×2 grid.
   const test::TracedCase c = test::rectangle_with_features_near_a_corner();
   const Quantization q = quantize_skeleton(c.skeleton, 1.0);
-  const QuadMesh quads = extract_quads(c.map.mesh, c.map.V, c.map.uv, c.skeleton, q);
+  const QuadMesh quads = extract_quads(map_of(c.map), c.map.V, c.skeleton, q);
   EXPECT_EQ(quads.Q.rows(), 6);
   EXPECT_EQ(quads.V.rows(), 12);
   expect_valid_quad_mesh(c, quads);

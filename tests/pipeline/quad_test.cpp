@@ -241,13 +241,13 @@ TEST(QuadPipeline, MergesOnAGenusThreeMeshKeepItsThinPatches) {
     {"vertex": 2773, "valence": 6}, {"vertex": 3554, "valence": 6}, {"vertex": 2338, "valence": 6},
     {"vertex": 1534, "valence": 6}, {"vertex": 3335, "valence": 6}, {"vertex": 3385, "valence": 6}]})");
   const FlattenResult flat = flatten(input, cone_spec_for(input, cones));
-  const Mesh mesh(static_cast<int>(flat.V.rows()), flat.F);
-  const Skeleton s = trace_skeleton(mesh, flat.seamless_layout, flat.cut, flat.cones.valence);
+  ASSERT_TRUE(flat.map);
+  const Skeleton s = trace_skeleton(*flat.map, flat.cones.valence);
   EXPECT_TRUE(s.all_rectangles);
   EXPECT_EQ(s.merged_nodes, 2);
   TraceOptions exact;
   exact.merge_fraction = 0;
-  EXPECT_TRUE(trace_skeleton(mesh, flat.seamless_layout, flat.cut, flat.cones.valence, exact).all_rectangles);
+  EXPECT_TRUE(trace_skeleton(*flat.map, flat.cones.valence, exact).all_rectangles);
 }
 
 TEST(QuadPipeline, FaceCountLandsWithinTwentyPercent) {

@@ -17,7 +17,7 @@ struct TracedCase {
 
 /// Traces `c` into a named case.
 inline TracedCase traced(std::string name, SeamlessCase c) {
-  Skeleton s = trace_skeleton(c.mesh, c.uv, c.cut, c.valence);
+  Skeleton s = trace_skeleton(map_of(c), c.valence);
   return {std::move(name), std::move(c), std::move(s)};
 }
 
@@ -45,7 +45,7 @@ inline TracedCase rectangle_with_features_near_a_corner() {
   TraceOptions options;
   for (int v = 0; v < c.mesh.nVertices(); ++v)
     if (c.V(v, 1) == 0 && c.V(v, 0) > 0 && c.V(v, 0) < 0.6) options.boundary_features.push_back(v);
-  Skeleton s = trace_skeleton(c.mesh, c.uv, c.cut, c.valence, options);
+  Skeleton s = trace_skeleton(map_of(c), c.valence, options);
   return {"rectangle_features", std::move(c), std::move(s)};
 }
 

@@ -14,7 +14,8 @@ namespace {
 TEST(MotorcycleGraph, FirstToArriveWinsOnTheStaircase) {
   auto keep = [](int i, int j) { return !((j == 3 && i <= 1) || (i == 3 && j == 0)); };
   const test::SeamlessCase c = test::cell_domain(4, 4, 3, keep, 0.2);
-  const TraceInput in{c.mesh, c.uv.uv, c.cut, c.valence};
+  const SeamlessMap map = test::map_of(c);
+  const TraceInput in{c.mesh, c.uv.uv, c.cut, map.quarter_turns, c.valence};
   const MotorcycleGraph g = motorcycle_graph(in, prong_starts(in), 1000000);
   int crashes = 0;
   std::multiset<double> natural;
@@ -39,7 +40,8 @@ TEST(MotorcycleGraph, FirstToArriveWinsOnTheStaircase) {
 
 TEST(MotorcycleGraph, HeadOnProngsOfTheCubeJoinHalfway) {
   const test::SeamlessCase c = test::flat_cube(4);
-  const TraceInput in{c.mesh, c.uv.uv, c.cut, c.valence};
+  const SeamlessMap map = test::map_of(c);
+  const TraceInput in{c.mesh, c.uv.uv, c.cut, map.quarter_turns, c.valence};
   const MotorcycleGraph g = motorcycle_graph(in, prong_starts(in), 1000000);
   ASSERT_EQ(g.stops.size(), 24u);
   for (std::size_t p = 0; p < g.stops.size(); ++p) {
@@ -53,7 +55,8 @@ TEST(MotorcycleGraph, HeadOnProngsOfTheCubeJoinHalfway) {
 
 TEST(MotorcycleGraph, ResultDoesNotDependOnTheHorizonRounds) {
   const test::SeamlessCase c = test::flat_cube(4, 0.45);
-  const TraceInput in{c.mesh, c.uv.uv, c.cut, c.valence};
+  const SeamlessMap map = test::map_of(c);
+  const TraceInput in{c.mesh, c.uv.uv, c.cut, map.quarter_turns, c.valence};
   const std::vector<ProngStart> starts = prong_starts(in);
   const MotorcycleGraph one = motorcycle_graph(in, starts, 1000000);
   const MotorcycleGraph many = motorcycle_graph(in, starts, 1000000, 0.01);   // ~9 doubling rounds

@@ -15,7 +15,8 @@ namespace {
 TEST(ProngPath, GridAlignedProngRunsAlongEdgesToTheBoundaryVertex) {
   const int n = 4;
   const test::SeamlessCase c = test::cell_domain(2, 2, n, [](int i, int j) { return !(i == 1 && j == 1); });
-  const TraceInput in{c.mesh, c.uv.uv, c.cut, c.valence};
+  const SeamlessMap map = test::map_of(c);
+  const TraceInput in{c.mesh, c.uv.uv, c.cut, map.quarter_turns, c.valence};
   long budget = 1000;
   for (const ProngStart& s : prong_starts(in)) {
     const ProngPath p = trace_prong(in, s, 10.0, budget);
@@ -35,7 +36,8 @@ TEST(ProngPath, GridAlignedProngRunsAlongEdgesToTheBoundaryVertex) {
 TEST(ProngPath, ObliqueProngCrossesTheCutAndKeepsItsLengthAcrossCharts) {
   const double frame = 0.3;
   const test::SeamlessCase c = test::cone_disk(5, 6, frame, 0.2);
-  const TraceInput in{c.mesh, c.uv.uv, c.cut, c.valence};
+  const SeamlessMap map = test::map_of(c);
+  const TraceInput in{c.mesh, c.uv.uv, c.cut, map.quarter_turns, c.valence};
   long budget = 100000;
   for (const ProngStart& s : prong_starts(in)) {
     const ProngPath p = trace_prong(in, s, 100.0, budget);
@@ -53,7 +55,8 @@ TEST(ProngPath, ObliqueProngCrossesTheCutAndKeepsItsLengthAcrossCharts) {
 
 TEST(ProngPath, HorizonAndBudgetStopTheTrace) {
   const test::SeamlessCase c = test::cone_disk(3, 6, 0.3, 0.2);
-  const TraceInput in{c.mesh, c.uv.uv, c.cut, c.valence};
+  const SeamlessMap map = test::map_of(c);
+  const TraceInput in{c.mesh, c.uv.uv, c.cut, map.quarter_turns, c.valence};
   const ProngStart s = prong_starts(in).front();
   long budget = 100000;
   const ProngPath p = trace_prong(in, s, 0.4, budget);

@@ -15,7 +15,8 @@ namespace {
 TEST(ProngStarts, ConeOfValenceKHasKProngsAQuarterTurnApart) {
   for (int k : {3, 5, 7}) {
     const test::SeamlessCase c = test::cone_disk(k, 2, 0.4);
-    const TraceInput in{c.mesh, c.uv.uv, c.cut, c.valence};
+    const SeamlessMap map = test::map_of(c);
+    const TraceInput in{c.mesh, c.uv.uv, c.cut, map.quarter_turns, c.valence};
     const std::vector<ProngStart> starts = prong_starts(in);
     ASSERT_EQ(starts.size(), static_cast<std::size_t>(k));
     for (int j = 0; j < k; ++j) {
@@ -32,7 +33,8 @@ TEST(ProngStarts, ConeOfValenceKHasKProngsAQuarterTurnApart) {
 TEST(ProngStarts, BoundaryCornersHaveValenceMinusOneInteriorProngs) {
   // Convex corners (valence 1) none, the concave corner of an L (valence 3) two.
   const test::SeamlessCase c = test::cell_domain(2, 2, 3, [](int i, int j) { return !(i == 1 && j == 1); });
-  const TraceInput in{c.mesh, c.uv.uv, c.cut, c.valence};
+  const SeamlessMap map = test::map_of(c);
+  const TraceInput in{c.mesh, c.uv.uv, c.cut, map.quarter_turns, c.valence};
   const std::vector<ProngStart> starts = prong_starts(in);
   ASSERT_EQ(starts.size(), 2u);
   EXPECT_EQ(starts[0].vertex, starts[1].vertex);
@@ -43,9 +45,10 @@ TEST(ProngStarts, BoundaryCornersHaveValenceMinusOneInteriorProngs) {
 TEST(ProngStarts, AngleSumNotMatchingTheValenceIsANumericalError) {
   test::SeamlessCase c = test::cone_disk(5, 2);
   c.valence[0] = 4;   // the centre has 5·π/2 in uv
-  EXPECT_THROW(prong_starts(TraceInput{c.mesh, c.uv.uv, c.cut, c.valence}), NumericalError);
+  const SeamlessMap map = test::map_of(c);
+  EXPECT_THROW(prong_starts(TraceInput{c.mesh, c.uv.uv, c.cut, map.quarter_turns, c.valence}), NumericalError);
   c.valence[0] = 6;
-  EXPECT_THROW(prong_starts(TraceInput{c.mesh, c.uv.uv, c.cut, c.valence}), NumericalError);
+  EXPECT_THROW(prong_starts(TraceInput{c.mesh, c.uv.uv, c.cut, map.quarter_turns, c.valence}), NumericalError);
 }
 
 }  // namespace

@@ -10,7 +10,8 @@ namespace rq {
 namespace {
 
 Skeleton graph_of(const test::SeamlessCase& c) {
-  const TraceInput in{c.mesh, c.uv.uv, c.cut, c.valence};
+  const SeamlessMap map = test::map_of(c);
+  const TraceInput in{c.mesh, c.uv.uv, c.cut, map.quarter_turns, c.valence};
   const MotorcycleGraph g = motorcycle_graph(in, prong_starts(in), 1000000);
   Skeleton s;
   skeleton_graph(in, g, {}, s);

@@ -12,6 +12,7 @@
 
 #include "ricciquad/cut/cut_graph.h"
 #include "ricciquad/layout/layout.h"
+#include "ricciquad/layout/seamless_map.h"
 #include "ricciquad/mesh/generators.h"
 #include "ricciquad/mesh/mesh.h"
 #include "ricciquad/trace/uv_fan.h"
@@ -42,6 +43,15 @@ inline void finish_case(SeamlessCase& c) {
   c.valence = VertexData<int>(static_cast<std::size_t>(m.nVertices()), 4);
   for (int v = 0; v < m.nVertices(); ++v)
     c.valence[v] = static_cast<int>(std::lround(vertex_fan(m, c.uv.uv, Vertex{v}).total / (M_PI / 2)));
+}
+
+/// The seamless map of `c` (seamless_map), its transitions measured on `c.uv` with the cut
+/// segments split at the vertices whose valence is not the regular one.
+inline SeamlessMap map_of(const SeamlessCase& c) {
+  VertexData<char> singular(static_cast<std::size_t>(c.mesh.nVertices()), 0);
+  for (int v = 0; v < c.mesh.nVertices() && v < static_cast<int>(c.valence.size()); ++v)
+    singular[v] = c.valence[v] != (c.mesh.isBoundary(Vertex{v}) ? 2 : 4);
+  return seamless_map(c.mesh, c.cut, c.uv, singular);
 }
 
 /// A planar domain made of the unit cells (i, j), 0 ≤ i < W, 0 ≤ j < H, with keep(i, j),

@@ -26,7 +26,7 @@ using test::SeamlessCase;
 Skeleton trace(const SeamlessCase& c, double merge_fraction = TraceOptions().merge_fraction) {
   TraceOptions options;
   options.merge_fraction = merge_fraction;
-  return trace_skeleton(c.mesh, c.uv, c.cut, c.valence, options);
+  return trace_skeleton(map_of(c), c.valence, options);
 }
 
 /// How far merge_near_nodes may have changed a patch side: each merged node moved by at most
@@ -153,7 +153,7 @@ TEST_P(ConeDisk, RotatedFrameSendsProngsObliquelyThroughTriangles) {
   const int k = GetParam();
   const SeamlessCase c = test::cone_disk(k, 5, 0.3, 0.2);
   TraceOptions options;
-  const Skeleton s = trace_skeleton(c.mesh, c.uv, c.cut, c.valence, options);
+  const Skeleton s = trace_skeleton(map_of(c), c.valence, options);
   EXPECT_EQ(s.prongs, k);
   EXPECT_EQ(s.patches.size(), static_cast<std::size_t>(k));
   for (const SkeletonNode& node : s.nodes)
@@ -298,7 +298,7 @@ TEST(TraceSkeleton, TracesTheLayoutStageOutputOfAFlatDomain) {
   const EdgeData<double> lengths = edge_lengths(c.mesh, c.V);
   c.cut = cut_graph(c.mesh, lengths, {});
   c.uv = layout(c.mesh, lengths, c.cut);
-  const Skeleton s = trace_skeleton(c.mesh, c.uv, c.cut, c.valence);
+  const Skeleton s = trace_skeleton(map_of(c), c.valence);
   EXPECT_EQ(s.prongs, 4);
   EXPECT_EQ(s.t_junctions, 2);
   EXPECT_EQ(s.patches.size(), 5u);
@@ -391,7 +391,7 @@ TEST(TraceSkeleton, FaceCrossingCapStopsTheTracerWithANumericalError) {
   const SeamlessCase c = test::flat_cube(5, 0.35);
   TraceOptions options;
   options.max_face_crossings = 20;
-  EXPECT_THROW(trace_skeleton(c.mesh, c.uv, c.cut, c.valence, options), NumericalError);
+  EXPECT_THROW(trace_skeleton(map_of(c), c.valence, options), NumericalError);
 }
 
 TEST(TraceSkeleton, SurfaceWithoutConesOrBoundaryIsSeededIntoOneRectangle) {
@@ -412,14 +412,14 @@ TEST(TraceSkeleton, SurfaceWithoutConesOrBoundaryIsSeededIntoOneRectangle) {
 TEST(TraceSkeleton, RejectsMismatchedInputsAndNonSeamlessMaps) {
   SeamlessCase c = test::cell_domain(2, 2, 2, [](int, int) { return true; });
   VertexData<int> short_valence(3, 4);
-  EXPECT_THROW(trace_skeleton(c.mesh, c.uv, c.cut, short_valence), InputError);
+  EXPECT_THROW(trace_skeleton(map_of(c), short_valence), InputError);
   c.valence[0] = 2;   // a corner of angle π/2 declared straight
-  EXPECT_THROW(trace_skeleton(c.mesh, c.uv, c.cut, c.valence), NumericalError);
+  EXPECT_THROW(trace_skeleton(map_of(c), c.valence), NumericalError);
   c.valence[0] = 1;
   c.uv.uv[4].x() = std::nan("");
-  EXPECT_THROW(trace_skeleton(c.mesh, c.uv, c.cut, c.valence), InputError);
+  EXPECT_THROW(trace_skeleton(map_of(c), c.valence), InputError);
   c.uv.uv[4] = c.uv.uv[3];   // a degenerate (zero-area) uv triangle
-  EXPECT_THROW(trace_skeleton(c.mesh, c.uv, c.cut, c.valence), NumericalError);
+  EXPECT_THROW(trace_skeleton(map_of(c), c.valence), NumericalError);
 }
 
 }  // namespace

@@ -31,18 +31,19 @@ TEST(UvFan, WedgeIsClosedAtTheFirstEdgeAndOpenAtTheSecond) {
 
 TEST(UvFan, ConeDiskFansAndTheTransitionAcrossItsCut) {
   const test::SeamlessCase c = test::cone_disk(5, 3);
+  const SeamlessMap map = test::map_of(c);
   const VertexFan centre = vertex_fan(c.mesh, c.uv.uv, Vertex{0});
   EXPECT_FALSE(centre.boundary);
   EXPECT_NEAR(centre.total, 5 * M_PI / 2, 1e-12);
   int cut_halfedges = 0;
   for (int h = 0; h < c.mesh.nInteriorHalfedges(); ++h) {
-    const int turn = chart_rotation(c.mesh, c.uv.uv, c.cut, Halfedge{h});
+    const int turn = map.quarter_turns[Halfedge{h}];
     if (!c.cut.is_cut[c.mesh.edge(Halfedge{h})]) {
       EXPECT_EQ(turn, 0);
       continue;
     }
     ++cut_halfedges;
-    const int back = chart_rotation(c.mesh, c.uv.uv, c.cut, c.mesh.twin(Halfedge{h}));
+    const int back = map.quarter_turns[c.mesh.twin(Halfedge{h})];
     EXPECT_EQ((turn + back) % 4, 0);
     EXPECT_NE(turn, 0);   // 5 quarter turns around the cone = one quarter turn
   }

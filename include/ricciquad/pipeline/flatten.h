@@ -12,6 +12,7 @@
 #include "ricciquad/core/diagnostics.h"
 #include "ricciquad/cut/cut_graph.h"
 #include "ricciquad/layout/layout.h"
+#include "ricciquad/layout/seamless_map.h"
 #include "ricciquad/mesh/topology.h"
 #include "ricciquad/pipeline/load_input.h"
 #include "ricciquad/pipeline/remesh_input.h"
@@ -73,11 +74,12 @@ struct FlattenResult {
   GaussBonnet gauss_bonnet;
   ConeMetric metric;              // the Ricci flow's, on retriangulation.ricci_F after flips (else on F)
   double flow_tolerance = 0;      // the stop criterion the metric was computed with
-  CutGraph cut;                    // the cut of F the written layout was made on (kept for the quad pipeline)
   Holonomy holonomy;               // of the Ricci-flow layout ("before")
-  bool seamless = false;           // uv is the seamless layout (then the three fields below are set)
+  bool seamless = false;           // uv is the seamless layout (then the four fields below are set)
   SeamlessMetric seamless_metric;
-  Layout seamless_layout;          // the seamless layout uv was made from
+  /// What the quad stages take: the triangulation of F, its cut, the seamless layout uv was made
+  /// from and its chart transitions (fixed once, from holonomy_after).
+  std::optional<SeamlessMap> map;
   Holonomy holonomy_after;         // of the seamless layout
   Distortion distortion;           // of the written uv against the input geometry
   std::vector<std::pair<std::string, double>> seconds;   // per stage, in pipeline order

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "ricciquad/extract/extract_quads.h"
+#include "ricciquad/extract/grid_transitions.h"
 #include "ricciquad/extract/untangle.h"
 #include "ricciquad/metrics/hausdorff.h"
 #include "ricciquad/metrics/quad_quality.h"
@@ -39,6 +40,9 @@ struct QuadResult {
   Quantization quantization;
   double uv_per_input_unit = 1;   // sqrt(uv area / surface area): converts --size into uv units
   QuadMesh quads;
+  /// The chart changes of the quads' integer-grid map (grid_transitions): every one a quarter
+  /// turn plus an integer translation, checked when the grid is extracted.
+  std::vector<GridTransition> transitions;
   QuadQuality quality;            // signed against the input surface normal at each quad
   QuadTopology topology;
   Hausdorff hausdorff;            // A = quad mesh, B = input surface

@@ -60,6 +60,7 @@ struct TraceInput {
   const Mesh& mesh;
   const CornerData<Eigen::Vector2d>& uv;
   const CutGraph& cut;
+  const HalfedgeData<int>& quarter_turns;   // SeamlessMap::quarter_turns
   const VertexData<int>& valence;
   /// Regular vertices that send out prongs like singular ones (seeds of the skeleton where no
   /// separatrix would cut the surface into disks); empty or one flag per vertex.

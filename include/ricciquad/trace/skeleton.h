@@ -8,6 +8,7 @@
 #include "ricciquad/core/diagnostics.h"
 #include "ricciquad/cut/cut_graph.h"
 #include "ricciquad/layout/layout.h"
+#include "ricciquad/layout/seamless_map.h"
 #include "ricciquad/mesh/mesh.h"
 #include "ricciquad/trace/surface_point.h"
 
@@ -92,18 +93,17 @@ struct Skeleton {
   Warnings warnings;
 };
 
-/// Traces every separatrix of the seamless map `seamless_uv` (per-corner uv on the cut mesh
-/// `cut`, transitions rotations by k·π/2 plus translations, boundary axis-aligned): k prongs
+/// Traces every separatrix of the seamless map (per-corner uv on the cut mesh, transitions
+/// rotations by k·π/2 plus translations as the map states them, boundary axis-aligned): k prongs
 /// from each interior vertex of valence k ≠ 4, k−1 from each boundary vertex of valence k ≠ 2,
 /// each a straight line in uv stopped at the boundary, at a cone, or on the first trail laid
 /// before it (motorcycle graph, Eppstein–Goodrich–Kim–Tamstorf 2008), with exact predicates.
 /// When those separatrices leave a patch that is not a disk (a boundary loop none of them
 /// reaches, as in an annulus without cones, or a torus without cones), it traces again with a
 /// seed: a regular vertex on each such loop (one prong) or vertex 0 (four prongs).
-/// Throws InputError when `valence` or `seamless_uv` do not fit the mesh, NumericalError when
+/// Throws InputError when `valence` or the layout do not fit the mesh, NumericalError when
 /// the map is not seamless at a vertex or a prong does not stop within the face-crossing cap.
-Skeleton trace_skeleton(const Mesh& mesh, const Layout& seamless_uv, const CutGraph& cut,
-                        const VertexData<int>& valence, const TraceOptions& options = {});
+Skeleton trace_skeleton(const SeamlessMap& map, const VertexData<int>& valence, const TraceOptions& options = {});
 
 /// Median uv length of the mesh's halfedges in the per-corner map `uv`: the resolution of the
 /// map, which scales TraceOptions::merge_fraction.

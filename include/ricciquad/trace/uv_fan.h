@@ -23,10 +23,6 @@ int axis_side(const Eigen::Vector2d& e, int q);
 /// Exact test: does axis q point into the convex wedge [e1, e2) (closed at e1, open at e2)?
 bool axis_in_wedge(const Eigen::Vector2d& e1, const Eigen::Vector2d& e2, int q);
 
-/// Quarter turns from the chart of face(h) to the chart of face(twin(h)) (0 across non-cut
-/// edges), read from the two sides' uv of the edge and rounded to k·π/2.
-int chart_rotation(const Mesh& mesh, const CornerData<Eigen::Vector2d>& uv, const CutGraph& cut, Halfedge h);
-
 /// The faces around a vertex with their uv angles, counter-clockwise from mesh.halfedge(v)
 /// (for a boundary vertex: from the outgoing boundary edge, which is angle 0).
 struct VertexFan {
