@@ -30,7 +30,7 @@ int add_arc(Skeleton& s, int from, double from_angle, int to, double to_angle, d
 }
 
 CornerData<Eigen::Vector2d> corner_uv(const std::vector<Eigen::Vector2d>& corners) {
-  CornerData<Eigen::Vector2d> uv(corners.size());
+  CornerData<Eigen::Vector2d> uv(corners.size(), Eigen::Vector2d::Zero());
   uv.raw() = corners;
   return uv;
 }
