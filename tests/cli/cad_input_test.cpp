@@ -2,7 +2,6 @@
 // of the STEP to a .msh with one physical surface per CAD surface (read back through the Gmsh
 // API), the size options reaching the triangulation, and bad CAD files refused with exit 3 and
 // no output file.
-#include <gmsh.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -10,6 +9,7 @@
 #include <set>
 
 #include "cli_fixtures.h"
+#include "element_files.h"
 
 namespace rq::test {
 namespace {
@@ -33,30 +33,6 @@ TEST(CadInput, InfoCountsTheBracketsSurfacesAndCurvesOnCleanJson) {
   EXPECT_TRUE(mentions(text.out, "CAD surfaces 21")) << text.out;
 }
 
-/// Physical surface name → the element tags in it, of a .msh read by Gmsh.
-std::map<std::string, std::set<std::size_t>> physical_surfaces(const std::string& path) {
-  std::map<std::string, std::set<std::size_t>> out;
-  gmsh::initialize(0, nullptr, false);
-  gmsh::option::setNumber("General.Terminal", 0);
-  gmsh::open(path);
-  gmsh::vectorpair groups;
-  gmsh::model::getPhysicalGroups(groups, 2);
-  for (const auto& [dim, tag] : groups) {
-    std::string name;
-    gmsh::model::getPhysicalName(dim, tag, name);
-    std::vector<int> entities;
-    gmsh::model::getEntitiesForPhysicalGroup(dim, tag, entities);
-    for (int entity : entities) {
-      std::vector<int> types;
-      std::vector<std::vector<std::size_t>> elements, nodes;
-      gmsh::model::mesh::getElements(types, elements, nodes, dim, entity);
-      EXPECT_EQ(types, std::vector<int>{3}) << name << ": quads only";
-      for (const auto& e : elements) out[name].insert(e.begin(), e.end());
-    }
-  }
-  gmsh::finalize();
-  return out;
-}
 
 TEST(CadInput, QuadOfTheBracketStepGivesAPhysicalSurfacePerCadSurface) {
   const std::string dir = temp_dir();
@@ -67,7 +43,9 @@ TEST(CadInput, QuadOfTheBracketStepGivesAPhysicalSurfacePerCadSurface) {
   const int quads = report["quad_mesh"]["faces"].get<int>();
   EXPECT_GT(quads, 1000);
   EXPECT_EQ(report["quad_mesh"]["inverted"].get<int>(), 0);
-  const auto groups = physical_surfaces(part);
+  const ElementFile file = read_msh(part);
+  EXPECT_EQ(file.face_types, std::set<std::string>{"3"});   // quads only
+  const auto& groups = file.surface_elements;
   ASSERT_EQ(groups.count("surface"), 1u);
   EXPECT_EQ(static_cast<int>(groups.at("surface").size()), quads);
   // Every CAD surface of the bracket gets quads, and the CAD groups partition the quads.

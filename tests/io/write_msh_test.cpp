@@ -1,52 +1,21 @@
 // The MSH writer's CAD surface groups (src/io/write_msh.cpp): read back through the Gmsh API,
 // every CAD surface is a physical surface of exactly its faces, besides "surface" and the loops.
-#include <gmsh.h>
 #include <gtest/gtest.h>
 
-#include <map>
 #include <set>
 #include <stdexcept>
 
+#include "element_files.h"
 #include "ricciquad/io/write_mesh.h"
-#include "test_support.h"
 
 namespace rq::test {
 namespace {
 
-/// Physical surface name → its element tags, and physical curve names, of a .msh read by Gmsh.
-struct MshGroups {
-  std::map<std::string, std::set<std::size_t>> surfaces;
-  std::set<std::string> curves;
-  std::size_t nodes = 0;
-};
-
-MshGroups read_groups(const std::string& path) {
-  MshGroups out;
-  gmsh::initialize(0, nullptr, false);
-  gmsh::option::setNumber("General.Terminal", 0);
-  gmsh::open(path);
-  std::vector<std::size_t> tags;
-  std::vector<double> xyz, uvw;
-  gmsh::model::mesh::getNodes(tags, xyz, uvw);
-  out.nodes = tags.size();
-  gmsh::vectorpair groups;
-  gmsh::model::getPhysicalGroups(groups);
-  for (const auto& [dim, tag] : groups) {
-    std::string name;
-    gmsh::model::getPhysicalName(dim, tag, name);
-    if (dim == 1) out.curves.insert(name);
-    if (dim != 2) continue;
-    std::vector<int> entities;
-    gmsh::model::getEntitiesForPhysicalGroup(dim, tag, entities);
-    for (int entity : entities) {
-      std::vector<int> types;
-      std::vector<std::vector<std::size_t>> elements, nodes;
-      gmsh::model::mesh::getElements(types, elements, nodes, dim, entity);
-      for (const auto& e : elements) out.surfaces[name].insert(e.begin(), e.end());
-    }
-  }
-  gmsh::finalize();
-  return out;
+/// The physical curve names of a .msh as read back.
+std::set<std::string> curve_groups(const ElementFile& file) {
+  std::set<std::string> names;
+  for (const auto& [name, edges] : file.edges) names.insert(name);
+  return names;
 }
 
 /// A 3×1 strip of unit quads in the plane z = 1 (so it is a surface, not a planar domain).
@@ -66,13 +35,15 @@ TEST(WriteMsh, OnePhysicalSurfacePerCadSurfaceBesidesTheWholeSurface) {
   strip(V, Q);
   const std::string path = temp_dir() + "/strip.msh";
   write_mesh(path, V, Q, {7, 3, 7});
-  const MshGroups g = read_groups(path);
-  EXPECT_EQ(g.nodes, 8u);
-  EXPECT_EQ(g.surfaces.at("surface"), (std::set<std::size_t>{1, 2, 3}));   // element f + 1 is face f
-  EXPECT_EQ(g.surfaces.at("cad_surface_7"), (std::set<std::size_t>{1, 3}));
-  EXPECT_EQ(g.surfaces.at("cad_surface_3"), (std::set<std::size_t>{2}));
-  EXPECT_EQ(g.surfaces.size(), 3u);
-  EXPECT_EQ(g.curves, std::set<std::string>{"boundary_1"});
+  const ElementFile g = read_msh(path);
+  EXPECT_EQ(g.nodes.size(), 8u);
+  EXPECT_EQ(g.faces.size(), 3u);   // each quad once, although it is in two groups
+  EXPECT_EQ(g.surface_group, "surface");
+  EXPECT_EQ(g.surface_elements.at("surface"), (std::set<std::size_t>{1, 2, 3}));   // element f + 1 is face f
+  EXPECT_EQ(g.surface_elements.at("cad_surface_7"), (std::set<std::size_t>{1, 3}));
+  EXPECT_EQ(g.surface_elements.at("cad_surface_3"), (std::set<std::size_t>{2}));
+  EXPECT_EQ(g.surface_elements.size(), 3u);
+  EXPECT_EQ(curve_groups(g), std::set<std::string>{"boundary_1"});
 }
 
 TEST(WriteMsh, WithoutTagsTheSurfaceIsOneEntityAsBefore) {
@@ -81,9 +52,9 @@ TEST(WriteMsh, WithoutTagsTheSurfaceIsOneEntityAsBefore) {
   strip(V, Q);
   const std::string path = temp_dir() + "/strip.msh";
   write_mesh(path, V, Q);
-  const MshGroups g = read_groups(path);
-  EXPECT_EQ(g.surfaces.size(), 1u);
-  EXPECT_EQ(g.surfaces.at("surface"), (std::set<std::size_t>{1, 2, 3}));
+  const ElementFile g = read_msh(path);
+  EXPECT_EQ(g.surface_elements.size(), 1u);
+  EXPECT_EQ(g.surface_elements.at("surface"), (std::set<std::size_t>{1, 2, 3}));
   EXPECT_EQ(read_text(path).find("cad_surface"), std::string::npos);
 }
 

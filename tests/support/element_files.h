@@ -26,12 +26,15 @@ struct ElementFile {
   std::map<std::string, std::vector<std::array<int, 2>>> edges;   // boundary group → its edges
   std::map<std::string, std::set<int>> group_nodes;            // boundary group → its nodes
   std::map<std::string, int> group_faces;                      // Abaqus *ELSET sizes
+  std::map<std::string, std::set<std::size_t>> surface_elements;   // MSH: physical surface → element tags
 };
 
-/// Reads a .msh with the Gmsh API (gmsh::open), node tags minus 1 as indices.
+/// Reads a .msh with the Gmsh API (gmsh::open), node tags minus 1 as indices. A face in several
+/// physical surfaces (the whole surface and a CAD surface) is read once.
 inline ElementFile read_msh(const std::string& path) {
   ElementFile file;
-  gmsh::initialize();
+  std::set<std::size_t> faces_read;
+  gmsh::initialize(0, nullptr, false);
   gmsh::option::setNumber("General.Terminal", 0);
   gmsh::open(path);
   std::vector<std::size_t> tags;
@@ -57,6 +60,8 @@ inline ElementFile read_msh(const std::string& path) {
           std::vector<int> element;
           for (std::size_t k = 0; k < per; ++k) element.push_back(static_cast<int>(nodes[t][per * e + k]) - 1);
           if (dim == 2) {
+            file.surface_elements[name].insert(elements[t][e]);
+            if (!faces_read.insert(elements[t][e]).second) continue;
             file.faces.push_back(element);
             file.face_types.insert(std::to_string(types[t]));
           } else {
@@ -66,9 +71,10 @@ inline ElementFile read_msh(const std::string& path) {
         }
       }
     }
-    if (dim == 2) file.surface_group = name;
   }
   gmsh::finalize();
+  for (const auto& [name, elements] : file.surface_elements)
+    if (elements.size() == file.faces.size()) file.surface_group = name;
   return file;
 }
 
