@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -255,6 +256,14 @@ AutoCones auto_cones(const Mesh& mesh, const Eigen::MatrixXd& V, const AutoConeO
     // is larger): while removing some (+, −) pair keeps the spread within it, remove the pair
     // that leaves the smallest spread.
     const double budget = std::max(options.max_log_scale_spread, result.log_scale_spread);
+    // u is linear in the targets: removing a charge of sign s at v subtracts s·(π/2)·L⁻¹e_v, so
+    // each candidate costs a vector sum, and each charged vertex one back substitution.
+    std::map<int, VertexData<double>> response;
+    auto response_at = [&](int v) -> const VertexData<double>& {
+      auto it = response.find(v);
+      if (it == response.end()) it = response.emplace(v, scale.unit_response(v)).first;
+      return it->second;
+    };
     for (;;) {
       const std::vector<Charge> before = placement.charges();
       double best_spread = budget;
@@ -265,7 +274,12 @@ AutoCones auto_cones(const Mesh& mesh, const Eigen::MatrixXd& V, const AutoConeO
         for (int i = 0; i < static_cast<int>(before.size()); ++i)
           if (i != plus && i != minus) fewer.push_back(before[static_cast<std::size_t>(i)]);
         placement.set_charges(fewer);
-        VertexData<double> trial = scale.solve(placement.targets());
+        VertexData<double> trial = u;
+        for (const int i : {plus, minus}) {
+          const Charge& c = before[static_cast<std::size_t>(i)];
+          const VertexData<double>& g = response_at(c.vertex);
+          for (int v = 0; v < mesh.nVertices(); ++v) trial[v] -= c.sign * (M_PI / 2) * g[v];
+        }
         const double spread = placement.spread(trial);
         if (spread <= best_spread) best_spread = spread, best = std::move(fewer), best_u = std::move(trial);
       }

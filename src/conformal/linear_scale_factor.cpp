@@ -2,6 +2,8 @@
 #include "ricciquad/conformal/linear_scale_factor.h"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "ricciquad/core/error.h"
 #include "ricciquad/mesh/intrinsic_geometry.h"
@@ -28,6 +30,18 @@ VertexData<double> LinearScaleFactor::solve(const std::vector<std::pair<int, dou
   const Eigen::VectorXd u = solver_->solve(rhs);
   VertexData<double> out(static_cast<std::size_t>(mesh_.nVertices()));
   for (int v = 0; v < mesh_.nVertices(); ++v) out[v] = u[v];
+  return out;
+}
+
+VertexData<double> LinearScaleFactor::unit_response(int v) const {
+  if (v < 0 || v >= mesh_.nVertices())
+    throw std::logic_error("internal error: cones: no vertex " + std::to_string(v) + " for a unit response");
+  VertexData<double> out(static_cast<std::size_t>(mesh_.nVertices()), 0.0);
+  if (v == 0) return out;   // the pinned gauge vertex: its target never enters the solve
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(mesh_.nVertices());
+  rhs[v] = 1;
+  const Eigen::VectorXd g = solver_->solve(rhs);
+  for (int w = 0; w < mesh_.nVertices(); ++w) out[w] = g[w];
   return out;
 }
 

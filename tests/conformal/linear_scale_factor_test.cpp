@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "ricciquad/conformal/ricci_flow.h"
 #include "ricciquad/mesh/generators.h"
@@ -29,6 +30,22 @@ TEST(LinearScaleFactor, TheInputsOwnAnglesGiveZero) {
   for (int v = 0; v < s.mesh.nVertices(); ++v) own.emplace_back(v, s.sums[v]);
   const VertexData<double> u = LinearScaleFactor(s.mesh, s.lengths).solve(own);
   for (int v = 0; v < s.mesh.nVertices(); ++v) EXPECT_NEAR(u[v], 0, 1e-12) << v;
+}
+
+TEST(LinearScaleFactor, IsLinearInTheTargetsByItsUnitResponses) {
+  // A cone set's u is the regular targets' u plus (regular − target angle) times the unit
+  // response of each cone vertex; the pinned vertex 0 responds to nothing.
+  const Surface s(cube_surface(4, true));
+  const LinearScaleFactor scale(s.mesh, s.lengths);
+  const VertexData<double> base = scale.solve({});
+  const int a = 7, b = s.mesh.nVertices() - 3;
+  const VertexData<double> cones = scale.solve({{a, 1.5 * M_PI}, {b, 2.5 * M_PI}});
+  const VertexData<double> ga = scale.unit_response(a), gb = scale.unit_response(b);
+  for (int v = 0; v < s.mesh.nVertices(); ++v)
+    EXPECT_NEAR(cones[v], base[v] + (M_PI / 2) * ga[v] - (M_PI / 2) * gb[v], 1e-10) << v;
+  const VertexData<double> pinned = scale.unit_response(0);
+  for (int v = 0; v < s.mesh.nVertices(); ++v) EXPECT_EQ(pinned[v], 0.0);
+  EXPECT_THROW(scale.unit_response(s.mesh.nVertices()), std::logic_error);
 }
 
 TEST(LinearScaleFactor, AgreesWithTheRicciFlowToFirstOrder) {

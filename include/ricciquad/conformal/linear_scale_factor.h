@@ -25,6 +25,11 @@ class LinearScaleFactor {
   /// pairs.
   VertexData<double> solve(const std::vector<std::pair<int, double>>& targets) const;
 
+  /// How u changes per radian the target angle sum at vertex v drops: L⁻¹·e_v (zero for the
+  /// pinned vertex 0). solve is linear in the targets, so a cone set's u is the u of another
+  /// plus a combination of these columns.
+  VertexData<double> unit_response(int v) const;
+
  private:
   const Mesh& mesh_;
   VertexData<double> angle_sums_;
