@@ -125,6 +125,9 @@ bool is_cad_path(const std::string& path) {
   return e == ".step" || e == ".stp" || e == ".iges" || e == ".igs" || e == ".brep" || e == ".geo";
 }
 
+/// IGES faces are sewn where their edges lie within this fraction of the model's diagonal.
+constexpr double kIgesSewing = 1e-6;
+
 CadMesh read_cad(const std::string& path, const CadMeshSize& size, const ProgressSink& progress) {
   if (!std::ifstream(path)) throw InputError("cannot open " + path + " (missing or unreadable)");
   const std::string extension = lowercase_extension(path);
@@ -135,8 +138,21 @@ CadMesh read_cad(const std::string& path, const CadMeshSize& size, const Progres
     const QuietStdout quiet;
     failure = gmsh_failure([&] {
       gmsh::model::add("cad");
-      // IGES files hold trimmed faces without shared edges: sew them into one shell.
-      gmsh::option::setNumber("Geometry.OCCSewFaces", extension == ".iges" || extension == ".igs" ? 1 : 0);
+      if (extension == ".iges" || extension == ".igs") {
+        // IGES files hold trimmed faces without shared edges: sew them into one shell, at a
+        // tolerance relative to the model's size (OpenCASCADE's default 1e-8 leaves the faces of
+        // an exported solid partly unsewn, Gmsh's own IGES export among them).
+        gmsh::open(path);
+        double x0 = 0, y0 = 0, z0 = 0, x1 = 0, y1 = 0, z1 = 0;
+        gmsh::model::getBoundingBox(-1, -1, x0, y0, z0, x1, y1, z1);
+        const double diagonal = std::sqrt((x1 - x0) * (x1 - x0) + (y1 - y0) * (y1 - y0) + (z1 - z0) * (z1 - z0));
+        gmsh::clear();
+        gmsh::model::add("cad");
+        gmsh::option::setNumber("Geometry.OCCSewFaces", 1);
+        if (std::isfinite(diagonal) && diagonal > 0) gmsh::option::setNumber("Geometry.Tolerance", kIgesSewing * diagonal);
+      } else {
+        gmsh::option::setNumber("Geometry.OCCSewFaces", 0);
+      }
       gmsh::open(path);
     });
   }

@@ -17,12 +17,13 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(CadInput, InfoCountsTheBracketsSurfacesAndCurvesOnCleanJson) {
-  for (const char* name : {"bracket.step", "bracket.geo"}) {
+  for (const char* name : {"bracket.step", "bracket.geo", "bracket.igs"}) {
     const CliResult r = run_cli({"info", example(name), "--json", "--quiet"});
     ASSERT_EQ(r.exit_code, 0) << name << ": " << r.err;
     const nlohmann::json j = nlohmann::json::parse(r.out);   // nothing but the JSON on stdout
     EXPECT_EQ(j.at("cad_surfaces").get<int>(), 21) << name;
     EXPECT_GE(j.at("cad_curves").get<int>(), 40) << name;
+    EXPECT_LE(j.at("cad_curves").get<int>(), 51) << name;   // IGES faces sewn: no curve twice
     EXPECT_EQ(j.at("genus").get<int>(), 4) << name;
     EXPECT_EQ(j.at("boundary_loops").size(), 0u) << name;
     EXPECT_TRUE(j.at("valid").get<bool>()) << name;
