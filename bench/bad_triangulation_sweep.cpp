@@ -77,7 +77,7 @@ void run(const std::string& name, const rq::TriangleArrays& shape, const rq::Loa
       const rq::QuadResult q = rq::quad_pipeline(input, cones, options);
       ++tally.quad_valid;
       std::snprintf(text, sizeof text, "valid: %ld quads, min SJ %.3f, Hausdorff %.2f %%", static_cast<long>(q.quads.Q.rows()),
-                    q.quality.min_scaled_jacobian, q.hausdorff.symmetric_percent);
+                    q.quality.min_scaled_jacobian, q.hausdorff->symmetric_percent);
       quad_text = text;
     } catch (const std::exception& e) {
       quad_text = "REFUSED: " + rq::test::first_line(e.what(), 110);

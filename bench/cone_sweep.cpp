@@ -62,7 +62,7 @@ void run_case(const Case& c, int faces, Tally& tally, const std::string& dump) {
     ++tally.valid;
     std::printf("| %s | %s | valid | %ld quads, %zu singular, min SJ %.3f, Hausdorff %.2f %% | %.2f |\n", c.name.c_str(),
                 size.c_str(), static_cast<long>(result.quads.Q.rows()), result.quads.singular_vertices.size(),
-                result.quality.min_scaled_jacobian, result.hausdorff.symmetric_percent, seconds);
+                result.quality.min_scaled_jacobian, result.hausdorff->symmetric_percent, seconds);
   } else {
     bool flatten_ok = true;
     try {

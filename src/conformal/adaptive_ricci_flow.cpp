@@ -60,6 +60,7 @@ AdaptiveConeMetric adaptive_ricci_flow(const Eigen::MatrixXd& V, const Eigen::Ma
   RicciFlowOptions unchecked = options;
   unchecked.check_degenerate = false;
   for (;; ++out.refinement_rounds) {
+    if (out.refinement_rounds > 0) unchecked.initial_u = {};   // a start is for the input triangulation only
     const Mesh mesh(static_cast<int>(out.mesh.V.rows()), out.mesh.F);
     const VertexData<double> targets = flow_targets(mesh, cone_targets);
     std::vector<Corner> flattened;

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "ricciquad/conformal/conformal_energy.h"
@@ -191,10 +192,10 @@ class NewtonFlow {
   int factorizations_ = 0;
 };
 
-/// Newton iterations from u = 0 to the tolerance; the flow's statistics in `out`.
-FlowState run_flow(NewtonFlow& newton, const RicciFlowOptions& options, ConeMetric& out) {
+/// Newton iterations from u0 to the tolerance; the flow's statistics in `out`.
+FlowState run_flow(NewtonFlow& newton, const RicciFlowOptions& options, ConeMetric& out, Eigen::VectorXd u0) {
   const auto start = std::chrono::steady_clock::now();
-  FlowState s = newton.state(Eigen::VectorXd::Zero(newton.mesh().nVertices()));
+  FlowState s = newton.state(std::move(u0));
   out.residual_history.push_back(s.residual);
   while (s.residual > options.tolerance) {
     if (out.iterations == options.max_iterations)
@@ -215,16 +216,39 @@ FlowState run_flow(NewtonFlow& newton, const RicciFlowOptions& options, ConeMetr
   return s;
 }
 
+/// RicciFlowOptions::initial_u as a start: one value per vertex, 0 at the gauge vertices.
+Eigen::VectorXd warm_start(const Mesh& mesh, const RicciFlowOptions& options, const std::vector<int>& gauge) {
+  if (static_cast<int>(options.initial_u.size()) != mesh.nVertices())
+    throw InputError("conformal: the initial log scales have " + std::to_string(options.initial_u.size()) +
+                     " values for " + std::to_string(mesh.nVertices()) + " vertices; give one per vertex");
+  Eigen::VectorXd u0(mesh.nVertices());
+  for (int v = 0; v < mesh.nVertices(); ++v) u0[v] = options.initial_u[v];
+  for (int g : gauge) u0[g] = 0;
+  if (!u0.allFinite()) throw InputError("conformal: the initial log scales are not all finite");
+  return u0;
+}
+
 }  // namespace
 
 ConeMetric ricci_flow(const Mesh& mesh, const EdgeData<double>& initial_lengths,
                       const VertexData<double>& target_angles, const RicciFlowOptions& options) {
-  NewtonFlow newton(mesh, initial_lengths, target_angles, checked_gauge_vertices(mesh, initial_lengths, target_angles),
-                    options.solver, nullptr);
+  const std::vector<int> gauge = checked_gauge_vertices(mesh, initial_lengths, target_angles);
   ConeMetric out;
-  FlowState s = run_flow(newton, options, out);
-  if (options.check_degenerate) require_nondegenerate_triangles(mesh, s.angles, target_angles);
-  out.lengths = std::move(s.lengths);
+  auto flow_from = [&](Eigen::VectorXd u0) {
+    NewtonFlow newton(mesh, initial_lengths, target_angles, gauge, options.solver, nullptr);
+    out = ConeMetric{};
+    return run_flow(newton, options, out, std::move(u0));
+  };
+  std::optional<FlowState> s;
+  if (options.initial_u.size() > 0) {
+    try {
+      s = flow_from(warm_start(mesh, options, gauge));
+    } catch (const NumericalError&) {   // retried from u = 0 below, as without a start
+    }
+  }
+  if (!s) s = flow_from(Eigen::VectorXd::Zero(mesh.nVertices()));
+  if (options.check_degenerate) require_nondegenerate_triangles(mesh, s->angles, target_angles);
+  out.lengths = std::move(s->lengths);
   return out;
 }
 
@@ -233,7 +257,7 @@ DelaunayConeMetric delaunay_ricci_flow(const Mesh& mesh, const EdgeData<double>&
   DelaunayConeMetric out;
   NewtonFlow newton(mesh, initial_lengths, target_angles, checked_gauge_vertices(mesh, initial_lengths, target_angles),
                     options.solver, &out.history);
-  FlowState s = run_flow(newton, options, out.metric);
+  FlowState s = run_flow(newton, options, out.metric, Eigen::VectorXd::Zero(mesh.nVertices()));
   out.mesh = newton.mesh();
   out.base_lengths = newton.base_lengths();
   out.metric.flips = static_cast<int>(out.history.flips.size());

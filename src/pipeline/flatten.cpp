@@ -58,6 +58,7 @@ FlattenResult flatten_remeshed(const LoadedInput& input, const ConeSpec& spec, F
   const double length = options.remesh.length ? *options.remesh.length : mean_edge_length(input.V, input.F);
   const RemeshedInput remeshed = remesh_input(input, spec, length, options.progress);
   options.remesh = {};
+  options.initial_u = {};   // of the input's vertices, not the remeshed ones
   FlattenResult r = flatten(remeshed.input, remeshed.cones, options);
   r.remesh = remeshed.summary;
   r.input = topology(Mesh(static_cast<int>(input.V.rows()), input.F), input.V);   // of the file's mesh
@@ -116,6 +117,7 @@ FlattenResult flatten(const LoadedInput& input, const ConeSpec& spec, const Flat
   RicciFlowOptions flow;
   flow.tolerance = options.flow_tolerance;
   flow.progress = progress;
+  flow.initial_u = options.initial_u;
   AdaptiveConeMetric adaptive = adaptive_ricci_flow(input.V, input.F, cone_targets, flow);
   r.refinement_vertices = static_cast<int>(adaptive.mesh.V.rows() - input.V.rows());
   r.refinement_rounds = adaptive.refinement_rounds;

@@ -228,15 +228,24 @@ QuadResult quad_pipeline(const LoadedInput& input, const ConeSpec& cones, const 
                    "x in length to " + std::to_string(r.quads.Q.rows()) + " quads");
 
   r.transitions = grid_transitions(r.quads);   // a broken integer grid is a bug of the extractor
-  if (progress) progress("metrics: topology and Hausdorff distance of " + std::to_string(r.quads.Q.rows()) + " quads");
+  if (progress) progress("metrics: topology" + std::string(options.hausdorff ? " and Hausdorff distance" : "") + " of " +
+                         std::to_string(r.quads.Q.rows()) + " quads");
   r.topology = quad_topology(r.quads.V, r.quads.Q);
-  r.hausdorff = hausdorff_distance(r.quads.V, r.quads.Q, input.V, input.F);
   clock.done("metrics");
 
   r.total_seconds = r.flat.total_seconds + clock.total();
+  if (options.hausdorff) measure_hausdorff(r, input);
   require_valid_quad_mesh(r);
   r.quad_cad_surface = quad_cad_surfaces(r.quads, input);
   return r;
+}
+
+void measure_hausdorff(QuadResult& r, const LoadedInput& input) {
+  if (r.hausdorff) return;
+  StageClock clock(r.seconds);
+  r.hausdorff = hausdorff_distance(r.quads.V, r.quads.Q, input.V, input.F);
+  clock.done("metrics");   // added to the metrics stage's seconds
+  r.total_seconds += clock.total();
 }
 
 void require_valid_quad_mesh(const QuadResult& r) {

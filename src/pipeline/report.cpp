@@ -170,12 +170,13 @@ std::string quad_report_json(const QuadResult& r) {
                         {"below_target_before", r.untangling.below_target_before},
                         {"below_target_after", r.untangling.below_target_after},
                         {"moved_vertices", r.untangling.moved_vertices}};
-  const Hausdorff& h = r.hausdorff;
-  report["hausdorff"] = {{"one_sided_to_input", h.a_to_b},
-                         {"one_sided_from_input", h.b_to_a},
-                         {"symmetric", h.symmetric},
-                         {"percent_of_diagonal", h.symmetric_percent},
-                         {"diagonal", h.diagonal_b}};
+  report["hausdorff"] = nullptr;   // not measured (QuadOptions::hausdorff)
+  if (const std::optional<Hausdorff>& h = r.hausdorff)
+    report["hausdorff"] = {{"one_sided_to_input", h->a_to_b},
+                           {"one_sided_from_input", h->b_to_a},
+                           {"symmetric", h->symmetric},
+                           {"percent_of_diagonal", h->symmetric_percent},
+                           {"diagonal", h->diagonal_b}};
   report["seconds"] = seconds_json(r.seconds, r.total_seconds);
   require_finite_json(report, "report");
   return report.dump(2);
@@ -190,9 +191,10 @@ std::string quad_summary_text(const QuadResult& r) {
       << (r.quantization.proven_optimal ? ", proven optimal" : ", not proven optimal") << "\n"
       << "quad mesh: " << r.quads.Q.rows() << " quads, " << r.topology.vertices << " vertices, "
       << r.quads.singular_vertices.size() << " singular; scaled Jacobian min " << r.quality.min_scaled_jacobian
-      << " mean " << r.quality.mean_scaled_jacobian << "; Hausdorff " << r.hausdorff.symmetric_percent
-      << "% of the diagonal\n"
-      << "total " << r.total_seconds << " s\n";
+      << " mean " << r.quality.mean_scaled_jacobian << "; Hausdorff ";
+  if (r.hausdorff) out << r.hausdorff->symmetric_percent << "% of the diagonal\n";
+  else out << "not measured\n";
+  out << "total " << r.total_seconds << " s\n";
   return out.str();
 }
 

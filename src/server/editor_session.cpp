@@ -36,6 +36,13 @@ nlohmann::json holonomy_json(const FlattenResult& flat) {
           {"alignment_error_after", flat.holonomy_after.max_alignment_error}};
 }
 
+/// The stages' wall times as {stage: seconds} (the report's `seconds` without its total).
+nlohmann::json stage_seconds_json(const std::vector<std::pair<std::string, double>>& seconds) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [stage, s] : seconds) out[stage] = s;
+  return out;
+}
+
 /// `object` as JSON text with "scene": scene_json(scene) spliced in as its last member (the scene
 /// is large and already JSON text: it is not parsed again).
 std::string with_scene(const nlohmann::json& object, const Scene& scene) {
@@ -77,15 +84,20 @@ QuadOptions EditorSession::quad_options(const ProgressSink& progress) const {
   options.faces = settings_.faces;
   options.flatten.auto_cones = settings_.auto_cones;
   options.flatten.progress = progress;
+  options.flatten.initial_u = warm_start_;
+  options.hausdorff = false;   // measured for an exported report only (report_text)
   return options;
 }
 
-const QuadResult& EditorSession::result_for(const ConeSpec& spec, const ProgressSink& progress) {
+QuadResult& EditorSession::result_for(const ConeSpec& spec, const ProgressSink& progress) {
   const std::string key = cone_spec_json(spec);
   if (last_ && key == last_key_) return *last_;
   last_.reset();   // a failure below must not leave the previous result under the new key
   last_ = quad_pipeline(input_, spec, quad_options(progress));
   last_key_ = key;
+  const FlattenResult& flat = last_->flat;
+  const bool on_input = flat.refinement_vertices == 0 && flat.retriangulation.ricci.flips.empty();
+  warm_start_ = on_input ? flat.metric.u : VertexData<double>{};
   return *last_;
 }
 
@@ -98,7 +110,8 @@ std::string EditorSession::compute_json(const ConeSpec& spec, const ProgressSink
                           {"gauss_bonnet", gauss_bonnet_json(r.flat.gauss_bonnet)},
                           {"holonomy", holonomy_json(r.flat)},
                           {"summary", quad_summary_text(r)},
-                          {"seconds", r.total_seconds}};
+                          {"seconds", r.total_seconds},
+                          {"stages", stage_seconds_json(r.seconds)}};
   return with_scene(reply, scene_of(r));
 }
 
@@ -126,7 +139,9 @@ std::string EditorSession::mesh_file_text(const ConeSpec& spec, const std::strin
 }
 
 std::string EditorSession::report_text(const ConeSpec& spec, const ProgressSink& progress) {
-  return quad_report_json(result_for(spec, progress)) + "\n";
+  QuadResult& result = result_for(spec, progress);
+  measure_hausdorff(result, input_);
+  return quad_report_json(result) + "\n";
 }
 
 std::string EditorSession::stem() const { return std::filesystem::path(input_path_).stem().string(); }

@@ -36,8 +36,9 @@ class EditorSession {
 
   /// The quad pipeline on `spec` (cached: the same spec is not recomputed) as {"ok": true, "quads",
   /// "singular", "cones", "gauss_bonnet", "holonomy" (before and after the seamless deformation),
-  /// "summary", "seconds", "scene"}. `progress` receives the
-  /// stages. Throws InputError or NumericalError when a stage refuses.
+  /// "summary", "seconds", "stages" (seconds per stage), "scene"}. Per edit the Ricci flow starts
+  /// from the previous edit's metric and the Hausdorff distance is not measured (design §16).
+  /// `progress` receives the stages. Throws InputError or NumericalError when a stage refuses.
   std::string compute_json(const ConeSpec& spec, const ProgressSink& progress);
 
   /// Automatic cones (place_cones at the settings' target size) as {"ok": true, "cones"}.
@@ -52,7 +53,8 @@ class EditorSession {
   /// ".ply", ".msh", ".vtk", ".vtu" or ".inp"), through the library's writer.
   std::string mesh_file_text(const ConeSpec& spec, const std::string& extension, const ProgressSink& progress);
 
-  /// The JSON report of `spec`'s quad mesh (quad_report_json; computed unless cached).
+  /// The JSON report of `spec`'s quad mesh (quad_report_json; computed unless cached), with the
+  /// Hausdorff distance measured now when it was not yet (measure_hausdorff).
   std::string report_text(const ConeSpec& spec, const ProgressSink& progress);
 
   /// The served file's name without folder and extension, for download names.
@@ -62,7 +64,7 @@ class EditorSession {
   bool from_domain() const { return input_.from_domain; }
 
  private:
-  const QuadResult& result_for(const ConeSpec& spec, const ProgressSink& progress);
+  QuadResult& result_for(const ConeSpec& spec, const ProgressSink& progress);
   ConeSpec automatic_cones() const;   // place_cones at the settings' target size (served vertices)
   QuadOptions quad_options(const ProgressSink& progress) const;
 
@@ -73,6 +75,9 @@ class EditorSession {
   ConeSet initial_;
   std::string last_key_;
   std::optional<QuadResult> last_;
+  /// The last metric's log scales when it lives on the input triangulation (no refinement or
+  /// flips): the next edit's Ricci flow starts there. Empty: from u = 0.
+  VertexData<double> warm_start_;
 };
 
 }  // namespace rq::server

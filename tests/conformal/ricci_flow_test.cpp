@@ -157,6 +157,28 @@ TEST(RicciFlow, MismatchedSizesAndBadLengthsAreInputErrors) {
   EXPECT_THROW(ricci_flow(m, l0, regular_targets(m)), InputError);
 }
 
+// The energy is convex with one minimiser in the gauge (design §5): from the metric of nearby
+// cones (an editor's previous edit) Newton reaches the same u as from 0, in fewer iterations.
+TEST(RicciFlow, WarmStartFromNearbyConesGivesTheSameMetric) {
+  const TriangleArrays g = cube_surface(10, true);
+  const Mesh m(static_cast<int>(g.V.rows()), g.F);
+  const EdgeData<double> l0 = edge_lengths(m, g.V);
+  VertexData<double> before = regular_targets(m), after = regular_targets(m);
+  const std::vector<int> corners = cube_corners(g.V);
+  for (int c : corners) before[c] = after[c] = 3 * M_PI / 2;
+  const int moved = m.head(m.halfedge(Vertex{corners[0]})).idx;   // the first cone moved to a neighbour
+  std::swap(after[corners[0]], after[moved]);
+  RicciFlowOptions warm;
+  warm.initial_u = ricci_flow(m, l0, before).u;
+  warm.initial_u[0] += 0.3;   // the gauge vertex's start is ignored (it stays at 0)
+  const ConeMetric cold = ricci_flow(m, l0, after), hot = ricci_flow(m, l0, after, warm);
+  EXPECT_LT(hot.iterations, cold.iterations);
+  EXPECT_LE(hot.max_angle_error, 1e-10);
+  for (int v = 0; v < m.nVertices(); ++v) EXPECT_NEAR(hot.u[v], cold.u[v], 1e-8) << "vertex " << v;
+  warm.initial_u = VertexData<double>(3, 0.0);
+  EXPECT_THROW(ricci_flow(m, l0, after, warm), InputError);
+}
+
 TEST(RicciFlow, TooFewIterationsIsNumericalError) {
   const TriangleArrays g = cube_surface(6, true);
   const Mesh m(static_cast<int>(g.V.rows()), g.F);

@@ -15,6 +15,11 @@ struct RicciFlowOptions {
   ProgressSink progress;
   LinearSolver solver = LinearSolver::Auto;   // Newton system backend (sparse_cholesky.h)
   bool check_degenerate = true;   // false: return a converged metric even with degenerate triangles
+  /// ricci_flow only: log scales to start Newton from instead of u = 0, one per vertex (e.g. the
+  /// previous metric of an edit on the same triangulation; gauge vertices start at 0). The energy
+  /// is convex with a unique minimiser in the gauge (design §5), so the metric is the same up to
+  /// `tolerance`; a start that does not converge is retried from u = 0. Empty: from u = 0.
+  VertexData<double> initial_u;
 };
 
 /// Tolerance on Gauss–Bonnet: |Σ curvature of the targets − 2π·χ| per connected component.

@@ -33,6 +33,11 @@ struct FlattenOptions {
   /// --remesh: flatten remeshes the input first (remesh_input) to `remesh.length`, by default
   /// the input's mean edge length (the quad pipeline sets half its quad edge).
   RemeshRequest remesh;
+  /// Log scales per input vertex to start the Ricci flow on the input triangulation from
+  /// (RicciFlowOptions::initial_u; the editor passes its previous edit's metric.u when that one
+  /// needed no refinement or flips). The metric is the same up to flow_tolerance. Not used with
+  /// remesh, refinement or flips. Empty: from u = 0.
+  VertexData<double> initial_u;
 };
 
 /// Quad edge length in input units for about `quads` quads on the triangles V, F:

@@ -2,6 +2,7 @@
 // extraction → metrics, refusing a quad mesh that is not conforming or has inverted quads.
 #pragma once
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -31,6 +32,10 @@ struct QuadOptions {
   double size = 0;   // --size: quad edge length in input units (0 = not given)
   int faces = 0;     // --faces: approximate quad count (0 = not given)
   FlattenOptions flatten;   // layout must be "seamless"; its progress sink reports every stage
+  /// Measure the Hausdorff distance to the input (hausdorff_distance, part of the metrics
+  /// stage). It is a figure of the report, not of the mesh: the editor skips it per edit and
+  /// measures it (measure_hausdorff) when a report is exported.
+  bool hausdorff = true;
 };
 
 /// Everything the quad pipeline computed.
@@ -45,7 +50,7 @@ struct QuadResult {
   std::vector<GridTransition> transitions;
   QuadQuality quality;            // signed against the input surface normal at each quad
   QuadTopology topology;
-  Hausdorff hausdorff;            // A = quad mesh, B = input surface
+  std::optional<Hausdorff> hausdorff;   // A = quad mesh, B = input surface; empty: not measured
   /// The quad edge was divided by this to unfold the quads (1, √2 or 2: kDensityRaises).
   double density_raise = 1;
   int inverted_at_requested_size = 0;   // folded quads as extracted at the requested size
@@ -64,7 +69,7 @@ double uv_scale(const Eigen::MatrixXd& uv, double surface);
 
 /// Runs flatten (seamless), trace_skeleton, quantize_skeleton with the target size from
 /// `options` (size·uv_scale, target_size_for_faces, or default_target_size), extract_quads,
-/// quad_topology, quad_quality and hausdorff_distance to the input, then
+/// quad_topology, quad_quality and (unless options.hausdorff is false) measure_hausdorff, then
 /// require_valid_quad_mesh. Folded quads are first unfolded by untangle_quads; while some stay
 /// inverted it quantizes, extracts and untangles again with the
 /// quad edge divided by the next of kDensityRaises (a warning gives the new count); when the
@@ -73,6 +78,10 @@ double uv_scale(const Eigen::MatrixXd& uv, double surface);
 /// face count, or a size giving more than kMaxQuads quads), NumericalError when the skeleton
 /// is not all rectangles or a stage fails.
 QuadResult quad_pipeline(const LoadedInput& input, const ConeSpec& cones, const QuadOptions& options = {});
+
+/// Measures result.hausdorff (hausdorff_distance from the quad mesh to the input surface) unless
+/// it is already measured, adding its time to the "metrics" seconds and the total.
+void measure_hausdorff(QuadResult& result, const LoadedInput& input);
 
 /// The CAD surface tag of each quad of a CAD input (empty when `input` is not CAD): that of the
 /// input triangle nearest to the quad's centre (the mean of its four vertices). Quads are not
