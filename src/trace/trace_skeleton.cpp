@@ -162,6 +162,10 @@ Skeleton trace_skeleton(const SeamlessMap& map, const VertexData<int>& valence, 
   const Mesh& mesh = map.mesh;
   const Layout& seamless_uv = map.layout;
   require_sizes(mesh, seamless_uv, map.cut, valence);
+  if (static_cast<int>(map.quarter_turns.size()) != mesh.nHalfedges())
+    throw InputError("trace: the seamless map has " + std::to_string(map.quarter_turns.size()) +
+                     " halfedge transitions but the mesh has " + std::to_string(mesh.nHalfedges()) +
+                     " halfedges; build it with seamless_map()");
   TraceInput in{mesh, seamless_uv.uv, map.cut, map.quarter_turns, valence};
   Skeleton skeleton = trace_once(in, seamless_uv, options);
   if (skeleton.all_rectangles) return skeleton;

@@ -413,6 +413,9 @@ TEST(TraceSkeleton, RejectsMismatchedInputsAndNonSeamlessMaps) {
   SeamlessCase c = test::cell_domain(2, 2, 2, [](int, int) { return true; });
   VertexData<int> short_valence(3, 4);
   EXPECT_THROW(trace_skeleton(map_of(c), short_valence), InputError);
+  SeamlessMap no_transitions = map_of(c);
+  no_transitions.quarter_turns = HalfedgeData<int>(2, 0);
+  EXPECT_THROW(trace_skeleton(no_transitions, c.valence), InputError);
   c.valence[0] = 2;   // a corner of angle π/2 declared straight
   EXPECT_THROW(trace_skeleton(map_of(c), c.valence), NumericalError);
   c.valence[0] = 1;
