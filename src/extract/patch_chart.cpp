@@ -7,6 +7,8 @@
 #include <deque>
 #include <unordered_map>
 
+#include "ricciquad/trace/robust_predicates.h"
+
 namespace rq {
 namespace {
 
@@ -145,21 +147,27 @@ PatchChart develop_patch(const Mesh& mesh, const CornerData<Eigen::Vector2d>& uv
 
 namespace {
 
-/// The developed faces holding p (barycentric coordinates ≥ −1e-9, round-off on shared edges),
-/// as surface points with their coordinates clamped, and each one's smallest coordinate.
+/// The developed faces holding p, as surface points with their coordinates clamped, and each
+/// one's smallest coordinate: those whose closed triangle holds p exactly (orient2d), or, when
+/// none does, those within barycentric coordinates ≥ −1e-9 (a point just outside the development).
 std::vector<std::pair<SurfacePoint, double>> faces_holding(const Mesh& mesh, const PatchChart& chart,
                                                            const PatchFrame& frame, const Eigen::Vector2d& p) {
   const std::array<int, 4> r = bucket_range(chart, frame, p, p);
-  std::vector<std::pair<SurfacePoint, double>> found;
+  std::vector<std::pair<SurfacePoint, double>> exact, near;
   for (int i : chart.buckets[static_cast<std::size_t>(r[2] * chart.cells + r[0])]) {
     const auto& t = chart.corners[static_cast<std::size_t>(i)];
     const Eigen::Vector3d bary = barycentric(t[0], t[1], t[2], p);
     if (!bary.allFinite() || !(bary.minCoeff() > -1e-9)) continue;
     const int f = chart.faces[static_cast<std::size_t>(i)];
     const Eigen::Vector3d clamped = bary.cwiseMax(0.0) / bary.cwiseMax(0.0).sum();
-    found.emplace_back(face_point(f, face_vertex_indices(mesh, f), clamped), bary.minCoeff());
+    // Exact containment (closed triangle, Shewchuk's orient2d): every point of the developed
+    // faces' union is in one of them, so the tolerance only serves points the development misses.
+    const int o = orient2d(t[0], t[1], t[2]);
+    const bool inside = o != 0 && orient2d(t[0], t[1], p) * o >= 0 && orient2d(t[1], t[2], p) * o >= 0 &&
+                        orient2d(t[2], t[0], p) * o >= 0;
+    (inside ? exact : near).emplace_back(face_point(f, face_vertex_indices(mesh, f), clamped), bary.minCoeff());
   }
-  return found;
+  return exact.empty() ? near : exact;
 }
 
 }  // namespace

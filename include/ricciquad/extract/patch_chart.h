@@ -39,7 +39,8 @@ PatchChart develop_patch(const Mesh& mesh, const CornerData<Eigen::Vector2d>& uv
                          double inset, const VertexData<char>& cone);
 
 /// The surface point at patch-frame position p (inside the shrunk rectangle), or nothing when
-/// no developed face holds it.
+/// no developed face holds it. Containment is decided exactly (orient2d on the developed
+/// corners); only a point no face holds exactly is taken from a face within −1e-9 barycentric.
 std::optional<SurfacePoint> locate_in_patch(const Mesh& mesh, const PatchChart& chart, const PatchFrame& frame,
                                             const Eigen::Vector2d& p);
 
