@@ -73,7 +73,8 @@ double timed_fresh_run(const rq::LoadedInput& input, const ConeSpec& spec) {
   try {
     const rq::QuadResult r = rq::quad_pipeline(input, spec);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("  %-22s wall %.3f s  quads %d |", "  fresh quad_pipeline", wall, static_cast<int>(r.quads.Q.rows()));
+    std::printf("  %-22s wall %.3f s  quads %d  flow/seamless iterations %d/%d |", "  fresh quad_pipeline", wall,
+                static_cast<int>(r.quads.Q.rows()), r.flat.metric.iterations, r.flat.seamless_metric.iterations);
     print_stages(nlohmann::json::parse(rq::quad_report_json(r))["seconds"]);
     return wall;
   } catch (const rq::Error& e) {
@@ -96,7 +97,10 @@ double timed_compute(rq::server::EditorSession& session, const ConeSpec& spec, c
     return wall;
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("  %-22s wall %.3f s  quads %d |", edit, wall, reply["quads"].get<int>());
+  // The Newton iterations from the report, outside the timing (it measures the Hausdorff distance).
+  const nlohmann::json report = nlohmann::json::parse(session.report_text(spec, {}));
+  std::printf("  %-22s wall %.3f s  quads %d  flow/seamless iterations %d/%d |", edit, wall, reply["quads"].get<int>(),
+              report["conformal"]["iterations"].get<int>(), report["seamless"]["iterations"].get<int>());
   print_stages(reply["stages"]);
   return wall;
 }

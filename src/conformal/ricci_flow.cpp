@@ -139,6 +139,13 @@ class NewtonFlow {
     if (s.version != version_) s = state(s.u);
   }
 
+  /// The energy at s, which must belong to the current triangulation; with flips it includes
+  /// flip_invariant_offset.
+  double energy(const FlowState& s) const {
+    return conformal_energy(mesh_, s.lengths, s.angles, targets_, s.u) +
+           (history_ ? flip_invariant_offset(mesh_, lengths0_) : 0);
+  }
+
   int factorizations() const { return factorizations_; }
   const Mesh& mesh() const { return mesh_; }
   const EdgeData<double>& base_lengths() const { return lengths0_; }
@@ -169,12 +176,6 @@ class NewtonFlow {
   /// Newton direction H⁻¹(Θ − Θ̂) with the current factorization; gauge vertices stay fixed.
   Eigen::VectorXd direction(const FlowState& s) const {
     return solver_->solve(-s.gradient);
-  }
-  /// The energy at s, which must belong to the current triangulation; with flips it includes
-  /// flip_invariant_offset.
-  double energy(const FlowState& s) const {
-    return conformal_energy(mesh_, s.lengths, s.angles, targets_, s.u) +
-           (history_ ? flip_invariant_offset(mesh_, lengths0_) : 0);
   }
 
   Mesh mesh_;
@@ -217,7 +218,7 @@ FlowState run_flow(NewtonFlow& newton, const RicciFlowOptions& options, ConeMetr
 }
 
 /// RicciFlowOptions::initial_u as a start: one value per vertex, 0 at the gauge vertices.
-Eigen::VectorXd warm_start(const Mesh& mesh, const RicciFlowOptions& options, const std::vector<int>& gauge) {
+Eigen::VectorXd initial_scales(const Mesh& mesh, const RicciFlowOptions& options, const std::vector<int>& gauge) {
   if (static_cast<int>(options.initial_u.size()) != mesh.nVertices())
     throw InputError("conformal: the initial log scales have " + std::to_string(options.initial_u.size()) +
                      " values for " + std::to_string(mesh.nVertices()) + " vertices; give one per vertex");
@@ -228,25 +229,36 @@ Eigen::VectorXd warm_start(const Mesh& mesh, const RicciFlowOptions& options, co
   return u0;
 }
 
+/// Where Newton starts: initial_u when its energy is below that of u = 0, else u = 0. The
+/// damped Newton phase is bounded by the energy above the minimum, and a metric made for cones
+/// elsewhere can be a worse start than none (its log singularities sit at the old cones).
+Eigen::VectorXd flow_start(NewtonFlow& newton, const RicciFlowOptions& options, const std::vector<int>& gauge) {
+  Eigen::VectorXd zero = Eigen::VectorXd::Zero(newton.mesh().nVertices());
+  Eigen::VectorXd warm = initial_scales(newton.mesh(), options, gauge);
+  const double warm_energy = newton.energy(newton.state(warm)), zero_energy = newton.energy(newton.state(zero));
+  return warm_energy < zero_energy ? warm : zero;
+}
+
 }  // namespace
 
 ConeMetric ricci_flow(const Mesh& mesh, const EdgeData<double>& initial_lengths,
                       const VertexData<double>& target_angles, const RicciFlowOptions& options) {
   const std::vector<int> gauge = checked_gauge_vertices(mesh, initial_lengths, target_angles);
   ConeMetric out;
-  auto flow_from = [&](Eigen::VectorXd u0) {
+  auto flow_from = [&](bool warm) {
     NewtonFlow newton(mesh, initial_lengths, target_angles, gauge, options.solver, nullptr);
+    Eigen::VectorXd u0 = warm ? flow_start(newton, options, gauge) : Eigen::VectorXd::Zero(mesh.nVertices());
     out = ConeMetric{};
     return run_flow(newton, options, out, std::move(u0));
   };
   std::optional<FlowState> s;
   if (options.initial_u.size() > 0) {
     try {
-      s = flow_from(warm_start(mesh, options, gauge));
+      s = flow_from(true);
     } catch (const NumericalError&) {   // retried from u = 0 below, as without a start
     }
   }
-  if (!s) s = flow_from(Eigen::VectorXd::Zero(mesh.nVertices()));
+  if (!s) s = flow_from(false);
   if (options.check_degenerate) require_nondegenerate_triangles(mesh, s->angles, target_angles);
   out.lengths = std::move(s->lengths);
   return out;

@@ -16,9 +16,10 @@ struct RicciFlowOptions {
   LinearSolver solver = LinearSolver::Auto;   // Newton system backend (sparse_cholesky.h)
   bool check_degenerate = true;   // false: return a converged metric even with degenerate triangles
   /// ricci_flow only: log scales to start Newton from instead of u = 0, one per vertex (e.g. the
-  /// previous metric of an edit on the same triangulation; gauge vertices start at 0). The energy
-  /// is convex with a unique minimiser in the gauge (design §5), so the metric is the same up to
-  /// `tolerance`; a start that does not converge is retried from u = 0. Empty: from u = 0.
+  /// previous metric of an edit on the same triangulation; gauge vertices start at 0), taken when
+  /// its energy is below u = 0's. The energy is convex with a unique minimiser in the gauge
+  /// (design §5), so the metric is the same up to `tolerance`; a start that does not converge is
+  /// retried from u = 0. Empty: from u = 0. Throws InputError unless one finite value per vertex.
   VertexData<double> initial_u;
 };
 
