@@ -229,9 +229,10 @@ Eigen::VectorXd initial_scales(const Mesh& mesh, const RicciFlowOptions& options
   return u0;
 }
 
-/// Where Newton starts: initial_u when its energy is below that of u = 0, else u = 0. The
-/// damped Newton phase is bounded by the energy above the minimum, and a metric made for cones
-/// elsewhere can be a worse start than none (its log singularities sit at the old cones).
+/// Where Newton starts: initial_u when its energy is below that of u = 0, else u = 0. A
+/// heuristic: for self-concordant energies the damped Newton steps are bounded by the energy
+/// above the minimum, and a metric made for cones elsewhere can be a worse start than none (its
+/// log singularities sit at the old cones; bench/RESULTS.md, "Editor edits").
 Eigen::VectorXd flow_start(NewtonFlow& newton, const RicciFlowOptions& options, const std::vector<int>& gauge) {
   Eigen::VectorXd zero = Eigen::VectorXd::Zero(newton.mesh().nVertices());
   Eigen::VectorXd warm = initial_scales(newton.mesh(), options, gauge);
