@@ -14,7 +14,7 @@ SeamlessMap seamless_map(Mesh mesh, CutGraph cut, Layout layout, const Holonomy&
   if (static_cast<int>(layout.uv.size()) != mesh.nCorners())
     throw InputError("seamless map: the layout has " + std::to_string(layout.uv.size()) + " corners but the mesh has " +
                      std::to_string(mesh.nCorners()));
-  SeamlessMap map{std::move(mesh), std::move(cut), std::move(layout), {}};
+  SeamlessMap map{std::move(mesh), std::move(cut), std::move(layout), {}, {}};
   const Mesh& m = map.mesh;
   map.quarter_turns = HalfedgeData<int>(static_cast<std::size_t>(m.nHalfedges()), 0);
   std::vector<char> assigned(static_cast<std::size_t>(m.nEdges()), 0);

@@ -44,12 +44,23 @@ struct Cone {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
 };
 
+/// The valence of one sector of a vertex on a feature curve (feature_edges.h): the sector's
+/// corners sum to valence·π/2 in the seamless map, so the curve turns there by a multiple of π/2.
+struct SectorValence {
+  int vertex = -1;
+  int after = -1;    // Sector::after: the far end of the edge on the sector's clockwise side
+  int valence = 2;   // ≥ 1
+};
+
 /// Every prescribed singular vertex and the target angle sum valence·π/2 at every vertex
 /// (2π inside and π on the boundary where nothing is prescribed).
 struct ConeSet {
   std::vector<Cone> cones;            // sorted by vertex
   VertexData<int> valence;            // 4 inside, 2 on the boundary unless prescribed
   VertexData<double> target_angle;    // valence·π/2
+  /// At every vertex on a feature curve, one entry per sector (feature_sectors order), whose
+  /// valences sum to the vertex's; sorted by vertex. Empty without features.
+  std::vector<SectorValence> sectors;
 };
 
 /// Boundary corners read off the geometry ("corners": "auto"): a boundary vertex whose interior

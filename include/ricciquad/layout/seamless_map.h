@@ -17,6 +17,9 @@ struct SeamlessMap {
   /// chart of face(h) to the chart of face(twin(h)); 0 across edges that are not cut and on
   /// boundary halfedges. quarter_turns[twin(h)] = (4 − quarter_turns[h]) mod 4.
   HalfedgeData<int> quarter_turns;
+  /// Per edge of `mesh`, 1 on a feature curve (feature_edges.h): an iso-line of the map that
+  /// the skeleton must contain. Empty when the input has no features.
+  EdgeData<char> feature;
 };
 
 /// Largest distance (radians) of a cut segment's rotation to k·π/2 that seamless_map accepts.
