@@ -254,7 +254,15 @@ QuadMesh extract_quads(const SeamlessMap& map, const Eigen::MatrixXd& V, const S
       for (int i = 0; i < a; ++i) quads.emplace_back(at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
     out.grids.push_back({p, a, b, std::move(id)});
   }
+  for (int a = 0; a < static_cast<int>(skeleton.arcs.size()); ++a)
+    if (skeleton.arcs[static_cast<std::size_t>(a)].kind == ArcKind::Feature)
+      out.feature_vertices.insert(out.feature_vertices.end(), arc_ids[static_cast<std::size_t>(a)].begin(),
+                                  arc_ids[static_cast<std::size_t>(a)].end());
   const std::vector<int> index = glue_vertices(pool, glued, out.singular_vertices);
+  for (int& v : out.feature_vertices) v = index[static_cast<std::size_t>(v)];
+  std::sort(out.feature_vertices.begin(), out.feature_vertices.end());
+  out.feature_vertices.erase(std::unique(out.feature_vertices.begin(), out.feature_vertices.end()),
+                             out.feature_vertices.end());
   out.V.resize(static_cast<Eigen::Index>(pool.positions.size()), 3);
   for (std::size_t v = 0; v < pool.positions.size(); ++v) out.V.row(static_cast<Eigen::Index>(v)) = pool.positions[v].transpose();
   out.points = std::move(pool.points);

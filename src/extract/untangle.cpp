@@ -44,7 +44,7 @@ Eigen::Vector3d barycentric_3d(const Eigen::Vector3d& x, const Eigen::Vector3d& 
 struct QuadStar {
   std::vector<std::vector<int>> quads;       // per vertex: its quads
   std::vector<std::vector<int>> neighbours;  // per vertex: its edge neighbours
-  std::vector<char> fixed;                   // singular or on the quad mesh's boundary (an edge of one quad)
+  std::vector<char> fixed;                   // singular, on a feature arc, or on the quad mesh's boundary (an edge of one quad)
 };
 
 QuadStar quad_star(const QuadMesh& m) {
@@ -61,6 +61,7 @@ QuadStar quad_star(const QuadMesh& m) {
     if (edges.count(g) == 1) s.fixed[static_cast<std::size_t>(a)] = s.fixed[static_cast<std::size_t>(b)] = 1;
   }
   for (int v : m.singular_vertices) s.fixed[static_cast<std::size_t>(v)] = 1;
+  for (int v : m.feature_vertices) s.fixed[static_cast<std::size_t>(v)] = 1;
   return s;
 }
 

@@ -165,9 +165,21 @@ std::vector<char> collapsible_arcs(const Skeleton& skeleton, double target_size)
     }
     return false;
   };
+  // A patch at a feature never collapses: gluing its sides would move quad vertices off it.
+  auto at_feature = [&](const SkeletonPatch& patch) {
+    for (int a : patch.arcs) {
+      const SkeletonArc& arc = skeleton.arcs[static_cast<std::size_t>(a)];
+      if (arc.kind == ArcKind::Feature) return true;
+      for (const int node : {arc.from, arc.to}) {
+        const NodeKind k = skeleton.nodes[static_cast<std::size_t>(node)].kind;
+        if (k == NodeKind::FeatureCorner || k == NodeKind::FeatureHit || k == NodeKind::FeatureLoopPoint) return true;
+      }
+    }
+    return false;
+  };
   for (int p = 0; p < static_cast<int>(skeleton.patches.size()); ++p) {
     const SkeletonPatch& patch = skeleton.patches[static_cast<std::size_t>(p)];
-    if (!patch.rectangle) continue;
+    if (!patch.rectangle || at_feature(patch)) continue;
     const PatchSides sides = patch_sides(patch, p);
     for (int s = 0; s < 2; ++s) {
       const double short_a = side_uv_length(skeleton, sides[s]), short_b = side_uv_length(skeleton, sides[s + 2]);

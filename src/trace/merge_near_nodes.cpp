@@ -16,15 +16,19 @@ constexpr std::size_t kMostContractedPoints = 4;   // polyline points of an arc 
 
 bool singular(const SkeletonNode& n) { return n.kind == NodeKind::Cone || n.kind == NodeKind::Corner; }
 
-/// Nodes that are prong origins at a vertex: cones, corners and seeds.
-bool prong_origin(const SkeletonNode& n) { return singular(n) || n.kind == NodeKind::Seed; }
+/// Nodes that are prong origins at a vertex: cones, corners, seeds and feature corners.
+bool prong_origin(const SkeletonNode& n) {
+  return singular(n) || n.kind == NodeKind::Seed || n.kind == NodeKind::FeatureCorner;
+}
 
 bool on_boundary(const SkeletonNode& n) {
   return n.kind == NodeKind::Corner || n.kind == NodeKind::BoundaryHit || n.kind == NodeKind::LoopPoint ||
-         n.kind == NodeKind::Feature || (n.kind == NodeKind::Seed && n.total_angle < 1.5 * M_PI);
+         n.kind == NodeKind::Feature ||
+         ((n.kind == NodeKind::Seed || n.kind == NodeKind::FeatureCorner) && n.total_angle < 1.5 * M_PI);
 }
 
-/// Which end of a contracted arc stays: cones and corners, then boundary features, then any.
+/// Which end of a contracted arc stays: cones, corners (and the other prong origins, which are
+/// never both ends), then boundary features, then any.
 int keep_priority(const SkeletonNode& n) { return prong_origin(n) ? 2 : n.kind == NodeKind::Feature ? 1 : 0; }
 
 /// x reduced into (−π, π].
@@ -42,7 +46,12 @@ bool same_direction(double a, double b, double total) {
 class Merger {
  public:
   Merger(Skeleton& s, const Mesh& mesh, const CornerData<Eigen::Vector2d>& uv)
-      : s_(s), mesh_(mesh), uv_(uv), alive_(s.arcs.size(), 1), node_alive_(s.nodes.size(), 1) {}
+      : s_(s), mesh_(mesh), uv_(uv), alive_(s.arcs.size(), 1), node_alive_(s.nodes.size(), 1),
+        on_feature_(s.nodes.size(), 0) {
+    for (const SkeletonArc& a : s.arcs)
+      if (a.kind == ArcKind::Feature)
+        on_feature_[static_cast<std::size_t>(a.from)] = on_feature_[static_cast<std::size_t>(a.to)] = 1;
+  }
 
   int contract_short_arcs(double distance) {
     std::vector<int> order(s_.arcs.size());
@@ -71,10 +80,13 @@ class Merger {
     for (std::size_t a = 0; a < s_.arcs.size(); ++a)
       for (std::size_t b = a + 1; alive_[a] && b < s_.arcs.size(); ++b)
         if (alive_[b] && duplicates(s_.arcs[a], s_.arcs[b])) {
-          SkeletonArc& kept = s_.arcs[a];
-          kept.uv_length = (kept.uv_length + s_.arcs[b].uv_length) / 2;
-          if (singular(node(kept.from)) && singular(node(kept.to))) kept.kind = ArcKind::Critical;
-          alive_[b] = 0;
+          // A feature arc is the one kept: it is where the quad edges must run.
+          const bool keep_b = s_.arcs[b].kind == ArcKind::Feature;
+          SkeletonArc& kept = s_.arcs[keep_b ? b : a];
+          kept.uv_length = (s_.arcs[a].uv_length + s_.arcs[b].uv_length) / 2;
+          if (kept.kind != ArcKind::Feature && singular(node(kept.from)) && singular(node(kept.to)))
+            kept.kind = ArcKind::Critical;
+          alive_[keep_b ? a : b] = 0;
           ++removed;
         }
     return removed;
@@ -137,13 +149,16 @@ class Merger {
 
   /// Makes arc `longer` start at the far node of arc `shorter`, which leaves the same node in
   /// the same direction; false (nothing changed) when both end at one node, when the far node
-  /// is not a point a straight line passes (a cone, a corner, the boundary), or when the cut
-  /// polyline would not stay connected on the surface.
+  /// is not a point a straight line passes (a cone, a corner, the boundary), when `longer` is a
+  /// feature arc (which stays whole), or when the cut polyline would not stay connected on the
+  /// surface.
   bool shorten_along(const ArcEnd& longer, const ArcEnd& shorter) {
     const SkeletonArc& s = arc(shorter.arc);
     const int far = shorter.from ? s.to : s.from;
     SkeletonArc& l = arc(longer.arc);
-    if (far == (longer.from ? l.to : l.from) || std::abs(node(far).total_angle - 2 * M_PI) > 1e-9) return false;
+    if (far == (longer.from ? l.to : l.from) || std::abs(node(far).total_angle - 2 * M_PI) > 1e-9 ||
+        l.kind == ArcKind::Feature)
+      return false;
     std::vector<SurfacePoint> points = l.points;   // oriented away from the shared node
     if (!longer.from) std::reverse(points.begin(), points.end());
     const std::vector<ArcPiece> pieces = arc_pieces(mesh_, uv_, points, longer.arc);
@@ -172,6 +187,10 @@ class Merger {
     // edge spans many faces there.
     if (e.from == e.to || e.points.size() > kMostContractedPoints) return false;
     const SkeletonNode &p = node(e.from), &q = node(e.to);
+    // Nodes on a feature stay on it: only a feature arc between two of them is contracted.
+    const bool feature_p = on_feature_[static_cast<std::size_t>(e.from)] != 0;
+    const bool feature_q = on_feature_[static_cast<std::size_t>(e.to)] != 0;
+    if (feature_p != feature_q || (feature_p && e.kind != ArcKind::Feature)) return false;
     return !(prong_origin(p) && prong_origin(q)) && on_boundary(p) == on_boundary(q);
   }
 
@@ -226,6 +245,7 @@ class Merger {
   const Mesh& mesh_;
   const CornerData<Eigen::Vector2d>& uv_;
   std::vector<char> alive_, node_alive_;
+  std::vector<char> on_feature_;   // per node: a feature arc ends there
 };
 
 }  // namespace

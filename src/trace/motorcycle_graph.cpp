@@ -154,12 +154,13 @@ struct Visit {
 
 using VisitMap = std::map<int, std::vector<Visit>>;
 
-/// Every passage of a prong through a regular interior vertex.
+/// Every passage of a prong through a vertex it does not stop at (regular, interior, on no
+/// feature): where prongs stop, the graph has a node anyway.
 VisitMap vertex_visits(const TraceInput& in, const std::vector<ProngPath>& paths) {
   VisitMap visits;
   for (std::size_t p = 0; p < paths.size(); ++p)
     for (const PathPiece& piece : paths[p].pieces)
-      if (piece.exit_vertex >= 0 && !in.singular(piece.exit_vertex) && !in.mesh.isBoundary(Vertex{piece.exit_vertex}))
+      if (piece.exit_vertex >= 0 && !in.stops_at(piece.exit_vertex))
         visits[piece.exit_vertex].push_back({static_cast<int>(p), piece.time1(), piece.exit_back, piece.exit_forward});
   return visits;
 }

@@ -1,4 +1,5 @@
-// Straight-line tracing of one prong through the uv charts of a seamless map.
+// Straight-line tracing of one prong through the uv charts of a seamless map, up to the
+// boundary, a singular vertex or a feature curve.
 #include "ricciquad/trace/prong_path.h"
 
 #include <algorithm>
@@ -86,8 +87,8 @@ class ProngTracer {
     int axis = axis_;
     for (;;) {
       const Halfedge tw = m.twin(h);
-      if (m.isBoundary(tw)) {
-        finish_boundary(h, t, axis);
+      if (m.isBoundary(tw) || in_.feature_edge(h)) {
+        finish_on_edge(h, t, axis);
         return false;
       }
       const int next_axis = (axis + in_.quarter_turns[h]) % 4;
@@ -162,7 +163,7 @@ class ProngTracer {
     const VertexFan fan = vertex_fan(in_.mesh, in_.uv, Vertex{v});
     const double back = fan_angle(in_.uv, in_.mesh, fan, fan_index(fan, corner_at(in_.mesh, g, v)),
                                   axis_vector(axis + 2));
-    const bool stops = in_.singular(v) || fan.boundary;
+    const bool stops = in_.stops_at(v);
     double forward = 0;
     FanDirection next;
     if (!stops) {
@@ -181,7 +182,9 @@ class ProngTracer {
       last.exit_forward = forward;
     }
     if (stops) {
-      path_.end.kind = in_.singular(v) ? PathEnd::Kind::Node : PathEnd::Kind::Boundary;
+      path_.end.kind = in_.singular(v) ? PathEnd::Kind::Node
+                       : fan.boundary  ? PathEnd::Kind::Boundary
+                                       : PathEnd::Kind::Feature;
       path_.end.time = time_;
       path_.end.point = vertex_point(v);
       path_.end.vertex = v;
@@ -195,14 +198,18 @@ class ProngTracer {
     return true;
   }
 
-  void finish_boundary(Halfedge h, double t, int axis) {
+  /// Ends the path where it meets the boundary or feature edge of h (its face's halfedge) at
+  /// parameter t, moving along `axis`: the backward direction from the boundary edge's
+  /// direction, or on a feature edge in the chart of face(h).
+  void finish_on_edge(Halfedge h, double t, int axis) {
+    const bool boundary = in_.mesh.isBoundary(in_.mesh.twin(h));
     const Eigen::Vector2d dir = in_.uv[in_.mesh.next(h).idx] - in_.uv[h.idx];
-    path_.end.kind = PathEnd::Kind::Boundary;
+    path_.end.kind = boundary ? PathEnd::Kind::Boundary : PathEnd::Kind::Feature;
     path_.end.time = time_;
     path_.end.point = edge_point(in_.mesh, h, t);
     path_.end.edge = h;
     path_.end.edge_t = t;
-    path_.end.angle = wrap_angle((axis + 2) * (M_PI / 2) - std::atan2(dir.y(), dir.x()));
+    path_.end.angle = wrap_angle((axis + 2) * (M_PI / 2) - (boundary ? std::atan2(dir.y(), dir.x()) : 0.0));
   }
 
   ProngPath finish_horizon() {
@@ -226,6 +233,18 @@ class ProngTracer {
 bool TraceInput::singular(int v) const {
   return valence[v] != (mesh.isBoundary(Vertex{v}) ? 2 : 4) || (!seed.empty() && seed[static_cast<std::size_t>(v)]);
 }
+
+bool TraceInput::on_feature(int v) const {
+  return !feature_vertex.empty() && feature_vertex[static_cast<std::size_t>(v)] != FeatureVertex::None;
+}
+
+bool TraceInput::feature_node(int v) const {
+  return !feature_vertex.empty() && feature_vertex[static_cast<std::size_t>(v)] == FeatureVertex::Node;
+}
+
+bool TraceInput::feature_edge(Halfedge h) const { return feature.size() > 0 && feature[mesh.edge(h)] != 0; }
+
+bool TraceInput::stops_at(int v) const { return singular(v) || mesh.isBoundary(Vertex{v}) || on_feature(v); }
 
 ProngPath trace_prong(const TraceInput& input, const ProngStart& start, double horizon, long& budget) {
   return ProngTracer(input, start, horizon, budget).run();

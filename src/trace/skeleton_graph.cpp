@@ -1,9 +1,11 @@
-// Skeleton nodes and arcs: trails split at T-junctions, head-on pairs joined, boundary runs.
+// Skeleton nodes and arcs: trails split at T-junctions, head-on pairs joined, boundary runs and
+// feature curves split at their nodes.
 #include "ricciquad/trace/skeleton_graph.h"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <stdexcept>
 #include <string>
 
 #include "ricciquad/core/error.h"
@@ -23,6 +25,18 @@ struct Split {
   double param;
   int node;
   double back, forward;
+};
+
+/// Hits on one feature edge closer than this (in the edge's parameter) are one point, met from
+/// both sides (the two faces' charts round it differently).
+constexpr double kSameHitParameter = 1e-12;
+
+/// A node where a prong stopped on a feature edge: its parameter along the edge's
+/// halfedge(e), and the halfedge of the face whose chart is the node's frame.
+struct EdgeHit {
+  double s;
+  int node;
+  Halfedge frame;
 };
 
 /// A polyline point of a trail at uv length `param` from its start.
@@ -48,12 +62,15 @@ class GraphBuilder {
         throw InputError("trace: boundary feature " + std::to_string(v) + " is not a boundary vertex of the mesh");
       if (!in_.singular(v)) vertex_node(v, NodeKind::Feature);
     }
+    for (int v = 0; v < in_.mesh.nVertices(); ++v)
+      if (in_.feature_node(v)) vertex_node(v, NodeKind::FeatureCorner);
     std::vector<int> order(static_cast<std::size_t>(n));
     for (int p = 0; p < n; ++p) order[static_cast<std::size_t>(p)] = p;
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return stop(a).time < stop(b).time; });
     for (int p : order) place_end(p);
     for (int p = 0; p < n; ++p) emit_trail(p);
     for (int i = 0; i < static_cast<int>(in_.mesh.boundaryLoops().size()); ++i) emit_boundary_loop(i);
+    emit_feature_curves();
     for (const SkeletonArc& a : s_.arcs) {
       if (a.from < 0 || a.to < 0)
         throw NumericalError("trace: a separatrix ended without a node (inconsistent collision order near " +
@@ -117,7 +134,10 @@ class GraphBuilder {
         const PathEnd& end = path(p).end;
         end_angle_[i] = end.angle;
         if (end.vertex >= 0) {
-          end_node_[i] = vertex_node(end.vertex, NodeKind::BoundaryHit);
+          end_node_[i] = vertex_node(end.vertex, end.kind == PathEnd::Kind::Feature ? NodeKind::FeatureHit
+                                                                                    : NodeKind::BoundaryHit);
+        } else if (end.kind == PathEnd::Kind::Feature) {
+          end_node_[i] = feature_hit(end, end_angle_[i]);
         } else {
           end_node_[i] = add_node(NodeKind::BoundaryHit, end.point, 0, M_PI);
           boundary_hits_[end.edge.idx].push_back({end.edge_t, end_node_[i]});
@@ -280,12 +300,150 @@ class GraphBuilder {
     }
   }
 
+  /// The node where a prong stops on a feature edge (`end`: on the interior halfedge of its
+  /// face), one per point: a prong arriving at the same place from the other side joins it.
+  /// The node's frame is the chart of the first arrival's face; `angle` is set to the prong's
+  /// backward direction in it.
+  int feature_hit(const PathEnd& end, double& angle) {
+    const Mesh& m = in_.mesh;
+    const Edge e = m.edge(end.edge);
+    const double s = m.halfedge(e) == end.edge ? end.edge_t : 1 - end.edge_t;   // along halfedge(e)
+    std::vector<EdgeHit>& list = feature_hits_[e.idx];
+    for (const EdgeHit& hit : list)
+      if (std::abs(hit.s - s) <= kSameHitParameter) {
+        angle = wrap_angle(angle + (hit.frame == end.edge ? 0 : in_.quarter_turns[end.edge]) * (M_PI / 2));
+        return hit.node;
+      }
+    list.push_back({s, add_node(NodeKind::FeatureHit, end.point, 0, 2 * M_PI), end.edge});
+    return list.back().node;
+  }
+
+  /// Fan angle at tail(h) of the direction along interior halfedge h.
+  double fan_angle_of(Halfedge h) const {
+    const VertexFan fan = vertex_fan(in_.mesh, in_.uv, in_.mesh.tail(h));
+    for (std::size_t i = 0; i < fan.corners.size(); ++i)
+      if (fan.corners[i] == h) return fan.offset[i];
+    throw std::logic_error("internal error: trace: halfedge " + std::to_string(h.idx) + " is not in its tail's fan");
+  }
+
+  /// Direction along halfedge h (its axis, snapped) in the frame of a hit node on its edge.
+  double along_in_frame(Halfedge h, const EdgeHit& hit) const {
+    const Eigen::Vector2d d = in_.uv[in_.mesh.next(h).idx] - in_.uv[h.idx];
+    const long q = std::lround(std::atan2(d.y(), d.x()) / (M_PI / 2));
+    return axis_angle(static_cast<int>(q) + (hit.frame == h ? 0 : in_.quarter_turns[h]));
+  }
+
+  /// A point of a feature chain: a mesh vertex (node or not) or a hit node on an edge, with the
+  /// directions back along the chain and onward in the node's frame.
+  struct FeatureStation {
+    double s;
+    SurfacePoint point;
+    int node;
+    double back, forward;
+  };
+
+  /// Emits every feature curve as Feature arcs: the chains of feature edges from each vertex node
+  /// on a feature to the next, then the closed curves through no vertex node, split at the hits.
+  void emit_feature_curves() {
+    if (in_.feature.size() == 0) return;
+    const Mesh& m = in_.mesh;
+    std::vector<char> walked(static_cast<std::size_t>(m.nEdges()), 0);
+    std::vector<int> starts;
+    for (const auto& [v, node] : vertex_nodes_)
+      if (in_.on_feature(v)) starts.push_back(v);
+    for (int v : starts)
+      for (Halfedge h : m.outgoingHalfedges(Vertex{v}))
+        if (in_.feature_edge(h) && !walked[static_cast<std::size_t>(m.edge(h).idx)]) emit_feature_chain(h, walked);
+    for (int e = 0; e < m.nEdges(); ++e)
+      if (in_.feature[e] && !walked[static_cast<std::size_t>(e)]) emit_feature_chain(m.halfedge(Edge{e}), walked);
+  }
+
+  /// Walks the feature chain from halfedge h0 until a vertex node or back at its start, and emits
+  /// its arcs between consecutive nodes (a closed chain without any gets a FeatureLoopPoint).
+  void emit_feature_chain(Halfedge h0, std::vector<char>& walked) {
+    const Mesh& m = in_.mesh;
+    const int v0 = m.tail(h0).idx;
+    std::vector<FeatureStation> stations;
+    double s = 0, back = 0;
+    bool closed = false;
+    for (Halfedge h = h0;;) {
+      walked[static_cast<std::size_t>(m.edge(h).idx)] = 1;
+      const int v = m.tail(h).idx;
+      const auto vn = vertex_nodes_.find(v);
+      stations.push_back({s, vertex_point(v), vn == vertex_nodes_.end() ? -1 : vn->second, back, fan_angle_of(h)});
+      const double length = (in_.uv[m.next(h).idx] - in_.uv[h.idx]).norm();
+      const Edge e = m.edge(h);
+      auto hits = feature_hits_.find(e.idx);
+      if (hits != feature_hits_.end()) {
+        std::vector<std::pair<double, EdgeHit>> along;   // parameter along h
+        for (const EdgeHit& hit : hits->second) along.push_back({m.halfedge(e) == h ? hit.s : 1 - hit.s, hit});
+        std::sort(along.begin(), along.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+        for (const auto& [t, hit] : along)
+          stations.push_back({s + t * length, s_.nodes[static_cast<std::size_t>(hit.node)].point, hit.node,
+                              along_in_frame(m.twin(h), hit), along_in_frame(h, hit)});
+      }
+      s += length;
+      const int w = m.head(h).idx;
+      back = fan_angle_of(m.twin(h));
+      const auto wn = vertex_nodes_.find(w);
+      if (wn != vertex_nodes_.end()) {
+        stations.push_back({s, vertex_point(w), wn->second, back, 0});
+        break;
+      }
+      if (w == v0) {
+        stations.front().back = back;
+        closed = true;
+        break;
+      }
+      Halfedge onward;
+      for (Halfedge o : m.outgoingHalfedges(Vertex{w}))
+        if (in_.feature_edge(o) && o != m.twin(h)) onward = o;
+      if (onward.idx < 0)
+        throw std::logic_error("internal error: trace: the feature curve through vertex " + std::to_string(w) +
+                               " does not go on, though it is no feature node");
+      h = onward;
+    }
+    if (closed) {   // start at a node, which one is added when the curve has none
+      const double loop_length = s;
+      auto first = std::find_if(stations.begin(), stations.end(), [](const FeatureStation& st) { return st.node >= 0; });
+      if (first == stations.end()) {
+        first = stations.begin();
+        first->node = vertex_node(v0, NodeKind::FeatureLoopPoint);
+      }
+      std::rotate(stations.begin(), first, stations.end());
+      FeatureStation again = stations.front();
+      again.s = stations.front().s + loop_length;
+      for (FeatureStation& st : stations)
+        if (st.s < stations.front().s) st.s += loop_length;
+      stations.push_back(again);
+    }
+    SkeletonArc arc;
+    arc.kind = ArcKind::Feature;
+    double s0 = 0;   // position of the arc's start
+    for (std::size_t k = 0; k < stations.size(); ++k) {
+      const FeatureStation& st = stations[k];
+      arc.points.push_back(st.point);
+      if (st.node < 0) continue;
+      if (k > 0) {
+        arc.to = st.node;
+        arc.to_angle = st.back;
+        arc.uv_length = st.s - s0;
+        s_.arcs.push_back(arc);
+        arc.points.assign(1, st.point);
+      }
+      arc.from = st.node;
+      arc.from_angle = st.forward;
+      s0 = st.s;
+    }
+  }
+
   const TraceInput& in_;
   const MotorcycleGraph& g_;
   Skeleton& s_;
   std::map<int, int> vertex_nodes_;
   std::map<std::pair<int, double>, int> crash_nodes_;   // trail_place → node of a crash inside a face
   std::map<int, std::vector<std::pair<double, int>>> boundary_hits_;   // interior halfedge → (t, node)
+  std::map<int, std::vector<EdgeHit>> feature_hits_;                    // feature edge → its hit nodes
   std::vector<int> end_node_;
   std::vector<double> end_angle_;
   std::vector<std::vector<Split>> splits_;

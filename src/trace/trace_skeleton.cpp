@@ -1,4 +1,4 @@
-// trace_skeleton: prongs from every singular vertex, motorcycle graph, arcs and patches.
+// trace_skeleton: prongs from every singular vertex and feature node, motorcycle graph, arcs and patches.
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -7,6 +7,7 @@
 
 #include "ricciquad/core/error.h"
 #include "ricciquad/mesh/disjoint_sets.h"
+#include "ricciquad/trace/feature_fan.h"
 #include "ricciquad/trace/merge_near_nodes.h"
 #include "ricciquad/trace/motorcycle_graph.h"
 #include "ricciquad/trace/prong_starts.h"
@@ -47,6 +48,9 @@ std::string node_kind_name(NodeKind kind) {
     case NodeKind::LoopPoint: return "loop_point";
     case NodeKind::Feature: return "feature";
     case NodeKind::Seed: return "seed";
+    case NodeKind::FeatureCorner: return "feature_corner";
+    case NodeKind::FeatureHit: return "feature_hit";
+    case NodeKind::FeatureLoopPoint: return "feature_loop_point";
   }
   return "unknown";
 }
@@ -167,10 +171,12 @@ Skeleton trace_skeleton(const SeamlessMap& map, const VertexData<int>& valence, 
                      " halfedge transitions but the mesh has " + std::to_string(mesh.nHalfedges()) +
                      " halfedges; build it with seamless_map()");
   TraceInput in{mesh, seamless_uv.uv, map.cut, map.quarter_turns, valence};
+  set_features(in, map.feature);
   Skeleton skeleton = trace_once(in, seamless_uv, options);
   if (skeleton.all_rectangles) return skeleton;
   in.seed = seeds_for(mesh, skeleton);
   if (in.seed.empty()) return skeleton;
+  set_features(in, map.feature);   // a seed on a feature is a feature node
   return trace_once(in, seamless_uv, options);
 }
 

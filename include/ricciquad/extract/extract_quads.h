@@ -26,6 +26,7 @@ struct QuadMesh {
   Eigen::MatrixXd V;                     // #V×3 positions
   Eigen::MatrixXi Q;                     // #Q×4 vertex indices, counter-clockwise
   std::vector<int> singular_vertices;    // the quad vertices at skeleton cones and corners
+  std::vector<int> feature_vertices;     // the quad vertices on feature arcs (ArcKind::Feature), sorted
   std::vector<SurfacePoint> points;      // where each quad vertex lies on the input surface
   /// One per patch that has quads (a collapsed patch has none): its quads are exactly the grid
   /// cells, (at(i, j), at(i+1, j), at(i+1, j+1), at(i, j+1)), in this order of grids and cells.

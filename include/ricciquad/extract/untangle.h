@@ -28,7 +28,8 @@ struct Untangling {
   int moved_vertices = 0;                                // distinct quad vertices moved
 };
 
-/// Moves the free quad vertices (neither singular nor on the quad mesh's boundary) of the quads
+/// Moves the free quad vertices (neither singular, nor on a feature arc, nor on the quad mesh's
+/// boundary) of the quads
 /// at or below options.target_jacobian (inverted ones and slivers) and of their neighbours, one
 /// at a time, to the best of a few candidates —
 /// toward the mean of their edge neighbours (smart Laplacian smoothing, Freitag, Jones,

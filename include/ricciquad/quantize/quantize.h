@@ -48,7 +48,8 @@ struct Quantization {
 /// finds none within the time limit.
 Quantization quantize_skeleton(const Skeleton& skeleton, double target_size, const QuantizeOptions& options = {});
 
-/// Whether arc a may get 0 segments: a boundary arc at a boundary feature (NodeKind::Feature),
+/// Whether arc a may get 0 segments: a boundary arc at a boundary feature (NodeKind::Feature,
+/// not a feature curve: Feature arcs keep at least min_segments like every separatrix),
 /// which then shares its quad vertex with the arc's other end — where the quads are larger than
 /// the spacing of the input's bends, not every bend can be a quad vertex. Every other arc keeps
 /// at least QuantizeOptions::min_segments, so no cone or corner ever collapses onto another.
@@ -61,7 +62,7 @@ bool may_vanish(const Skeleton& skeleton, int arc);
 /// two ends are not both cones or corners, nor a cone or corner and a boundary node, qualify, so
 /// no two singularities ever collapse and no cone moves onto the boundary, and
 /// only patches whose long sides, glued, put no cone or corner onto the boundary and join no
-/// two boundary runs. One
+/// two boundary runs, and no patch with a Feature arc or a node on a feature. One
 /// row of quads across such a patch would be a sliver that folds; with 0 segments its two long
 /// sides become one line of quad edges (extract_quads).
 std::vector<char> collapsible_arcs(const Skeleton& skeleton, double target_size);

@@ -16,12 +16,14 @@ struct NodeMerges {
 };
 
 /// Contracts every skeleton arc shorter than `distance` (uv units) whose ends are not both
-/// cones/corners and lie both inside or both on the boundary: the kept node (a cone or corner,
-/// else a boundary feature, if there is one) takes the other node's arcs, their directions carried into its frame by the
-/// straight contracted arc. Then, where two arcs leave a node in one direction, shortens the
-/// longer to start at the shorter's far node (a T-junction or crossing it passes); removes every
-/// arc that joins the same two node directions as another arc (both are the same separatrix; a
-/// cone-to-cone one becomes Critical), and renumbers the nodes. Arc lengths (in the per-corner
+/// prong origins (cones, corners, seeds, feature corners), lie both inside or both on the
+/// boundary, and both off any feature or both on one with the arc a Feature arc: the kept node
+/// (a prong origin, else a boundary feature, if there is one) takes the other node's arcs, their
+/// directions carried into its frame by the straight contracted arc. Then, where two arcs leave
+/// a node in one direction, shortens the longer (never a Feature arc) to start at the shorter's
+/// far node (a T-junction or crossing it passes); removes every arc that joins the same two node
+/// directions as another arc (both are the same separatrix; a cone-to-cone one becomes Critical,
+/// a Feature arc is the one kept), and renumbers the nodes. Arc lengths (in the per-corner
 /// map `uv` of `mesh`), polylines and node degrees are kept consistent.
 NodeMerges merge_near_nodes(Skeleton& skeleton, double distance, const Mesh& mesh,
                             const CornerData<Eigen::Vector2d>& uv);

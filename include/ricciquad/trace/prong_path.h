@@ -30,14 +30,16 @@ struct PathPiece {
 
 /// Where and why a traced path ends.
 struct PathEnd {
-  enum class Kind { Boundary, Node, Horizon } kind = Kind::Horizon;
+  enum class Kind { Boundary, Node, Feature, Horizon } kind = Kind::Horizon;
   double time = 0;
   SurfacePoint point;
   int vertex = -1;            // the vertex it ends at (node or boundary vertex), if any
-  Halfedge edge;              // interior halfedge of the boundary edge it ends on, if not a vertex
+  Halfedge edge;              // halfedge of the boundary or feature edge it ends on (in the face
+                              // it arrives from), if not a vertex
   double edge_t = 0;          // position along `edge` from its tail
-  double angle = 0;           // backwards direction at the end: fan angle at a vertex, else
-                              // angle from the boundary edge's direction
+  double angle = 0;           // backwards direction at the end: fan angle at a vertex, else angle
+                              // from the boundary edge's direction, or on a feature edge the chart
+                              // angle in the chart of face(edge)
 };
 
 /// A prong's start: a singular vertex and the corner and axis it leaves through.
@@ -55,6 +57,13 @@ struct ProngPath {
   PathEnd end;
 };
 
+/// Where a vertex lies relative to the feature curves (feature_fan.h).
+enum class FeatureVertex : char {
+  None,      // no feature edge meets it
+  OnCurve,   // a straight, regular vertex of a feature curve
+  Node,      // a skeleton node on a feature: singular, an end, a branch, a turn, or on the boundary
+};
+
 /// The seamless map the tracer runs on.
 struct TraceInput {
   const Mesh& mesh;
@@ -65,14 +74,27 @@ struct TraceInput {
   /// Regular vertices that send out prongs like singular ones (seeds of the skeleton where no
   /// separatrix would cut the surface into disks); empty or one flag per vertex.
   std::vector<char> seed = {};
+  /// Per edge, 1 on a feature curve (SeamlessMap::feature); empty when there is none.
+  EdgeData<char> feature = {};
+  /// Per vertex, where it lies on the feature curves (set_features); empty when there is none.
+  std::vector<FeatureVertex> feature_vertex = {};
   /// Singular vertices (valence ≠ 4 inside, ≠ 2 on the boundary) and seeds stop every prong.
   bool singular(int v) const;
+  /// Whether a feature edge meets vertex v.
+  bool on_feature(int v) const;
+  /// Whether v is a skeleton node on a feature (FeatureVertex::Node).
+  bool feature_node(int v) const;
+  /// Whether the edge of h is on a feature curve.
+  bool feature_edge(Halfedge h) const;
+  /// Whether a prong stops on reaching v: singular, on the boundary, or on a feature.
+  bool stops_at(int v) const;
 };
 
 /// Traces the prong `start` as a straight line in uv (exact sign tests against the fixed
 /// level of the line decide every exit edge and every passage through a vertex; cut edges
 /// re-express it in the next chart by the transition rotation) until it reaches the boundary,
-/// a singular vertex, or the uv length `horizon`. Each face crossing consumes one unit of
+/// a singular vertex, a feature curve (crossing a feature edge or at a vertex on one), or the
+/// uv length `horizon`. Each face crossing consumes one unit of
 /// `budget`; throws NumericalError naming the prong's vertex when the budget runs out.
 ProngPath trace_prong(const TraceInput& input, const ProngStart& start, double horizon, long& budget);
 

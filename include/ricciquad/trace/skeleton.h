@@ -39,6 +39,9 @@ enum class NodeKind {
   LoopPoint,     // a boundary loop without any other node gets one, so its arc has ends
   Feature,       // a straight boundary vertex kept as a node (TraceOptions::boundary_features)
   Seed,          // a regular vertex whose 4 (inside) or 1 (boundary) prongs cut a cylinder or torus open
+  FeatureCorner,    // a regular vertex where a feature curve turns, ends, branches or meets the boundary
+  FeatureHit,       // a prong stopped on a feature curve (on a feature edge, or at a vertex of one)
+  FeatureLoopPoint, // a closed feature curve without any other node gets one, so its arc has ends
 };
 
 /// A node of the skeleton graph.
@@ -48,6 +51,7 @@ struct SkeletonNode {
   int valence = 0;   // the prescribed valence for cones and corners
   int degree = 0;    // arc ends at this node
   double total_angle = 0;   // angle of the node's frame: uv cone angle, 2π, or π on a boundary edge
+                            // (a frame of fan angles at a vertex, else chart angles of one face)
 };
 
 /// What a skeleton arc is.
@@ -55,6 +59,7 @@ enum class ArcKind {
   Separatrix,   // part of a prong's trail
   Critical,     // a whole cone-to-cone separatrix (the paper's critical trajectory)
   Boundary,     // a boundary run between two nodes
+  Feature,      // a run of feature edges between two nodes, with a patch on either side
 };
 
 /// An arc of the skeleton graph between two nodes, as a polyline on the surface.
@@ -101,6 +106,11 @@ struct Skeleton {
 /// When those separatrices leave a patch that is not a disk (a boundary loop none of them
 /// reaches, as in an annulus without cones, or a torus without cones), it traces again with a
 /// seed: a regular vertex on each such loop (one prong) or vertex 0 (four prongs).
+/// Feature curves (SeamlessMap::feature) are laid before time 0: every prong stops on reaching
+/// one, every feature node (feature_fan.h) sends a prong in each quarter-turn direction of its
+/// fan that is not along a feature or boundary edge, and each curve becomes a chain of Feature
+/// arcs split at the nodes on it. Throws std::logic_error when the features break the upstream
+/// contract (not interior, not iso-lines, a sector angle that is not a multiple of π/2).
 /// Throws InputError when `valence` or the layout do not fit the mesh, NumericalError when
 /// the map is not seamless at a vertex or a prong does not stop within the face-crossing cap.
 Skeleton trace_skeleton(const SeamlessMap& map, const VertexData<int>& valence, const TraceOptions& options = {});
