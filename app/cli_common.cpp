@@ -102,6 +102,34 @@ void add_auto_cone_flags(CLI::App& app, AutoConeFlags& flags) {
       ->check(CLI::PositiveNumber);
 }
 
+FeatureRequest FeatureFlags::request() const {
+  FeatureRequest request;
+  if (value == "auto") return request;
+  if (value == "none") {
+    request.mode = FeatureRequest::Mode::None;
+    return request;
+  }
+  request.mode = FeatureRequest::Mode::Angle;
+  std::size_t used = 0;
+  try {
+    request.angle_degrees = std::stod(value, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != value.size() || !(request.angle_degrees > 0 && request.angle_degrees < 180))
+    throw InputError("--features: expected auto, none or a dihedral angle in degrees between 0 and 180, got \"" +
+                     value + "\"");
+  return request;
+}
+
+void add_feature_flags(CLI::App& app, FeatureFlags& flags) {
+  app.add_option("--features", flags.value,
+                 "Feature curves the quads follow: interior edges whose dihedral angle exceeds ANGLE degrees; auto: "
+                 "35 degrees with automatic cones, none with a cone file; none. CAD curves between two CAD surfaces "
+                 "and the cone spec's \"features\" always are")
+      ->capture_default_str();
+}
+
 RemeshRequest RemeshFlags::request() const {
   RemeshRequest request;
   request.enabled = enabled;

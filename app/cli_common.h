@@ -8,6 +8,7 @@
 
 #include "ricciquad/cones/auto_cones.h"
 #include "ricciquad/core/diagnostics.h"
+#include "ricciquad/pipeline/input_features.h"
 #include "ricciquad/pipeline/remesh_input.h"
 
 namespace rq::cli {
@@ -56,6 +57,17 @@ struct AutoConeFlags {
 void add_auto_cone_flags(CLI::App& app, AutoConeFlags& flags);
 
 /// --remesh and --remesh-length L of the commands that flatten (docs/cli.md).
+/// `--features auto|ANGLE|none` (input_features.h).
+struct FeatureFlags {
+  std::string value = "auto";
+  /// The request: "auto" (35° with automatic cones, off with a cone file), "none", or the
+  /// dihedral threshold in degrees (InputError when it is not a number in (0, 180)).
+  FeatureRequest request() const;
+};
+
+/// Adds --features to a command that reads an input.
+void add_feature_flags(CLI::App& app, FeatureFlags& flags);
+
 struct RemeshFlags {
   bool enabled = false;
   double length = 0;

@@ -18,6 +18,7 @@ Command add_flatten_command(CLI::App& root) {
     PictureOptions pictures;
     AutoConeFlags auto_cones;
     RemeshFlags remesh;
+    FeatureFlags features;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* app = root.add_subcommand(
@@ -36,6 +37,7 @@ Command add_flatten_command(CLI::App& root) {
       ->capture_default_str();
   add_picture_options(*app, opt->pictures, "checkerboard,cones");
   add_auto_cone_flags(*app, opt->auto_cones);
+  add_feature_flags(*app, opt->features);
   add_remesh_flags(*app, opt->remesh, "the mean edge length of the input");
   add_quiet_flag(*app, opt->quiet);
   return {app, [opt] {
@@ -44,6 +46,7 @@ Command add_flatten_command(CLI::App& root) {
             options.progress = stderr_progress("flatten", opt->quiet);
             opt->auto_cones.apply(options.auto_cones);
             options.remesh = opt->remesh.request();
+            options.features = opt->features.request();
             const LoadedInput input = load_input(opt->input, options.progress);
             print_warnings("flatten", input.warnings.messages);   // before a later stage may fail
             const PictureRequest pictures = checked_picture_request(opt->pictures, input.V);

@@ -21,6 +21,7 @@ Command add_quad_command(CLI::App& root) {
     PictureOptions pictures;
     AutoConeFlags auto_cones;
     RemeshFlags remesh;
+    FeatureFlags features;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* app = root.add_subcommand(
@@ -39,6 +40,7 @@ Command add_quad_command(CLI::App& root) {
   app->add_option("--skeleton", opt->skeleton, "Skeleton separatrices as OBJ polylines, written atomically");
   add_picture_options(*app, opt->pictures, "quads,skeleton,cones");
   add_auto_cone_flags(*app, opt->auto_cones);
+  add_feature_flags(*app, opt->features);
   add_remesh_flags(*app, opt->remesh, "half the target quad edge");
   add_quiet_flag(*app, opt->quiet);
   return {app, [opt] {
@@ -48,6 +50,7 @@ Command add_quad_command(CLI::App& root) {
             options.flatten.progress = stderr_progress("quad", opt->quiet);
             opt->auto_cones.apply(options.flatten.auto_cones);
             options.flatten.remesh = opt->remesh.request();
+            options.flatten.features = opt->features.request();
             const LoadedInput input = load_input(opt->input, options.flatten.progress, {opt->size, opt->faces});
             print_warnings("quad", input.warnings.messages);   // before a later stage may fail
             const PictureRequest pictures = checked_picture_request(opt->pictures, input.V);

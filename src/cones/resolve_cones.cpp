@@ -4,6 +4,7 @@
 #include <map>
 
 #include "ricciquad/cones/cone_spec.h"
+#include "ricciquad/cones/sector_valences.h"
 #include "ricciquad/core/error.h"
 #include "ricciquad/mesh/intrinsic_geometry.h"
 #include "spec_json.h"
@@ -65,6 +66,13 @@ class Resolver {
     cones_.push_back(c);
   }
 
+  /// Per vertex, the valence of the cone or corner added there, 0 where none is.
+  VertexData<int> prescribed_valences() const {
+    VertexData<int> k(static_cast<std::size_t>(mesh_.nVertices()), 0);
+    for (const Cone& c : cones_) k[c.vertex] = c.valence;
+    return k;
+  }
+
   ConeSet finish() {
     ConeSet set;
     std::sort(cones_.begin(), cones_.end(), [](const Cone& a, const Cone& b) { return a.vertex < b.vertex; });
@@ -86,9 +94,17 @@ class Resolver {
   std::vector<Cone> cones_;
 };
 
+/// Whether a feature edge meets vertex v.
+bool on_feature(const Mesh& mesh, const EdgeData<char>& feature, int v) {
+  if (feature.raw().empty()) return false;
+  for (const Halfedge h : mesh.outgoingHalfedges(Vertex{v}))
+    if (feature[mesh.edge(h)]) return true;
+  return false;
+}
+
 }  // namespace
 
-ConeSet resolve_cones(const ConeSpec& spec, const Mesh& mesh, const Eigen::MatrixXd& V) {
+ConeSet resolve_cones(const ConeSpec& spec, const Mesh& mesh, const Eigen::MatrixXd& V, const EdgeData<char>& feature) {
   if (V.rows() != mesh.nVertices() || V.cols() != 3)
     throw InputError("cone spec: positions must be #V×3 with #V = " + std::to_string(mesh.nVertices()) + ", got " +
                      std::to_string(V.rows()) + "×" + std::to_string(V.cols()));
@@ -113,9 +129,25 @@ ConeSet resolve_cones(const ConeSpec& spec, const Mesh& mesh, const Eigen::Matri
     }
   } else if (spec.corners == ConeSpec::Corners::Auto) {
     for (const Cone& c : auto_corners(mesh, V))
-      resolver.add(c.vertex, c.valence, true, "automatic corner at vertex " + std::to_string(c.vertex));
+      if (!on_feature(mesh, feature, c.vertex))
+        resolver.add(c.vertex, c.valence, true, "automatic corner at vertex " + std::to_string(c.vertex));
   }
-  return resolver.finish();
+  if (feature.raw().empty() || !any_feature(feature)) return resolver.finish();
+  // Feature corners: the valence their sectors' rounded angles sum to, where nothing is prescribed.
+  const VertexData<int> prescribed = resolver.prescribed_valences();
+  for (int v = 0; v < mesh.nVertices(); ++v) {
+    if (prescribed[v] > 0) continue;
+    const std::vector<Sector> sectors = feature_sectors(mesh, feature, Vertex{v});
+    if (sectors.empty()) continue;
+    int total = 0;
+    for (int k : rounded_sector_valences(mesh, V, sectors)) total += k;
+    const bool boundary = mesh.isBoundary(Vertex{v});
+    if (total != (boundary ? 2 : 4)) resolver.add(v, total, boundary, "feature corner at vertex " + std::to_string(v));
+  }
+  const VertexData<int> totals = resolver.prescribed_valences();
+  ConeSet set = resolver.finish();
+  set.sectors = sector_valences(mesh, V, feature, totals);
+  return set;
 }
 
 }  // namespace rq

@@ -173,6 +173,11 @@ std::string cone_spec_json(const ConeSpec& spec) {
   nlohmann::json root = {{"cones", entries(spec.cones)}};
   if (spec.corners == ConeSpec::Corners::List) root["corners"] = entries(spec.corner_list);
   else root["corners"] = spec.corners == ConeSpec::Corners::Auto ? "auto" : "none";
+  if (!spec.features.empty()) {
+    nlohmann::json lines = nlohmann::json::array();
+    for (const auto& [a, b] : spec.features) lines.push_back({a, b});
+    root["features"] = lines;
+  }
   return root.dump(2);
 }
 

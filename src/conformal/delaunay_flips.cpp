@@ -68,13 +68,14 @@ bool record_flip(Mesh& mesh, EdgeData<double>& lengths, Edge e, FlipHistory& his
 }
 
 /// The edge-flip algorithm: flip(e) for every interior edge whose cosine sum under `length` is
-/// below −1e-12, until none is left.
+/// below −1e-12, until none is left; edges flagged in `keep` (empty: none) are never flipped.
 template <class Length, class Flip>
-int flip_queue(Mesh& mesh, const Length& length, const Flip& flip) {
+int flip_queue(Mesh& mesh, const Length& length, const Flip& flip, const EdgeData<char>& keep) {
   std::deque<int> queue;
   std::vector<char> queued(static_cast<std::size_t>(mesh.nEdges()), 0);
+  const auto flippable = [&](Edge x) { return !mesh.isBoundary(x) && (keep.raw().empty() || !keep[x]); };
   for (int e = 0; e < mesh.nEdges(); ++e)
-    if (!mesh.isBoundary(Edge{e})) {
+    if (flippable(Edge{e})) {
       queue.push_back(e);
       queued[static_cast<std::size_t>(e)] = 1;
     }
@@ -95,7 +96,7 @@ int flip_queue(Mesh& mesh, const Length& length, const Flip& flip) {
       throw NumericalError("conformal: " + std::to_string(flips) +
                            " Delaunay flips did not reach a Delaunay triangulation; the metric is degenerate");
     for (Edge x : touched)
-      if (!mesh.isBoundary(x) && !queued[static_cast<std::size_t>(x.idx)]) {
+      if (flippable(x) && !queued[static_cast<std::size_t>(x.idx)]) {
         queue.push_back(x.idx);
         queued[static_cast<std::size_t>(x.idx)] = 1;
       }
@@ -109,10 +110,11 @@ bool ptolemy_flip(Mesh& mesh, EdgeData<double>& base_lengths, Edge e, FlipHistor
   return record_flip(mesh, base_lengths, e, history, ptolemy_length);
 }
 
-int flip_to_delaunay(Mesh& mesh, EdgeData<double>& base_lengths, const Eigen::VectorXd& u, FlipHistory& history) {
+int flip_to_delaunay(Mesh& mesh, EdgeData<double>& base_lengths, const Eigen::VectorXd& u, FlipHistory& history,
+                     const EdgeData<char>& keep) {
   return flip_queue(
       mesh, [&](Edge x) { return scaled_length(mesh, base_lengths, u, x); },
-      [&](Edge e) { return ptolemy_flip(mesh, base_lengths, e, history); });
+      [&](Edge e) { return ptolemy_flip(mesh, base_lengths, e, history); }, keep);
 }
 
 PlanarQuad planar_quad(double ij, double jk, double ki, double il, double lj) {
@@ -128,10 +130,10 @@ double euclidean_diagonal(double ij, double jk, double ki, double il, double lj)
   return (q.k - q.l).norm();
 }
 
-int flip_to_delaunay(Mesh& mesh, EdgeData<double>& lengths, FlipHistory& history) {
+int flip_to_delaunay(Mesh& mesh, EdgeData<double>& lengths, FlipHistory& history, const EdgeData<char>& keep) {
   return flip_queue(
       mesh, [&](Edge x) { return lengths[x]; },
-      [&](Edge e) { return record_flip(mesh, lengths, e, history, euclidean_diagonal); });
+      [&](Edge e) { return record_flip(mesh, lengths, e, history, euclidean_diagonal); }, keep);
 }
 
 }  // namespace rq

@@ -84,15 +84,15 @@ constexpr double chord_contraction = 0.25;
 class NewtonFlow {
  public:
   NewtonFlow(Mesh mesh, EdgeData<double> lengths0, const VertexData<double>& targets, std::vector<int> gauge,
-             LinearSolver solver, FlipHistory* history)
+             LinearSolver solver, FlipHistory* history, EdgeData<char> keep = {})
       : mesh_(std::move(mesh)), lengths0_(std::move(lengths0)), targets_(targets), gauge_(std::move(gauge)),
-        solver_kind_(solver), history_(history) {
+        solver_kind_(solver), history_(history), keep_(std::move(keep)) {
     rebuild_pattern();
   }
 
   /// The metric at u, after flipping to the Delaunay triangulation of u when flips are on.
   FlowState state(Eigen::VectorXd u) {
-    if (history_ && flip_to_delaunay(mesh_, lengths0_, u, *history_) > 0) ++version_;
+    if (history_ && flip_to_delaunay(mesh_, lengths0_, u, *history_, keep_) > 0) ++version_;
     FlowState s = flow_state(mesh_, lengths0_, targets_, pattern_.pinned, std::move(u));
     s.version = version_;
     return s;
@@ -184,6 +184,7 @@ class NewtonFlow {
   std::vector<int> gauge_;
   LinearSolver solver_kind_;
   FlipHistory* history_;
+  EdgeData<char> keep_;   // edges never flipped (feature curves)
   int version_ = 0;           // bumped by every evaluation that flipped an edge
   int pattern_version_ = 0;   // the version pattern_ and solver_ were built for
   LaplacianPattern pattern_;
@@ -269,7 +270,7 @@ DelaunayConeMetric delaunay_ricci_flow(const Mesh& mesh, const EdgeData<double>&
                                        const VertexData<double>& target_angles, const RicciFlowOptions& options) {
   DelaunayConeMetric out;
   NewtonFlow newton(mesh, initial_lengths, target_angles, checked_gauge_vertices(mesh, initial_lengths, target_angles),
-                    options.solver, &out.history);
+                    options.solver, &out.history, feature_edge_flags(mesh, options.features));
   FlowState s = run_flow(newton, options, out.metric, Eigen::VectorXd::Zero(mesh.nVertices()));
   out.mesh = newton.mesh();
   out.base_lengths = newton.base_lengths();

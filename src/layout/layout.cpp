@@ -68,7 +68,7 @@ void align_to(Layout& layout, const std::vector<Eigen::Vector2d>& points) {
 }  // namespace
 
 Layout layout(const Mesh& mesh, const EdgeData<double>& lengths, const CutGraph& cut,
-              const VertexData<char>& singular) {
+              const VertexData<char>& singular, Halfedge along) {
   require_edge_lengths(mesh, lengths, "layout");
   require_vertex_flags(mesh, singular);
   const int euler = cut_surface_euler(mesh, cut);
@@ -129,6 +129,8 @@ Layout layout(const Mesh& mesh, const EdgeData<double>& lengths, const CutGraph&
   const std::vector<BoundaryChain> chains = boundary_chains(mesh, cut, singular);
   if (!chains.empty()) {
     align_to(out, path_uv(mesh, out, chains.front().halfedges));
+  } else if (along.idx >= 0) {
+    align_to(out, path_uv(mesh, out, {along}));
   } else {
     const std::vector<CutSegment> segments = cut_segments(mesh, cut, singular);
     if (!segments.empty()) align_to(out, path_uv(mesh, out, segments.front().halfedges));

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "ricciquad/core/error.h"
+#include "ricciquad/mesh/disjoint_sets.h"
 
 namespace rq {
 namespace {
@@ -47,7 +48,7 @@ FeatureCurves make_feature_curves(std::vector<std::pair<int, int>> pairs) {
   for (auto& p : pairs) {
     if (p.first < 0 || p.second < 0 || p.first == p.second)
       throw InputError("features: " + pair_text(p) + " is not an edge (two different vertex indices ≥ 0)");
-    p = std::minmax(p.first, p.second);
+    if (p.first > p.second) std::swap(p.first, p.second);
   }
   std::sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
@@ -133,6 +134,20 @@ std::vector<Sector> feature_sectors(const Mesh& mesh, const EdgeData<char>& feat
     sectors.back().corners.push_back(mesh.corner(h));
   }
   return sectors;
+}
+
+std::vector<int> feature_regions(const Mesh& mesh, const EdgeData<char>& feature) {
+  DisjointSets sets(mesh.nFaces());
+  for (int e = 0; e < mesh.nEdges(); ++e) {
+    if (mesh.isBoundary(Edge{e}) || (!feature.raw().empty() && feature[e])) continue;
+    const Halfedge h = mesh.halfedge(Edge{e});
+    sets.unite(mesh.face(h).idx, mesh.face(mesh.twin(h)).idx);
+  }
+  std::vector<int> region(static_cast<std::size_t>(mesh.nFaces()), -1);
+  std::map<int, int> index;
+  for (int f = 0; f < mesh.nFaces(); ++f)
+    region[static_cast<std::size_t>(f)] = index.emplace(sets.find(f), static_cast<int>(index.size())).first->second;
+  return region;
 }
 
 bool any_feature(const EdgeData<char>& feature) {

@@ -3,6 +3,8 @@
 
 #include <filesystem>
 
+#include "ricciquad/cones/region_gauss_bonnet.h"
+#include "ricciquad/cones/sector_valences.h"
 #include "ricciquad/conformal/adaptive_ricci_flow.h"
 #include "ricciquad/conformal/flip_correspondence.h"
 #include "ricciquad/core/error.h"
@@ -32,6 +34,21 @@ ConeSpec explicit_spec(const ConeSet& cones) {
   return spec;
 }
 
+/// The cones on a rebuilt, refined or flipped triangulation over the same first vertices, with
+/// the sector valences they had (the sectors' input angles change with the triangles).
+ConeSet resolve_again(const ConeSet& cones, const Mesh& mesh, const Eigen::MatrixXd& V, const EdgeData<char>& feature) {
+  ConeSet again = resolve_cones(explicit_spec(cones), mesh, V, feature);
+  again.sectors = carry_sector_valences(cones.sectors, mesh, V, feature);
+  return again;
+}
+
+/// The interior halfedge of the first feature edge, or none: the layout aligns it with +u.
+Halfedge first_feature_halfedge(const Mesh& mesh, const EdgeData<char>& feature) {
+  for (int e = 0; e < static_cast<int>(feature.size()); ++e)
+    if (feature[e]) return mesh.halfedge(Edge{e});
+  return Halfedge{};
+}
+
 /// Cones and corners: where cut segments and boundary chains split (layout.h).
 VertexData<char> singular_flags(const Mesh& mesh, const ConeSet& cones) {
   VertexData<char> singular(static_cast<std::size_t>(mesh.nVertices()), 0);
@@ -55,6 +72,9 @@ Eigen::MatrixXd corner_uv_matrix(const Mesh& mesh, const Layout& layout) {
 /// flatten of the remeshed input (FlattenOptions::remesh, remesh_input), its cones re-indexed;
 /// the remeshing's time follows the load's.
 FlattenResult flatten_remeshed(const LoadedInput& input, const ConeSpec& spec, FlattenOptions options) {
+  if (!spec.features.empty())
+    throw InputError("--remesh: the cone spec lists \"features\" by vertex index, which the remeshing renumbers; "
+                     "drop --remesh, or let the sharp edges (--features ANGLE) find them on the remeshed surface");
   const double length = options.remesh.length ? *options.remesh.length : mean_edge_length(input.V, input.F);
   const RemeshedInput remeshed = remesh_input(input, spec, length, options.progress);
   options.remesh = {};
@@ -106,8 +126,15 @@ FlattenResult flatten(const LoadedInput& input, const ConeSpec& spec, const Flat
     chosen = r.auto_cones->spec;
   }
   if (progress) progress("cones: resolving the cone spec and checking Gauss-Bonnet");
-  ConeSet cones = resolve_cones(chosen, mesh, input.V);
+  FeatureRequest features = options.features;
+  if (!(features.min_curve_length > 0))
+    features.min_curve_length =
+        2 * (options.auto_cones.target_edge > 0 ? options.auto_cones.target_edge : target_quad_edge(input.V, input.F, 0, 0));
+  r.features = input_features(input, spec, features);
+  EdgeData<char> feature = feature_edge_flags(mesh, r.features);
+  ConeSet cones = resolve_cones(chosen, mesh, input.V, feature);
   require_gauss_bonnet(mesh, cones);
+  require_region_gauss_bonnet(mesh, cones, feature);
   r.gauss_bonnet = gauss_bonnet(mesh, cones);
   clock.done("cones");
 
@@ -118,6 +145,7 @@ FlattenResult flatten(const LoadedInput& input, const ConeSpec& spec, const Flat
   flow.tolerance = options.flow_tolerance;
   flow.progress = progress;
   flow.initial_u = options.initial_u;
+  flow.features = r.features;
   AdaptiveConeMetric adaptive = adaptive_ricci_flow(input.V, input.F, cone_targets, flow);
   r.refinement_vertices = static_cast<int>(adaptive.mesh.V.rows() - input.V.rows());
   r.refinement_rounds = adaptive.refinement_rounds;
@@ -133,7 +161,9 @@ FlattenResult flatten(const LoadedInput& input, const ConeSpec& spec, const Flat
       r.retriangulation.ricci_F = adaptive.mesh.F;
     }
     mesh = Mesh(static_cast<int>(adaptive.mesh.V.rows()), adaptive.mesh.F);
-    cones = resolve_cones(explicit_spec(cones), mesh, adaptive.mesh.V);
+    r.features = carry_features_through_splits(r.features, mesh, adaptive.mesh.V);
+    feature = feature_edge_flags(mesh, r.features);
+    cones = resolve_again(cones, mesh, adaptive.mesh.V, feature);
   }
   r.V = std::move(adaptive.mesh.V);
   r.F = mesh.faces();
@@ -169,6 +199,8 @@ FlattenResult flatten(const LoadedInput& input, const ConeSpec& spec, const Flat
       else r.warnings.add("seamless: the cross field with the automatic cones did not reproduce their valences; "
                           "the handle and boundary rotations are rounded instead");
     }
+    deformation.feature = feature;
+    deformation.sectors = cones.sectors;
     r.seamless_metric = seamless_metric(mesh, r.metric.lengths, cones.target_angle, deformation);
     if (!r.seamless_metric.flips.flips.empty()) {
       // The deformation moved to its own triangulation: cut and lay out that one.
@@ -179,11 +211,12 @@ FlattenResult flatten(const LoadedInput& input, const ConeSpec& spec, const Flat
       }
       r.retriangulation.seamless = r.seamless_metric.flips;
       mesh = seamless_mesh(mesh, r.seamless_metric);
-      cones = resolve_cones(explicit_spec(cones), mesh, r.V);
+      feature = feature_edge_flags(mesh, r.features);
+      cones = resolve_again(cones, mesh, r.V, feature);
       r.F = mesh.faces();
       cut = cut_graph(mesh, r.seamless_metric.lengths, interior_cones);
     }
-    Layout seamless = layout(mesh, r.seamless_metric.lengths, cut, singular);
+    Layout seamless = layout(mesh, r.seamless_metric.lengths, cut, singular, first_feature_halfedge(mesh, feature));
     r.uv = corner_uv_matrix(mesh, seamless);
     r.holonomy_after = holonomy(mesh, cut, seamless, singular);
     r.distortion = conformal_distortion(mesh, r.V, seamless);
@@ -192,6 +225,7 @@ FlattenResult flatten(const LoadedInput& input, const ConeSpec& spec, const Flat
       throw NumericalError("seamless: " + std::to_string(r.distortion.inverted) +
                            " triangles are inverted in the seamless layout; refine the mesh or move the cones");
     r.map = seamless_map(std::move(mesh), std::move(cut), std::move(seamless), r.holonomy_after);
+    if (any_feature(feature)) r.map->feature = std::move(feature);
     clock.done("seamless");
   }
 

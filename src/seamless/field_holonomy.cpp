@@ -20,8 +20,8 @@ std::vector<double> field_loop_rotations(const Mesh& mesh, const std::vector<Hol
     // multiple of 2π, and in a metric where the field is parallel the jumps vanish.
     double jumps = 0;
     for (const HolonomyLoop::Step& s : loop.strip) jumps += field_jump(mesh, field, frame, s.leave);
-    if (loop.kind == HolonomyLoop::Kind::BoundaryPath)
-      jumps -= field_jump(mesh, field, frame, loop.strip.front().enter);   // from the start boundary edge into the strip
+    if (loop.kind != HolonomyLoop::Kind::Handle)   // from the start (boundary or feature) edge into the strip
+      jumps -= field_jump(mesh, field, frame, loop.strip.front().enter);
     const double rotation = loop_rotation(loop, field.corner_angles) - jumps / 4;
     if (!(std::abs(rotation - nearest_quarter_turn(rotation)) < 1e-6))
       throw std::logic_error("internal error: the cross field's rotation of holonomy loop " + std::to_string(i) + " is " +

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "ricciquad/core/error.h"
+#include "ricciquad/mesh/disjoint_sets.h"
 
 namespace rq {
 namespace {
@@ -127,12 +128,62 @@ std::vector<SignedCorner> strip_terms(const Mesh& mesh, const std::vector<Holono
   return terms;
 }
 
+/// What one alignment path ends on: a boundary loop, or a feature edge (feature curves on no loop).
+struct AlignmentTarget {
+  int boundary_loop = -1;
+  int feature_edge = -1;
+};
+
+/// Boundary loops and feature curves (edges joined at shared vertices) joined into groups where
+/// they share a vertex; the targets of every group but the reference one (that of loop 0, else of
+/// the first feature edge): its first loop, or its first feature edge.
+std::vector<AlignmentTarget> alignment_targets(const Mesh& mesh, const EdgeData<char>& feature) {
+  const int loops = static_cast<int>(mesh.boundaryLoops().size());
+  DisjointSets sets(mesh.nVertices());
+  for (int i = 0; i < loops; ++i)
+    for (const Halfedge h : mesh.boundaryLoop(i)) sets.unite(mesh.tail(h).idx, mesh.head(h).idx);
+  std::vector<int> features;
+  for (int e = 0; e < static_cast<int>(feature.size()); ++e)
+    if (feature[e]) {
+      features.push_back(e);
+      const Halfedge h = mesh.halfedge(Edge{e});
+      sets.unite(mesh.tail(h).idx, mesh.head(h).idx);
+    }
+  const auto group_of_loop = [&](int i) { return sets.find(mesh.tail(mesh.boundaryLoops()[static_cast<std::size_t>(i)]).idx); };
+  const auto group_of_edge = [&](int e) { return sets.find(mesh.tail(mesh.halfedge(Edge{e})).idx); };
+  std::vector<char> seen(static_cast<std::size_t>(mesh.nVertices()), 0);
+  const auto first_of_group = [&](int group) {
+    if (seen[static_cast<std::size_t>(group)]) return false;
+    seen[static_cast<std::size_t>(group)] = 1;
+    return true;
+  };
+  std::vector<AlignmentTarget> targets;
+  if (loops > 0) first_of_group(group_of_loop(0));
+  else if (!features.empty()) first_of_group(group_of_edge(features.front()));
+  for (int i = 1; i < loops; ++i)
+    if (first_of_group(group_of_loop(i))) targets.push_back({i, -1});
+  for (int e : features)
+    if (first_of_group(group_of_edge(e))) targets.push_back({-1, e});
+  return targets;
+}
+
 }  // namespace
 
-std::vector<HolonomyLoop> holonomy_loops(const Mesh& mesh) {
+std::vector<HolonomyLoop> holonomy_loops(const Mesh& mesh, const EdgeData<char>& feature) {
   if (mesh.nFaces() == 0) throw InputError("seamless: the mesh has no faces; give a triangle mesh");
+  if (!feature.raw().empty() && static_cast<int>(feature.size()) != mesh.nEdges())
+    throw std::logic_error("internal error: seamless: " + std::to_string(feature.size()) + " feature flags for " +
+                           std::to_string(mesh.nEdges()) + " edges");
   const std::vector<Halfedge>& loops = mesh.boundaryLoops();
-  const Face root = loops.empty() ? Face{0} : mesh.face(mesh.twin(loops[0]));
+  const std::vector<AlignmentTarget> targets = alignment_targets(mesh, feature);
+  // Without boundary the paths start across the reference feature edge, from its face.
+  int reference_feature = -1;
+  for (int e = 0; loops.empty() && reference_feature < 0 && e < static_cast<int>(feature.size()); ++e)
+    if (feature[e]) reference_feature = e;
+  const Halfedge start = !loops.empty()           ? mesh.twin(loops[0])
+                         : reference_feature >= 0 ? mesh.halfedge(Edge{reference_feature})
+                                                  : Halfedge{0};
+  const Face root = mesh.face(start);
   const DualTree tree = dual_tree(mesh, root);
   std::vector<HolonomyLoop> result;
   for (const Edge e : handle_edges(mesh, tree)) {
@@ -145,14 +196,21 @@ std::vector<HolonomyLoop> holonomy_loops(const Mesh& mesh) {
     loop.terms = strip_terms(mesh, loop.strip);
     result.push_back(std::move(loop));
   }
-  for (int j = 1; j < static_cast<int>(loops.size()); ++j) {
-    const Halfedge end = mesh.twin(loops[j]);
-    std::vector<Halfedge> exits = tree_path(mesh, tree, root, mesh.face(end));
-    exits.push_back(end);   // out through loop j
+  for (const AlignmentTarget& target : targets) {
     HolonomyLoop loop;
-    loop.kind = HolonomyLoop::Kind::BoundaryPath;
-    loop.boundary_loop = j;
-    loop.strip = strip_from(mesh, mesh.twin(loops[0]), exits);
+    Halfedge end;
+    if (target.boundary_loop >= 0) {
+      end = mesh.twin(loops[static_cast<std::size_t>(target.boundary_loop)]);
+      loop.kind = HolonomyLoop::Kind::BoundaryPath;
+      loop.boundary_loop = target.boundary_loop;
+    } else {
+      end = mesh.halfedge(Edge{target.feature_edge});
+      loop.kind = HolonomyLoop::Kind::FeaturePath;
+      loop.feature_edge = target.feature_edge;
+    }
+    std::vector<Halfedge> exits = tree_path(mesh, tree, root, mesh.face(end));
+    exits.push_back(end);   // out through the boundary loop or across the feature edge
+    loop.strip = strip_from(mesh, start, exits);
     loop.terms = strip_terms(mesh, loop.strip);
     result.push_back(std::move(loop));
   }

@@ -16,6 +16,7 @@
 #include "ricciquad/mesh/intrinsic_geometry.h"
 #include "ricciquad/mesh/topology.h"
 #include "ricciquad/seamless/angle_barrier.h"
+#include "ricciquad/seamless/angle_rows.h"
 #include "ricciquad/seamless/angle_jacobian.h"
 #include "ricciquad/seamless/field_holonomy.h"
 #include "ricciquad/seamless/holonomy_loops.h"
@@ -44,7 +45,8 @@ constexpr double kBarrierResidual = 1e-6;
 struct Constraints {
   SparseMatrix C;          // #rows × #corners
   Eigen::VectorXd target;  // per row
-  int vertex_rows = 0;     // rows 0..vertex_rows−1 are vertices 0..V−2; then one row per loop
+  int vertex_rows = 0;     // rows 0..vertex_rows−1 are the kept angle rows; then one row per loop
+  AngleRows angles;        // the angle rows (kept ones in row order) and those implied
   std::vector<HolonomyLoop::Kind> loop_kinds;
 };
 
@@ -52,18 +54,20 @@ struct Constraints {
 /// `angles` rounded to the nearest quarter turn.
 Constraints build_constraints(const Mesh& mesh, const VertexData<double>& target_angles,
                               const std::vector<HolonomyLoop>& loops, const CornerData<double>& angles,
-                              const std::optional<CrossField>& field) {
+                              const std::optional<CrossField>& field, const SeamlessOptions& options) {
   Constraints k;
-  // Σ_v Θ_v = π·#F for any metric, so the last vertex's angle sum follows from the others.
-  k.vertex_rows = mesh.nVertices() - 1;
+  // The corners of a region sum to π per face for any metric, so one angle row per region follows
+  // from the others (without features: the last vertex's, Σ_v Θ_v = π·#F).
+  k.angles = angle_rows(mesh, target_angles, options.feature, options.sectors);
+  k.vertex_rows = static_cast<int>(k.angles.kept.size());
   const int rows = k.vertex_rows + static_cast<int>(loops.size());
   std::vector<Eigen::Triplet<double>> entries;
   k.target.resize(rows);
-  for (int c = 0; c < mesh.nCorners(); ++c) {
-    const int v = mesh.vertex(Corner{c}).idx;
-    if (v < k.vertex_rows) entries.emplace_back(v, c, 1.0);
+  for (int r = 0; r < k.vertex_rows; ++r) {
+    const AngleRow& row = k.angles.kept[static_cast<std::size_t>(r)];
+    for (const Corner c : row.corners) entries.emplace_back(r, c.idx, 1.0);
+    k.target[r] = row.target;
   }
-  for (int v = 0; v < k.vertex_rows; ++v) k.target[v] = target_angles[v];
   if (field && (static_cast<int>(field->angle.size()) != mesh.nFaces() ||
                 static_cast<int>(field->corner_angles.size()) != mesh.nCorners()))
     throw std::logic_error("internal error: seamless: the holonomy field lives on another mesh");
@@ -77,6 +81,17 @@ Constraints build_constraints(const Mesh& mesh, const VertexData<double>& target
   k.C.resize(rows, mesh.nCorners());
   k.C.setFromTriplets(entries.begin(), entries.end());
   return k;
+}
+
+/// Max |angle sum − target| over `rows` under corner angles `angles`.
+double max_row_error(const std::vector<AngleRow>& rows, const CornerData<double>& angles) {
+  double worst = 0;
+  for (const AngleRow& row : rows) {
+    double sum = 0;
+    for (const Corner c : row.corners) sum += angles[c];
+    worst = std::max(worst, std::abs(sum - row.target));
+  }
+  return worst;
 }
 
 EdgeData<double> lengths_from_logs(const Eigen::VectorXd& lambda) {
@@ -144,13 +159,21 @@ double max_loop_error(const Constraints& k, const Eigen::VectorXd& F, HolonomyLo
 std::string worst_constraint(const Constraints& k, const Eigen::VectorXd& F) {
   Eigen::Index row = 0;
   F.cwiseAbs().maxCoeff(&row);
-  if (row < k.vertex_rows) return "the angle sum at vertex " + std::to_string(row);
+  if (row < k.vertex_rows) {
+    const AngleRow& r = k.angles.kept[static_cast<std::size_t>(row)];
+    return r.after < 0 ? "the angle sum at vertex " + std::to_string(r.vertex)
+                       : "the angle at feature vertex " + std::to_string(r.vertex) + " of the sector after vertex " +
+                             std::to_string(r.after);
+  }
   const std::size_t loop = static_cast<std::size_t>(row - k.vertex_rows);
   int index = 0;
   for (std::size_t i = 0; i < loop; ++i) index += k.loop_kinds[i] == k.loop_kinds[loop];
-  return k.loop_kinds[loop] == HolonomyLoop::Kind::Handle
-             ? "the rotation of handle loop " + std::to_string(index)
-             : "the alignment of boundary loop " + std::to_string(index + 1) + " with loop 0";
+  switch (k.loop_kinds[loop]) {
+    case HolonomyLoop::Kind::Handle: return "the rotation of handle loop " + std::to_string(index);
+    case HolonomyLoop::Kind::BoundaryPath: return "the alignment of boundary loop " + std::to_string(index + 1) + " with loop 0";
+    case HolonomyLoop::Kind::FeaturePath: break;
+  }
+  return "the alignment of feature group " + std::to_string(index + 1) + " with the first one";
 }
 
 std::string failure_message(const Constraints& k, const Eigen::VectorXd& F, int iterations, const std::string& why) {
@@ -164,16 +187,46 @@ std::string failure_message(const Constraints& k, const Eigen::VectorXd& F, int 
   return s.str();
 }
 
+/// With feature curves the sector rows can imply some loop rows (a closed feature curve around a
+/// handle fixes that handle's rotation): removes from `loops` and returns those the first step's
+/// system finds dependent (VertexSpaceSolver::dependent_dense_rows), so the Jacobian keeps full
+/// rank. Without features nothing is removed and nothing is factorized.
+std::vector<HolonomyLoop> split_dependent_loops(const Mesh& mesh, const EdgeData<double>& lengths,
+                                                const CornerData<double>& angles, const Constraints& k,
+                                                std::vector<HolonomyLoop>& loops) {
+  if (loops.empty() || k.angles.kept.size() + 1 == static_cast<std::size_t>(mesh.nVertices())) return {};
+  const SparseMatrix D = corner_angle_jacobian(mesh, lengths);
+  const AngleBarrier barrier = small_angle_barrier(angles, kBarrierAngle);
+  VertexSpaceSolver solver;
+  solver.factorize(diagonal_angle_change_norm(D, (barrier.curvature.array() + 1.0).matrix(), kStepNormIdentityWeight),
+                   k.C * D, static_cast<int>(loops.size()));
+  const std::vector<int> dependent = solver.dependent_dense_rows();
+  std::vector<HolonomyLoop> implied, kept;
+  std::size_t next = 0;
+  for (int i = 0; i < static_cast<int>(loops.size()); ++i) {
+    const bool drop = next < dependent.size() && dependent[next] == i;
+    next += drop;
+    (drop ? implied : kept).push_back(std::move(loops[static_cast<std::size_t>(i)]));
+  }
+  loops = std::move(kept);
+  return implied;
+}
+
 /// Newton's method from the Ricci-flow lengths and their corner `angles` (see seamless_metric).
 /// When a full step would degenerate a triangle, the triangulation is made intrinsically
 /// Delaunay by metric-preserving flips (recorded in result.flips) and the loops are carried
 /// through them, keeping their targets.
 SeamlessMetric newton(Mesh& mesh, const EdgeData<double>& ricci_lengths, CornerData<double> angles,
                       const VertexData<double>& target_angles, const SeamlessOptions& options,
-                      std::vector<HolonomyLoop> loops, Constraints k) {
+                      std::vector<HolonomyLoop> loops, std::vector<HolonomyLoop> implied_loops, Constraints k) {
   auto solver = std::make_unique<VertexSpaceSolver>();
   SeamlessMetric result;
-  for (const HolonomyLoop& loop : loops) ++(loop.kind == HolonomyLoop::Kind::Handle ? result.handle_loops : result.boundary_paths);
+  for (const HolonomyLoop& loop : loops) {
+    result.handle_loops += loop.kind == HolonomyLoop::Kind::Handle;
+    result.boundary_paths += loop.kind == HolonomyLoop::Kind::BoundaryPath;
+    result.feature_paths += loop.kind == HolonomyLoop::Kind::FeaturePath;
+  }
+  result.dependent_loops = static_cast<int>(implied_loops.size());
   EdgeData<double> lengths = ricci_lengths;
   Eigen::VectorXd lambda(mesh.nEdges());
   for (int e = 0; e < mesh.nEdges(); ++e) lambda[e] = std::log(ricci_lengths[e]);
@@ -263,12 +316,14 @@ SeamlessMetric newton(Mesh& mesh, const EdgeData<double>& ricci_lengths, CornerD
     if (fresh && thin_halvings >= kThinHalvingsBeforeFlips) {
       Mesh before = mesh;
       const std::size_t first_flip = result.flips.flips.size();
-      if (flip_to_delaunay(mesh, lengths, result.flips) > 0) {
+      if (flip_to_delaunay(mesh, lengths, result.flips, options.feature) > 0) {
         for (int e = 0; e < mesh.nEdges(); ++e) lambda[e] = std::log(lengths[e]);
         angles = corner_angles(mesh, lengths);
+        Mesh before_implied = before;
         transport_loops(before, result.flips, first_flip, loops);
+        transport_loops(before_implied, result.flips, first_flip, implied_loops);
         const Eigen::VectorXd targets = k.target;
-        k = build_constraints(mesh, target_angles, loops, angles, std::nullopt);
+        k = build_constraints(mesh, target_angles, loops, angles, std::nullopt, options);
         k.target = targets;   // the same curves: the same rotations to reach
         // The flips keep the metric and the loops keep their curves, so no residual may change.
         const Eigen::VectorXd moved = residual(k, angles);
@@ -299,14 +354,23 @@ SeamlessMetric newton(Mesh& mesh, const EdgeData<double>& ricci_lengths, CornerD
   result.lengths = std::move(lengths);
   result.max_constraint_error = max_abs(F);
   {
-    // The dropped vertex row holds by Gauss–Bonnet; confirm it rather than assume it.
-    const VertexData<double> sums = angle_sums(mesh, angles);
-    const int last = mesh.nVertices() - 1;
-    const double last_error = std::abs(sums[last] - target_angles[last]);
-    if (last_error > 1e3 * std::max(options.tolerance, 1e-15) * mesh.nVertices())
-      throw NumericalError("seamless: vertex " + std::to_string(last) + " misses its target angle by " +
-                           std::to_string(last_error) + " rad although every other constraint holds");
-    result.max_constraint_error = std::max(result.max_constraint_error, last_error);
+    // The dropped angle rows hold by Gauss–Bonnet per region, the dropped loops follow from the
+    // other rows; confirm it rather than assume it.
+    const double bound = 1e3 * std::max(options.tolerance, 1e-15) * mesh.nVertices();
+    const double row_error = max_row_error(k.angles.implied, angles);
+    if (row_error > bound)
+      throw NumericalError("seamless: an angle sum left out as implied (per region, Gauss–Bonnet) misses its target "
+                           "by " + std::to_string(row_error) + " rad although every other constraint holds; check "
+                           "that the cones of every region between feature curves satisfy Gauss–Bonnet");
+    result.max_constraint_error = std::max(result.max_constraint_error, row_error);
+    for (const HolonomyLoop& loop : implied_loops) {
+      const double rotation = loop_rotation(loop, angles);
+      const double error = std::abs(rotation - nearest_quarter_turn(rotation));
+      if (error > bound)
+        throw NumericalError("seamless: a loop implied by the feature curves' sector angles has rotation " +
+                             std::to_string(rotation) + ", not a multiple of π/2");
+      result.max_constraint_error = std::max(result.max_constraint_error, error);
+    }
   }
   return result;
 }
@@ -324,12 +388,14 @@ SeamlessMetric seamless_metric(const Mesh& mesh, const EdgeData<double>& ricci_l
                                const VertexData<double>& target_angles, const SeamlessOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   check_inputs(mesh, ricci_lengths, target_angles);
-  std::vector<HolonomyLoop> loops = holonomy_loops(mesh);
+  std::vector<HolonomyLoop> loops = holonomy_loops(mesh, options.feature);
   CornerData<double> angles = corner_angles(mesh, ricci_lengths);
-  Constraints k = build_constraints(mesh, target_angles, loops, angles, options.holonomy_field);
+  Constraints k = build_constraints(mesh, target_angles, loops, angles, options.holonomy_field, options);
+  std::vector<HolonomyLoop> implied = split_dependent_loops(mesh, ricci_lengths, angles, k, loops);
+  if (!implied.empty()) k = build_constraints(mesh, target_angles, loops, angles, options.holonomy_field, options);
   Mesh working = mesh;
-  SeamlessMetric result =
-      newton(working, ricci_lengths, std::move(angles), target_angles, options, std::move(loops), std::move(k));
+  SeamlessMetric result = newton(working, ricci_lengths, std::move(angles), target_angles, options, std::move(loops),
+                                 std::move(implied), std::move(k));
   if (!result.flips.flips.empty()) {
     if (!is_simplicial(working))
       throw NumericalError("seamless: the Delaunay flips that kept the deformation from degenerating a triangle "

@@ -3,6 +3,7 @@
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/Dense>
+#include <algorithm>
 #include <string>
 
 #include "ricciquad/core/error.h"
@@ -25,7 +26,8 @@ struct VertexSpaceSolver::Impl {
   Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> cholesky;
   Eigen::MatrixXd X;                            // A⁻¹·B
   Eigen::MatrixXd B;
-  Eigen::PartialPivLU<Eigen::MatrixXd> schur;   // C − Bᵀ·A⁻¹·B
+  Eigen::MatrixXd schur_matrix;                 // C − Bᵀ·A⁻¹·B
+  Eigen::PartialPivLU<Eigen::MatrixXd> schur;
   Eigen::Index dense = 0, rows = 0;
   bool analyzed = false;
 
@@ -72,7 +74,20 @@ void VertexSpaceSolver::factorize(const Eigen::VectorXd& m, const Eigen::SparseM
   s.B = Eigen::MatrixXd(scaled * Eigen::SparseMatrix<double>(s.L.transpose()));
   s.X = s.cholesky.solve(s.B);
   const Eigen::MatrixXd C = Eigen::MatrixXd(s.L * s.inverse_norm.asDiagonal() * Eigen::SparseMatrix<double>(s.L.transpose()));
-  s.schur.compute(C - s.B.transpose() * s.X);
+  s.schur_matrix = C - s.B.transpose() * s.X;
+  s.schur.compute(s.schur_matrix);
+}
+
+std::vector<int> VertexSpaceSolver::dependent_dense_rows() const {
+  const Impl& s = *impl_;
+  std::vector<int> dependent;
+  if (s.dense == 0) return dependent;
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(s.schur_matrix);
+  qr.setThreshold(1e-9);
+  const Eigen::Index rank = qr.rank();
+  for (Eigen::Index i = rank; i < s.dense; ++i) dependent.push_back(static_cast<int>(qr.colsPermutation().indices()[i]));
+  std::sort(dependent.begin(), dependent.end());
+  return dependent;
 }
 
 Eigen::VectorXd VertexSpaceSolver::solve(const Eigen::VectorXd& g, const Eigen::VectorXd& F) const {

@@ -92,5 +92,17 @@ TEST(ConeSpecParse, ReadsFilesAndNamesMissingOnes) {
   }
 }
 
+TEST(ConeSpecParse, FeaturesArePolylinesOfVertexIndices) {
+  const ConeSpec spec = parse_cone_spec(R"({"cones": [], "features": [[0, 1, 2], [7, 8]]})", "test");
+  ASSERT_EQ(spec.features.size(), 3u);
+  EXPECT_EQ(spec.features[0], std::make_pair(0, 1));
+  EXPECT_EQ(spec.features[1], std::make_pair(1, 2));
+  EXPECT_EQ(spec.features[2], std::make_pair(7, 8));
+  EXPECT_EQ(parse_cone_spec(cone_spec_json(spec), "again").features, spec.features);
+  for (const char* bad : {R"({"features": 3})", R"({"features": [[1]]})", R"({"features": [[1, -2]]})",
+                          R"({"features": [[1, 2.5]]})", R"({"features": [["a", "b"]]})"})
+    EXPECT_THROW(parse_cone_spec(bad, "test"), InputError) << bad;
+}
+
 }  // namespace
 }  // namespace rq

@@ -10,6 +10,7 @@
 #include "ricciquad/core/error.h"
 #include "ricciquad/pipeline/load_input.h"
 #include "bad_triangulations.h"
+#include "ricciquad/mesh/feature_edges.h"
 #include "ricciquad/mesh/generators.h"
 #include "ricciquad/mesh/intrinsic_geometry.h"
 #include "ricciquad/seamless/seamless.h"
@@ -144,6 +145,27 @@ TEST(HolonomyLoops, TransportedThroughFlipsKeepTheirRotations) {
       EXPECT_NEAR(loop_rotation(loops[i], angles), before[i], 1e-10) << i;
     }
   }
+}
+
+TEST(HolonomyLoops, FeatureCurvesJoinTheBoundaryLoopsTheyTouchAndGetOnePathPerGroup) {
+  const TriangleArrays grid = grid_rectangle(6, 6, 1, 1);
+  const Mesh mesh = mesh_of(grid);
+  // A feature from the boundary (vertex 3) up to vertex 24 needs no path: the sector angles at
+  // its boundary end fix its direction. A separate inner segment 29–30 needs one.
+  const EdgeData<char> touching = feature_edge_flags(mesh, make_feature_curves({{3, 10}, {10, 17}, {17, 24}}));
+  EXPECT_TRUE(holonomy_loops(mesh, touching).empty());
+  const EdgeData<char> floating =
+      feature_edge_flags(mesh, make_feature_curves({{3, 10}, {10, 17}, {17, 24}, {29, 30}}));
+  const std::vector<HolonomyLoop> loops = holonomy_loops(mesh, floating);
+  ASSERT_EQ(loops.size(), 1u);
+  EXPECT_EQ(loops[0].kind, HolonomyLoop::Kind::FeaturePath);
+  const HolonomyLoop::Step& last = loops[0].strip.back();
+  EXPECT_TRUE(floating[mesh.edge(last.leave)]);   // it ends across the floating feature
+  EXPECT_TRUE(mesh.isBoundary(mesh.twin(loops[0].strip.front().enter)));
+  // Without boundary the first feature curve is the reference: a box's one connected network needs no path.
+  const TriangleArrays box = cube_surface(3, false);
+  const Mesh closed = mesh_of(box);
+  EXPECT_TRUE(holonomy_loops(closed, feature_edge_flags(closed, sharp_edges(closed, box.V, 0.6))).empty());
 }
 
 }  // namespace

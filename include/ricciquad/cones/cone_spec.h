@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ricciquad/mesh/mesh.h"
@@ -24,6 +25,9 @@ struct ConeSpec {
   Corners corners = Corners::Auto;
   std::vector<ConeEntry> corner_list;   // when corners == List
   bool automatic = false;               // no cones given: the pipeline chooses them (then the rest is empty)
+  /// "features": edges (vertex pairs, consecutive vertices of the listed polylines) the quads must
+  /// follow, in addition to the sharp edges the pipeline detects (feature_edges.h).
+  std::vector<std::pair<int, int>> features;
   std::string source;                   // where it came from: a file path, "domain", "none" or "auto"
 };
 
@@ -82,7 +86,13 @@ std::vector<int> boundary_features(const Mesh& mesh, const Eigen::MatrixXd& V, c
 /// corners only on boundary vertices. Throws InputError naming the cone and the fix.
 /// A position snaps when the nearest vertex is within max(1% of the bounding-box diagonal, the
 /// mean edge length): a point on the surface is always about an edge length from some vertex.
-ConeSet resolve_cones(const ConeSpec& spec, const Mesh& mesh, const Eigen::MatrixXd& V);
+/// With feature curves (`feature`, per edge; empty for none) every vertex on them gets sector
+/// valences (sector_valences.h): rounded sector angles, moved to the vertex's valence where a cone
+/// or corner is prescribed; elsewhere the vertex's valence is their sum, and it becomes a cone or
+/// corner when that is not regular (a box corner: three sectors of 90°, valence 3). The "auto"
+/// corner rule skips vertices on features.
+ConeSet resolve_cones(const ConeSpec& spec, const Mesh& mesh, const Eigen::MatrixXd& V,
+                      const EdgeData<char>& feature = {});
 
 /// Gauss–Bonnet totals in units of π/2: Σ(4−k) inside + Σ(2−k) on the boundary vs 4χ.
 struct GaussBonnet {

@@ -48,9 +48,11 @@ bool ptolemy_flip(Mesh& mesh, EdgeData<double>& base_lengths, Edge e, FlipHistor
 
 /// Flips interior edges until every flippable one is Delaunay in the metric
 /// l_ij = e^((u_i+u_j)/2)·base_ij (edge-flip algorithm with a queue), with Ptolemy updates of the
-/// base lengths. Returns the flips made; throws NumericalError when more than 50·#E flips do not
-/// reach a Delaunay triangulation.
-int flip_to_delaunay(Mesh& mesh, EdgeData<double>& base_lengths, const Eigen::VectorXd& u, FlipHistory& history);
+/// base lengths. Edges flagged in `keep` (feature curves; empty: none) are never flipped, so the
+/// result is Delaunay up to them (constrained). Returns the flips made; throws NumericalError when
+/// more than 50·#E flips do not reach a Delaunay triangulation.
+int flip_to_delaunay(Mesh& mesh, EdgeData<double>& base_lengths, const Eigen::VectorXd& u, FlipHistory& history,
+                     const EdgeData<char>& keep = {});
 
 /// The triangles (i, j, k) and (j, i, l) with these side lengths laid out in the plane:
 /// i = (0, 0), j = (l_ij, 0), k above and l below the x axis.
@@ -65,7 +67,7 @@ double euclidean_diagonal(double ij, double jk, double ki, double il, double lj)
 /// flip_to_delaunay for a flat metric kept as it is: every flip is Euclidean (the new edge gets
 /// euclidean_diagonal; the flipped edge of a non-Delaunay edge's quadrilateral is always inside
 /// it), so the angle sums and the surface's geometry do not change (Bobenko–Springborn 2007,
-/// the intrinsic Delaunay triangulation).
-int flip_to_delaunay(Mesh& mesh, EdgeData<double>& lengths, FlipHistory& history);
+/// the intrinsic Delaunay triangulation). Edges flagged in `keep` are never flipped.
+int flip_to_delaunay(Mesh& mesh, EdgeData<double>& lengths, FlipHistory& history, const EdgeData<char>& keep = {});
 
 }  // namespace rq

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "ricciquad/conformal/delaunay_flips.h"
+#include "ricciquad/mesh/feature_edges.h"
 #include "ricciquad/conformal/sparse_cholesky.h"
 #include "ricciquad/core/diagnostics.h"
 #include "ricciquad/mesh/mesh.h"
@@ -21,6 +22,9 @@ struct RicciFlowOptions {
   /// (design §5), so the metric is the same up to `tolerance`; a start that does not converge is
   /// retried from u = 0. Empty: from u = 0. Throws InputError unless one finite value per vertex.
   VertexData<double> initial_u;
+  /// delaunay_ricci_flow only: feature curves (vertex pairs, feature_edges.h) whose edges are
+  /// never flipped, so they stay edges of the triangulation the later stages align to.
+  FeatureCurves features;
 };
 
 /// Tolerance on Gauss–Bonnet: |Σ curvature of the targets − 2π·χ| per connected component.

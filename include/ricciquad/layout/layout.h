@@ -25,12 +25,13 @@ void require_vertex_flags(const Mesh& mesh, const VertexData<char>& singular);
 /// triangle is isometric to its edge lengths; a metric that is flat only up to a residual is
 /// then balanced by least squares (closure_least_squares.h), spreading the misclosure instead
 /// of leaving it on one seam. Every cut-surface vertex gets one uv, shared by its corners. The
-/// layout is rotated so the first boundary chain (or the first cut segment when there is no
-/// boundary) points along +u from the origin. `singular` marks cones and corners (valence ≠ 4
+/// layout is rotated so the first boundary chain (or, when there is no boundary, the halfedge
+/// `along` when given — a feature edge, so the feature curves are iso-lines — else the first cut
+/// segment) points along +u from the origin. `singular` marks cones and corners (valence ≠ 4
 /// inside, ≠ 2 on the boundary), where chains and segments split. Throws InputError when the
 /// cut surface is not a connected disk.
 Layout layout(const Mesh& mesh, const EdgeData<double>& lengths, const CutGraph& cut,
-              const VertexData<char>& singular);
+              const VertexData<char>& singular, Halfedge along = Halfedge{});
 
 /// layout() with the singular vertices taken from the metric (singular_vertices()).
 Layout layout(const Mesh& mesh, const EdgeData<double>& lengths, const CutGraph& cut);

@@ -52,6 +52,10 @@ struct Sector {
 /// edge meets v. A feature that ends at an interior vertex gives one sector holding every corner.
 std::vector<Sector> feature_sectors(const Mesh& mesh, const EdgeData<char>& feature, Vertex v);
 
+/// Face regions of `mesh` between feature edges (`feature`, per edge; empty for none): per face, a
+/// region index 0..#regions−1, numbered by first face.
+std::vector<int> feature_regions(const Mesh& mesh, const EdgeData<char>& feature);
+
 /// Whether any edge is flagged.
 bool any_feature(const EdgeData<char>& feature);
 

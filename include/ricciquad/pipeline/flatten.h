@@ -14,6 +14,7 @@
 #include "ricciquad/layout/layout.h"
 #include "ricciquad/layout/seamless_map.h"
 #include "ricciquad/mesh/topology.h"
+#include "ricciquad/pipeline/input_features.h"
 #include "ricciquad/pipeline/load_input.h"
 #include "ricciquad/pipeline/remesh_input.h"
 #include "ricciquad/seamless/distortion.h"
@@ -38,6 +39,8 @@ struct FlattenOptions {
   /// needed no refinement or flips). The metric is the same up to flow_tolerance. Not used with
   /// remesh, refinement or flips. Empty: from u = 0.
   VertexData<double> initial_u;
+  /// Which sharp edges become feature curves (input_features); the spec's and CAD curves always do.
+  FeatureRequest features;
 };
 
 /// Quad edge length in input units for about `quads` quads on the triangles V, F:
@@ -73,6 +76,7 @@ struct FlattenResult {
   /// surface), whose points lie on the input's own faces through input_surface_points.
   Retriangulation retriangulation;
   ConeSet cones;                  // on the final mesh
+  FeatureCurves features;         // feature curves on the final mesh (vertex pairs), empty without
   std::string cones_source;       // ConeSpec::source: "auto", "none", "domain" or the cone file
   std::optional<AutoCones> auto_cones;   // how automatic cones were chosen
   std::string holonomy_source;    // "field": the cones' cross field set the loop targets; "rounded"

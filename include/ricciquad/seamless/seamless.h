@@ -4,6 +4,7 @@
 #include <optional>
 #include <vector>
 
+#include "ricciquad/cones/cone_spec.h"
 #include "ricciquad/conformal/delaunay_flips.h"
 #include "ricciquad/core/diagnostics.h"
 #include "ricciquad/field/cross_field.h"
@@ -19,6 +20,12 @@ struct SeamlessOptions {
   /// (field_loop_rotations, field_holonomy.h) instead of the input metric's rounded to k·π/2.
   /// The field must live on the same mesh.
   std::optional<CrossField> holonomy_field;
+  /// Feature curves (per edge of the mesh; empty for none): every sector between them at a vertex
+  /// gets its angle sum from `sectors` instead of the vertex its total, and each group of feature
+  /// curves is aligned (holonomy_loops), so every feature curve becomes an axis-aligned iso-line.
+  /// No flip touches a feature edge.
+  EdgeData<char> feature;
+  std::vector<SectorValence> sectors;
 };
 
 /// Edge lengths of a flat cone metric with the target angle sums whose handle holonomies and
@@ -30,7 +37,9 @@ struct SeamlessMetric {
   FlipHistory flips;                      // the metric-preserving flips from the input triangulation
   int iterations = 0;                     // Newton steps (fresh or chord)
   int handle_loops = 0;                   // 2g
-  int boundary_paths = 0;                 // b − 1
+  int boundary_paths = 0;                 // b − 1 (boundary loops aligned through features need none)
+  int feature_paths = 0;                  // feature curve groups on no boundary loop, but the first
+  int dependent_loops = 0;                // loops implied by the others and the sector rows (dropped, checked)
   double initial_angle_error = 0;         // max |angle sum − target| of the input metric
   double initial_rotation_error = 0;      // max distance of a handle rotation to k·π/2, before
   double initial_alignment_error = 0;     // same for the boundary paths (loop j vs loop 0)
