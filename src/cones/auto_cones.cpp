@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "ricciquad/cones/region_gauss_bonnet.h"
+#include "ricciquad/cones/sector_valences.h"
 #include "ricciquad/conformal/linear_scale_factor.h"
 #include "ricciquad/core/error.h"
 #include "ricciquad/field/cross_field.h"
@@ -24,10 +26,12 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-/// One unit of interior curvature, +1 (valence 3) or −1 (valence 5), at a vertex.
+/// One unit of interior curvature, +1 (valence 3) or −1 (valence 5), at a vertex, owed to a
+/// region between feature curves (feature_regions; the surface's component without features).
 struct Charge {
   int vertex = -1;
   int sign = 1;
+  int region = 0;
 };
 
 /// Boundary valences from the turning: θ rounded to k·π/2 with k ≥ 1.
@@ -35,31 +39,52 @@ int rounded_boundary_valence(double theta) { return std::max(1, static_cast<int>
 
 class Placement {
  public:
-  Placement(const Mesh& mesh, const Eigen::MatrixXd& V, const AutoConeOptions& options)
-      : mesh_(mesh), h_(options.target_edge), lengths_(edge_lengths(mesh, V)) {
-    std::vector<int> boundary;
+  Placement(const Mesh& mesh, const Eigen::MatrixXd& V, const AutoConeOptions& options, const EdgeData<char>& feature)
+      : mesh_(mesh), V_(V), h_(options.target_edge), lengths_(edge_lengths(mesh, V)), feature_(feature),
+        face_region_(feature_regions(mesh, feature)),
+        on_feature_(static_cast<std::size_t>(mesh.nVertices()), 0) {
+    for (int e = 0; e < mesh.nEdges(); ++e) {
+      if (!feature[e]) continue;
+      const Halfedge h = mesh.halfedge(Edge{e});
+      on_feature_[mesh.tail(h)] = on_feature_[mesh.head(h)] = 1;
+    }
+    std::vector<int> border;
     for (int v = 0; v < mesh.nVertices(); ++v)
-      if (mesh.isBoundary(Vertex{v})) boundary.push_back(v);
-    to_boundary_ = edge_distance(mesh, lengths_, boundary);
+      if (mesh.isBoundary(Vertex{v}) || on_feature_[v]) border.push_back(v);
+    to_border_ = edge_distance(mesh, lengths_, border);
   }
 
-  /// Charges and boundary valences of the field; returns the count of irregular vertices.
+  /// Charges and border valences of the field; returns the count of irregular vertices.
   int read_field(const CrossField& field) {
     const VertexData<int> k = field_valences(mesh_, field);
+    const VertexData<std::vector<int>> sector_k = field_sector_valences(mesh_, field, feature_);
     const VertexData<double> theta = angle_sums(mesh_, field.corner_angles);
-    boundary_valence_ = VertexData<int>(static_cast<std::size_t>(mesh_.nVertices()), 2);
+    base_valence_ = VertexData<int>(static_cast<std::size_t>(mesh_.nVertices()), 4);
     int irregular = 0;
+    auto add_units = [&](int v, int units, int region) {
+      for (int i = 0; i < std::abs(units); ++i) charges_.push_back({v, units > 0 ? 1 : -1, region});
+    };
     for (int v = 0; v < mesh_.nVertices(); ++v) {
-      int units;
-      if (mesh_.isBoundary(Vertex{v})) {
+      if (on_feature_[v]) {
+        // Each sector's disagreement (2 − k of the field minus 2 − rounded) is owed to its region.
+        const std::vector<Sector> sectors = feature_sectors(mesh_, feature_, Vertex{v});
+        const std::vector<int> rounded = rounded_sector_valences(mesh_, V_, sectors);
+        int field_total = 0;
+        base_valence_[v] = 0;
+        for (std::size_t i = 0; i < sectors.size(); ++i) {
+          base_valence_[v] += rounded[i];
+          field_total += sector_k[v][i];
+          add_units(v, rounded[i] - sector_k[v][i], face_region_[mesh_.face(sectors[i].corners.front()).idx]);
+        }
+        irregular += field_total != regular_valence(v);
+      } else if (mesh_.isBoundary(Vertex{v})) {
         irregular += k[v] != 2;
-        boundary_valence_[v] = rounded_boundary_valence(theta[v]);
-        units = boundary_valence_[v] - k[v];   // (2 − k) of the field minus (2 − rounded)
+        base_valence_[v] = rounded_boundary_valence(theta[v]);
+        add_units(v, base_valence_[v] - k[v], region_of(v));   // (2 − k) of the field minus (2 − rounded)
       } else {
         irregular += k[v] != 4;
-        units = 4 - k[v];
+        add_units(v, 4 - k[v], region_of(v));
       }
-      for (int i = 0; i < std::abs(units); ++i) charges_.push_back({v, units > 0 ? 1 : -1});
     }
     return irregular;
   }
@@ -75,7 +100,8 @@ class Placement {
       if (charges_[i].sign < 0) continue;
       const VertexData<double> d = edge_distance(mesh_, lengths_, {charges_[i].vertex}, 2 * h_);
       for (int j = 0; j < static_cast<int>(charges_.size()); ++j)
-        if (charges_[j].sign < 0 && d[charges_[j].vertex] < 2 * h_) pairs.push_back({d[charges_[j].vertex], i, j});
+        if (charges_[j].sign < 0 && charges_[j].region == charges_[i].region && d[charges_[j].vertex] < 2 * h_)
+          pairs.push_back({d[charges_[j].vertex], i, j});
     }
     std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.distance < b.distance; });
     std::vector<char> gone(charges_.size(), 0);
@@ -92,16 +118,17 @@ class Placement {
     return cancelled;
   }
 
-  /// Moves every charge within one target edge of the boundary or of an earlier charge to the
-  /// nearest vertex that is at least that far from both (or, on a surface too small for that,
-  /// to the roomiest vertex, stacking charges there up to valence 2). Returns how many moved.
+  /// Moves every charge within one target edge of the boundary, a feature or an earlier charge to
+  /// the nearest vertex of its region that is at least that far from all (or, on a region too
+  /// small for that, to its roomiest vertex, stacking charges there up to valence 2). Returns how
+  /// many moved.
   int separate() {
     to_cones_ = VertexData<double>(static_cast<std::size_t>(mesh_.nVertices()), kInfinity);
     std::vector<int> units(static_cast<std::size_t>(mesh_.nVertices()), 0);
     int moved = 0;
     for (Charge& c : charges_) {
       if (!allowed(c.vertex)) {
-        c.vertex = nearest_allowed(c.vertex, c.sign, units);
+        c.vertex = nearest_allowed(c.vertex, c.sign, c.region, units);
         ++moved;
       }
       units[static_cast<std::size_t>(c.vertex)] += c.sign;
@@ -110,11 +137,12 @@ class Placement {
     return moved;
   }
 
-  /// The allowed vertices (see separate) with the smallest and largest `u`, or −1.
-  std::pair<int, int> extreme_allowed(const VertexData<double>& u) const {
+  /// The allowed vertices (see separate) with the smallest and largest `u`, or −1; only those of
+  /// `region` unless it is −1.
+  std::pair<int, int> extreme_allowed(const VertexData<double>& u, int region = -1) const {
     int low = -1, high = -1;
     for (int v = 0; v < mesh_.nVertices(); ++v) {
-      if (!allowed(v)) continue;
+      if (!allowed(v) || (region >= 0 && region_of(v) != region)) continue;
       if (low < 0 || u[v] < u[low]) low = v;
       if (high < 0 || u[v] > u[high]) high = v;
     }
@@ -130,7 +158,8 @@ class Placement {
     return high >= low ? high - low : 0.0;
   }
 
-  /// The (+, −) pairs of charges, each + with its nearest − (3D distance), as charge indices.
+  /// The (+, −) pairs of charges, each + with its nearest − of its region (3D distance), as
+  /// charge indices.
   std::vector<std::pair<int, int>> nearest_pairs(const Eigen::MatrixXd& V) const {
     auto distance = [&](int i, int j) {
       return (V.row(charges_[static_cast<std::size_t>(i)].vertex) - V.row(charges_[static_cast<std::size_t>(j)].vertex)).norm();
@@ -141,7 +170,10 @@ class Placement {
       if (charges_[static_cast<std::size_t>(i)].sign < 0) continue;
       int best = -1;
       for (int j = 0; j < n; ++j)
-        if (charges_[static_cast<std::size_t>(j)].sign < 0 && (best < 0 || distance(i, j) < distance(i, best))) best = j;
+        if (charges_[static_cast<std::size_t>(j)].sign < 0 &&
+            charges_[static_cast<std::size_t>(j)].region == charges_[static_cast<std::size_t>(i)].region &&
+            (best < 0 || distance(i, j) < distance(i, best)))
+          best = j;
       if (best >= 0) pairs.emplace_back(i, best);
     }
     return pairs;
@@ -182,48 +214,63 @@ class Placement {
     return s;
   }
 
+  /// The region of a vertex off the features (that of a face around it).
+  int region_of(int v) const { return face_region_[mesh_.face(mesh_.halfedge(Vertex{v})).idx]; }
+
  private:
+  int regular_valence(int v) const { return mesh_.isBoundary(Vertex{v}) ? 2 : 4; }
+  /// Whether v can hold an interior cone: off the boundary and the features, and at least one
+  /// target edge from them and from the cones placed so far.
   bool allowed(int v) const {
-    return !mesh_.isBoundary(Vertex{v}) && to_boundary_[v] >= h_ && to_cones_[v] >= h_;
+    return !mesh_.isBoundary(Vertex{v}) && !on_feature_[v] && to_border_[v] >= h_ && to_cones_[v] >= h_;
   }
 
-  /// The nearest allowed vertex; on a surface too small for the spacing, the roomiest interior
-  /// vertex where one more unit of `sign` keeps the valence ≥ 2 (`units` holds the charges
-  /// placed so far).
-  int nearest_allowed(int from, int sign, const std::vector<int>& units) const {
+  /// The nearest allowed vertex of `region`; on a region too small for the spacing, its roomiest
+  /// interior vertex where one more unit of `sign` keeps the valence ≥ 2 (`units` holds the
+  /// charges placed so far).
+  int nearest_allowed(int from, int sign, int region, const std::vector<int>& units) const {
     const VertexData<double> d = edge_distance(mesh_, lengths_, {from});
     int best = -1, roomiest = -1;
     double roomiest_clearance = -1;
     for (int v = 0; v < mesh_.nVertices(); ++v) {
-      if (mesh_.isBoundary(Vertex{v})) continue;
+      if (mesh_.isBoundary(Vertex{v}) || on_feature_[v] || region_of(v) != region) continue;
       if (allowed(v) && (best < 0 || d[v] < d[best])) best = v;
-      const double clearance = std::min(to_boundary_[v], to_cones_[v]);
+      const double clearance = std::min(to_border_[v], to_cones_[v]);
       if (units[static_cast<std::size_t>(v)] + sign <= 2 && clearance > roomiest_clearance)
         roomiest_clearance = clearance, roomiest = v;
     }
     if (best >= 0) return best;
     if (roomiest >= 0) return roomiest;
+    if (any_feature(feature_))
+      throw InputError("cones: the region between feature curves that holds vertex " + std::to_string(from) +
+                       " has too few interior vertices for the cones its curvature needs; refine the mesh (ricciquad "
+                       "refine) or drop feature curves (--features none)");
     throw InputError("cones: the mesh has too few interior vertices for the " + std::to_string(charges_.size()) +
                      " cones its curvature needs; refine it (ricciquad refine)");
   }
 
-  /// Per singular vertex its valence: 4 − Σ charges inside, the rounded turning on the boundary.
+  /// Per singular vertex its valence: 4 − Σ charges inside, the rounded turning on the boundary,
+  /// the sum of the rounded sectors on a feature.
   std::vector<std::pair<int, int>> valences() const {
     std::vector<int> units(static_cast<std::size_t>(mesh_.nVertices()), 0);
     for (const Charge& c : charges_) units[c.vertex] += c.sign;
     std::vector<std::pair<int, int>> out;
     for (int v = 0; v < mesh_.nVertices(); ++v) {
-      const int k = mesh_.isBoundary(Vertex{v}) ? boundary_valence_[v] - units[v] : 4 - units[v];
-      if (k != (mesh_.isBoundary(Vertex{v}) ? 2 : 4)) out.emplace_back(v, k);
+      const int k = base_valence_[v] - units[v];
+      if (k != regular_valence(v)) out.emplace_back(v, k);
     }
     return out;
   }
 
   const Mesh& mesh_;
+  const Eigen::MatrixXd& V_;
   double h_;
   EdgeData<double> lengths_;
-  VertexData<double> to_boundary_, to_cones_;
-  VertexData<int> boundary_valence_;
+  const EdgeData<char>& feature_;
+  std::vector<int> face_region_;
+  VertexData<char> on_feature_;
+  VertexData<double> to_border_, to_cones_;
+  VertexData<int> base_valence_;   // 4 inside, the rounded turning on the boundary, Σ rounded sectors on a feature
   std::vector<Charge> charges_;
 };
 
@@ -235,13 +282,15 @@ AutoCones auto_cones(const Mesh& mesh, const Eigen::MatrixXd& V, const AutoConeO
     throw InputError("cones: the target quad edge length must be positive, got " + std::to_string(options.target_edge));
   const ProgressSink& progress = options.progress;
   if (progress) progress("cones: smoothest cross field on " + std::to_string(mesh.nFaces()) + " faces");
+  const EdgeData<char> feature = feature_edge_flags(mesh, options.features);
   SmoothestFieldOptions field_options;
   field_options.align_curvature = options.align_curvature;
   field_options.curvature_length = 3 * options.target_edge;
+  field_options.feature = feature;
   const CrossField field = smoothest_cross_field(mesh, V, field_options);
 
   AutoCones result;
-  Placement placement(mesh, V, options);
+  Placement placement(mesh, V, options, feature);
   result.field_singularities = placement.read_field(field);
   result.cancelled_pairs = placement.cancel_pairs();
   result.moved = placement.separate();
@@ -292,15 +341,17 @@ AutoCones auto_cones(const Mesh& mesh, const Eigen::MatrixXd& V, const AutoConeO
     while (result.log_scale_spread > options.max_log_scale_spread && result.added_pairs < options.max_refinement_rounds) {
       // Positive curvature where the metric shrinks most, negative where it grows most; the
       // second cone is chosen after the first so the two keep their distance.
+      // Both in one region, which then keeps its balance.
       const int low = placement.extreme_allowed(u).first;
       if (low < 0) break;
-      placement.add_charge({low, +1});
-      const int high = placement.extreme_allowed(u).second;
+      const int region = placement.region_of(low);
+      placement.add_charge({low, +1, region});
+      const int high = placement.extreme_allowed(u, region).second;
       if (high < 0 || !(u[high] > u[low])) {
         placement.remove_last_charges(1);
         break;
       }
-      placement.add_charge({high, -1});
+      placement.add_charge({high, -1, region});
       VertexData<double> trial_u = scale.solve(placement.targets());
       const double spread = placement.spread(trial_u);
       if (!(spread < result.log_scale_spread)) {   // kept only while it helps
@@ -320,11 +371,18 @@ AutoCones auto_cones(const Mesh& mesh, const Eigen::MatrixXd& V, const AutoConeO
   result.spread_bound_met = result.log_scale_spread <= options.max_log_scale_spread;
   result.spec = placement.spec();
   // Σ_inside (4 − k) + Σ_boundary (2 − k) = 4χ holds by construction (field_valences; every
-  // clean-up step keeps the total): a failure is a bug.
-  const GaussBonnet gb = gauss_bonnet(mesh, resolve_cones(result.spec, mesh, V));
+  // clean-up step keeps the total), and so does each region's between feature curves
+  // (field_sector_valences; charges stay in their region): a failure is a bug.
+  const ConeSet cones = resolve_cones(result.spec, mesh, V, feature);
+  const GaussBonnet gb = gauss_bonnet(mesh, cones);
   if (!gb.ok())
     throw std::logic_error("internal error: automatic cones: the cone set prescribes " + std::to_string(gb.prescribed) +
                            " quarter turns of curvature, Gauss–Bonnet needs " + std::to_string(gb.required));
+  try {
+    require_region_gauss_bonnet(mesh, cones, feature);
+  } catch (const InputError& e) {
+    throw std::logic_error(std::string("internal error: automatic cones: ") + e.what());
+  }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

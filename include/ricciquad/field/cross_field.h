@@ -2,6 +2,9 @@
 #pragma once
 #include <Eigen/Core>
 
+#include <vector>
+
+#include "ricciquad/mesh/feature_edges.h"
 #include "ricciquad/mesh/mesh.h"
 
 namespace rq {
@@ -18,6 +21,15 @@ struct CrossField {
 /// corner angles: a(3f+1) = π − θ(3f+1), a(3f+2) = a(3f+1) + π − θ(3f+2).
 HalfedgeData<double> halfedge_frame_angles(const Mesh& mesh, const CornerData<double>& corner_angles);
 
+/// The interior halfedge of face f whose edge the field is fixed to (hard constraint, §4a): the
+/// face's first boundary edge (in the order 3f, 3f+1, 3f+2), else its longest feature edge
+/// (`feature`, per edge, empty for none; the one opposite the largest corner angle, the first on
+/// a tie), else none (idx −1). A face with two such edges (a feature corner, a feature meeting the
+/// boundary) is aligned with that one only; across the other the field jumps by the corner's
+/// deviation from a multiple of π/2.
+Halfedge constraint_halfedge(const Mesh& mesh, const CornerData<double>& corner_angles, const EdgeData<char>& feature,
+                             Face f);
+
 /// The field's jump across the edge of interior halfedge h, from face(h) into the face across
 /// (or, when twin(h) is a boundary halfedge, into the boundary edge itself, which counts as a
 /// "face" whose field is aligned with it): the change of 4·(field angle relative to the edge),
@@ -33,6 +45,19 @@ double field_jump(const Mesh& mesh, const CrossField& field, const HalfedgeData<
 /// Knöppel et al. 2013). Σ_inside (4 − k) + Σ_boundary (2 − k) = 4χ holds exactly because every
 /// jump appears twice with opposite signs. Throws std::logic_error when a value is not within
 /// 1e-6 of an integer (an inconsistent field: a bug).
+/// At a vertex on a feature curve the sum runs over the feature edges too; for a field aligned on
+/// both sides of them (smoothest_cross_field with features) their jumps vanish and k_v is the sum
+/// of field_sector_valences.
 VertexData<int> field_valences(const Mesh& mesh, const CrossField& field);
+
+/// Per vertex, the field's valence on each of its sectors (feature_sectors(mesh, feature, v),
+/// same order; empty where no feature edge meets v): field_valences on the surface cut open along
+/// the feature curves, where each side of a feature edge counts as a boundary edge (a "face"
+/// aligned with it). Integers by construction, and on every region between feature curves
+/// Σ_inner (4 − k) + Σ_border vertices and sectors (2 − k) = 4χ(region) holds exactly (the
+/// discrete Poincaré–Hopf of field_valences, region by region). Throws std::logic_error as
+/// field_valences does.
+VertexData<std::vector<int>> field_sector_valences(const Mesh& mesh, const CrossField& field,
+                                                   const EdgeData<char>& feature);
 
 }  // namespace rq
