@@ -104,11 +104,7 @@ void add_auto_cone_flags(CLI::App& app, AutoConeFlags& flags) {
 
 FeatureRequest FeatureFlags::request() const {
   FeatureRequest request;
-  if (value == "auto") return request;
-  if (value == "none") {
-    request.mode = FeatureRequest::Mode::None;
-    return request;
-  }
+  if (value == "none") return request;
   request.mode = FeatureRequest::Mode::Angle;
   std::size_t used = 0;
   try {
@@ -117,16 +113,15 @@ FeatureRequest FeatureFlags::request() const {
     used = 0;
   }
   if (used != value.size() || !(request.angle_degrees > 0 && request.angle_degrees < 180))
-    throw InputError("--features: expected auto, none or a dihedral angle in degrees between 0 and 180, got \"" +
+    throw InputError("--features: expected none or a dihedral angle in degrees between 0 and 180, got \"" +
                      value + "\"");
   return request;
 }
 
 void add_feature_flags(CLI::App& app, FeatureFlags& flags) {
   app.add_option("--features", flags.value,
-                 "Feature curves the quads follow: interior edges whose dihedral angle exceeds ANGLE degrees; auto: "
-                 "35 degrees with automatic cones, none with a cone file; none. CAD curves between two CAD surfaces "
-                 "and the cone spec's \"features\" always are")
+                 "Feature curves the quads follow: interior edges whose dihedral angle exceeds ANGLE degrees (e.g. 35), "
+                 "or none. CAD curves between two CAD surfaces and the cone spec's \"features\" always are")
       ->capture_default_str();
 }
 

@@ -57,11 +57,11 @@ struct AutoConeFlags {
 void add_auto_cone_flags(CLI::App& app, AutoConeFlags& flags);
 
 /// --remesh and --remesh-length L of the commands that flatten (docs/cli.md).
-/// `--features auto|ANGLE|none` (input_features.h).
+/// `--features ANGLE|none` (input_features.h).
 struct FeatureFlags {
-  std::string value = "auto";
-  /// The request: "auto" (35° with automatic cones, off with a cone file), "none", or the
-  /// dihedral threshold in degrees (InputError when it is not a number in (0, 180)).
+  std::string value = "none";
+  /// The request: "none", or the dihedral threshold in degrees (InputError when it is not a
+  /// number in (0, 180)).
   FeatureRequest request() const;
 };
 

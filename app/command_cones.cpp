@@ -18,6 +18,7 @@ Command add_cones_command(CLI::App& root) {
     bool quiet = false;
     PictureOptions pictures;
     AutoConeFlags auto_cones;
+    FeatureFlags features;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* app = root.add_subcommand(
@@ -33,17 +34,20 @@ Command add_cones_command(CLI::App& root) {
   app->add_option("--report", opt->report, "JSON report (docs/formats.md), written atomically");
   add_picture_options(*app, opt->pictures, "cones");
   add_auto_cone_flags(*app, opt->auto_cones);
+  add_feature_flags(*app, opt->features);
   add_quiet_flag(*app, opt->quiet);
   return {app, [opt] {
             PlaceConesOptions options;
             options.size = opt->size;
             options.faces = opt->faces;
             opt->auto_cones.apply(options.auto_cones);
+            options.features = opt->features.request();
             options.auto_cones.progress = stderr_progress("cones", opt->quiet);
             const LoadedInput input = load_input(opt->input, options.auto_cones.progress, {opt->size, opt->faces});
             print_warnings("cones", input.warnings.messages);
             const PictureRequest pictures = checked_picture_request(opt->pictures, input.V);
             const PlacedCones placed = place_cones(input, options);
+            print_warnings("cones", placed.warnings.messages);
             write_cones_outputs(placed, opt->out, opt->report);
             write_pictures_after([&] { return scene_of(input, placed); }, pictures, {opt->out, opt->report});
             std::cout << "cones: " << placed.cones.spec.cones.size() << " interior, " << placed.cones.spec.corner_list.size()

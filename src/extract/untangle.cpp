@@ -65,11 +65,19 @@ QuadStar quad_star(const QuadMesh& m) {
   return s;
 }
 
-/// The unit surface normal at quad q: the normalized sum of the normals at its four points.
+/// The unit surface normal at quad q: the normalized sum of the normals at its four points; where
+/// they cancel (a quad folded over a sharp edge or corner of the surface), its own (Newell) normal,
+/// else the first point's, so the quality measure always has a direction.
 Eigen::Vector3d quad_surface_normal(const QuadMesh& quads, const Mesh& mesh, const Eigen::MatrixXd& V, int q) {
-  Eigen::Vector3d n = Eigen::Vector3d::Zero();
-  for (int j = 0; j < 4; ++j) n += point_normal(mesh, V, quads.points[static_cast<std::size_t>(quads.Q(q, j))]);
-  return n.normalized();
+  Eigen::Vector3d n = Eigen::Vector3d::Zero(), own = Eigen::Vector3d::Zero();
+  for (int j = 0; j < 4; ++j) {
+    n += point_normal(mesh, V, quads.points[static_cast<std::size_t>(quads.Q(q, j))]);
+    const Eigen::Vector3d a = quads.V.row(quads.Q(q, j)), b = quads.V.row(quads.Q(q, (j + 1) % 4));
+    own += a.cross(b);
+  }
+  if (n.norm() > 1e-9) return n.normalized();
+  if (own.norm() > 0) return own.normalized();
+  return point_normal(mesh, V, quads.points[static_cast<std::size_t>(quads.Q(q, 0))]);
 }
 
 }  // namespace

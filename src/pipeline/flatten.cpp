@@ -117,21 +117,22 @@ FlattenResult flatten(const LoadedInput& input, const ConeSpec& spec, const Flat
   Mesh mesh(static_cast<int>(input.V.rows()), input.F);
   r.input = topology(mesh, input.V);
   r.cones_source = spec.source.empty() ? "spec" : spec.source;
+  const double target_edge =
+      options.auto_cones.target_edge > 0 ? options.auto_cones.target_edge : target_quad_edge(input.V, input.F, 0, 0);
+  FeatureRequest features = options.features;
+  if (!(features.min_curve_length > 0)) features.min_curve_length = 2 * target_edge;
+  const InputFeatures found = input_features(input, spec, features);
+  r.features = found.all();
   ConeSpec chosen = spec;
   if (spec.automatic) {
     AutoConeOptions automatic = options.auto_cones;
-    if (!(automatic.target_edge > 0)) automatic.target_edge = target_quad_edge(input.V, input.F, 0, 0);
+    automatic.target_edge = target_edge;
     automatic.progress = progress;
-    r.auto_cones = auto_cones(mesh, input.V, automatic);
+    r.auto_cones = auto_cones_for_features(mesh, input.V, automatic, found, r.features, r.warnings);
     chosen = r.auto_cones->spec;
   }
-  if (progress) progress("cones: resolving the cone spec and checking Gauss-Bonnet");
-  FeatureRequest features = options.features;
-  if (!(features.min_curve_length > 0))
-    features.min_curve_length =
-        2 * (options.auto_cones.target_edge > 0 ? options.auto_cones.target_edge : target_quad_edge(input.V, input.F, 0, 0));
-  r.features = input_features(input, spec, features);
   EdgeData<char> feature = feature_edge_flags(mesh, r.features);
+  if (progress) progress("cones: resolving the cone spec and checking Gauss-Bonnet");
   ConeSet cones = resolve_cones(chosen, mesh, input.V, feature);
   require_gauss_bonnet(mesh, cones);
   require_region_gauss_bonnet(mesh, cones, feature);
@@ -194,7 +195,7 @@ FlattenResult flatten(const LoadedInput& input, const ConeSpec& spec, const Flat
     deformation.progress = progress;
     r.holonomy_source = "rounded";
     if (spec.automatic) {
-      deformation.holonomy_field = cross_field_with_valences(mesh, r.V, cones.valence);
+      deformation.holonomy_field = cross_field_with_valences(mesh, r.V, cones.valence, feature, cones.sectors);
       if (deformation.holonomy_field) r.holonomy_source = "field";
       else r.warnings.add("seamless: the cross field with the automatic cones did not reproduce their valences; "
                           "the handle and boundary rotations are rounded instead");

@@ -143,6 +143,18 @@ ConeSpec reindexed_cone_spec(const LoadedInput& input, ConeSpec spec, const std:
   };
   reindex(spec.cones);
   reindex(spec.corner_list);
+  for (auto& pair : spec.features)
+    for (int* end : {&pair.first, &pair.second}) {
+      if (*end < 0 || *end >= input.file_vertices)
+        throw InputError("cones: " + where + ": features: vertex " + std::to_string(*end) +
+                         " is out of range: the mesh file has " + std::to_string(input.file_vertices) + " vertices");
+      const int v = kept[static_cast<std::size_t>(*end)];
+      if (v < 0)
+        throw InputError("cones: " + where + ": features: vertex " + std::to_string(*end) +
+                         " was welded into another vertex or dropped as unreferenced by validation; list the vertex "
+                         "that a face uses");
+      *end = v;
+    }
   return spec;
 }
 

@@ -16,7 +16,15 @@ PlacedCones place_cones(const LoadedInput& input, const PlaceConesOptions& optio
   AutoConeOptions automatic = options.auto_cones;
   automatic.target_edge = placed.target_edge;
   const Mesh mesh(static_cast<int>(input.V.rows()), input.F);
-  placed.cones = auto_cones(mesh, input.V, automatic);
+  ConeSpec automatic_spec;
+  automatic_spec.automatic = true;
+  FeatureRequest features = options.features;
+  if (!(features.min_curve_length > 0)) features.min_curve_length = 2 * placed.target_edge;
+  FeatureCurves used;
+  placed.cones = auto_cones_for_features(mesh, input.V, automatic, input_features(input, automatic_spec, features), used,
+                                         placed.warnings);
+  // The spec lists the features the cones were placed for, so `--cones` on it keeps them.
+  placed.cones.spec.features = used.edges;
   // A mesh file's spec names the file's vertices; a domain's (re-triangulated on every run)
   // names positions.
   placed.file_spec = placed.cones.spec;
@@ -29,6 +37,12 @@ PlacedCones place_cones(const LoadedInput& input, const PlaceConesOptions& optio
         e.vertex = input.input_vertex[static_cast<std::size_t>(*e.vertex)];
       }
     }
+  if (input.from_domain && !placed.file_spec.features.empty())
+    throw InputError("cones: a domain spec has no feature curves to list (its triangulation changes on every run)");
+  for (auto& [a, b] : placed.file_spec.features) {
+    a = input.input_vertex[static_cast<std::size_t>(a)];
+    b = input.input_vertex[static_cast<std::size_t>(b)];
+  }
   return placed;
 }
 

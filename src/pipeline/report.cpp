@@ -75,6 +75,7 @@ nlohmann::json flatten_report(const FlattenResult& r) {
       {"layout", r.layout},
       {"cones", cones_json(r)},
       {"cones_source", r.cones_source},
+      {"features", {{"edges", r.features.edges.size()}, {"sectors", r.cones.sectors.size()}}},
       {"gauss_bonnet", {{"prescribed", r.gauss_bonnet.prescribed}, {"required", r.gauss_bonnet.required},
                         {"ok", r.gauss_bonnet.ok()}, {"unit", "pi/2"}}},
       {"conformal", {{"iterations", m.iterations}, {"flips", m.flips}, {"max_angle_error", m.max_angle_error},
@@ -97,6 +98,8 @@ nlohmann::json flatten_report(const FlattenResult& r) {
                           {"flips", static_cast<int>(s.flips.flips.size())},
                           {"handle_loops", s.handle_loops},
                           {"boundary_paths", s.boundary_paths},
+                          {"feature_paths", s.feature_paths},
+                          {"dependent_loops", s.dependent_loops},
                           {"holonomy_source", r.holonomy_source},
                           {"max_constraint_error", s.max_constraint_error},
                           {"residual_history", s.residual_history},
@@ -201,8 +204,11 @@ std::string quad_summary_text(const QuadResult& r) {
 std::string flatten_summary_text(const FlattenResult& r) {
   std::ostringstream out;
   out << remesh_text(r) << "flattened " << r.V.rows() << " vertices, " << r.F.rows() << " faces (" << r.refinement_vertices
-      << " added by refinement), " << r.cones.cones.size() << " cones\n"
-      << "conformal: " << r.metric.iterations << " Newton iterations, max angle error " << r.metric.max_angle_error
+      << " added by refinement), " << r.cones.cones.size() << " cones\n";
+  if (!r.features.empty())
+    out << "features: " << r.features.edges.size() << " feature edges, " << r.cones.sectors.size()
+        << " sectors at their vertices\n";
+  out << "conformal: " << r.metric.iterations << " Newton iterations, max angle error " << r.metric.max_angle_error
       << ", " << r.metric.seconds << " s\n"
       << "holonomy: " << r.holonomy.segments.size() << " cut segments, max rotation error "
       << r.holonomy.max_rotation_error << "; " << r.holonomy.chains.size() << " boundary chains, max alignment error "

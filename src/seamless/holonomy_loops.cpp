@@ -2,6 +2,7 @@
 #include "ricciquad/seamless/holonomy_loops.h"
 
 #include <algorithm>
+#include <map>
 #include <numeric>
 #include <stdexcept>
 #include <queue>
@@ -134,10 +135,22 @@ struct AlignmentTarget {
   int feature_edge = -1;
 };
 
+/// Whether neither face of feature edge e has another feature or boundary edge: there a field
+/// aligned with the features is aligned with e on both sides, so a path ending across e measures
+/// its rotation against e itself (field_loop_rotations).
+bool clean_feature_edge(const Mesh& mesh, const EdgeData<char>& feature, int e) {
+  const Halfedge h = mesh.halfedge(Edge{e});
+  for (const Halfedge side : {h, mesh.twin(h)})
+    for (const Halfedge other : {mesh.next(side), mesh.prev(side)})
+      if (feature[mesh.edge(other)] || mesh.isBoundary(mesh.edge(other))) return false;
+  return true;
+}
+
 /// Boundary loops and feature curves (edges joined at shared vertices) joined into groups where
 /// they share a vertex; the targets of every group but the reference one (that of loop 0, else of
-/// the first feature edge): its first loop, or its first feature edge.
-std::vector<AlignmentTarget> alignment_targets(const Mesh& mesh, const EdgeData<char>& feature) {
+/// the first feature edge): its first loop, or its first clean feature edge (else its first). On
+/// a surface without boundary, `reference` gets the reference group's edge the paths start from.
+std::vector<AlignmentTarget> alignment_targets(const Mesh& mesh, const EdgeData<char>& feature, int& reference) {
   const int loops = static_cast<int>(mesh.boundaryLoops().size());
   DisjointSets sets(mesh.nVertices());
   for (int i = 0; i < loops; ++i)
@@ -151,6 +164,11 @@ std::vector<AlignmentTarget> alignment_targets(const Mesh& mesh, const EdgeData<
     }
   const auto group_of_loop = [&](int i) { return sets.find(mesh.tail(mesh.boundaryLoops()[static_cast<std::size_t>(i)]).idx); };
   const auto group_of_edge = [&](int e) { return sets.find(mesh.tail(mesh.halfedge(Edge{e})).idx); };
+  std::map<int, int> target_edge;   // per group: its first clean feature edge, else its first
+  for (int e : features) {
+    const auto [it, fresh] = target_edge.emplace(group_of_edge(e), e);
+    if (!fresh && !clean_feature_edge(mesh, feature, it->second) && clean_feature_edge(mesh, feature, e)) it->second = e;
+  }
   std::vector<char> seen(static_cast<std::size_t>(mesh.nVertices()), 0);
   const auto first_of_group = [&](int group) {
     if (seen[static_cast<std::size_t>(group)]) return false;
@@ -158,12 +176,17 @@ std::vector<AlignmentTarget> alignment_targets(const Mesh& mesh, const EdgeData<
     return true;
   };
   std::vector<AlignmentTarget> targets;
-  if (loops > 0) first_of_group(group_of_loop(0));
-  else if (!features.empty()) first_of_group(group_of_edge(features.front()));
+  reference = -1;
+  if (loops > 0) {
+    first_of_group(group_of_loop(0));
+  } else if (!features.empty()) {
+    first_of_group(group_of_edge(features.front()));
+    reference = target_edge[group_of_edge(features.front())];
+  }
   for (int i = 1; i < loops; ++i)
     if (first_of_group(group_of_loop(i))) targets.push_back({i, -1});
   for (int e : features)
-    if (first_of_group(group_of_edge(e))) targets.push_back({-1, e});
+    if (first_of_group(group_of_edge(e))) targets.push_back({-1, target_edge[group_of_edge(e)]});
   return targets;
 }
 
@@ -175,11 +198,9 @@ std::vector<HolonomyLoop> holonomy_loops(const Mesh& mesh, const EdgeData<char>&
     throw std::logic_error("internal error: seamless: " + std::to_string(feature.size()) + " feature flags for " +
                            std::to_string(mesh.nEdges()) + " edges");
   const std::vector<Halfedge>& loops = mesh.boundaryLoops();
-  const std::vector<AlignmentTarget> targets = alignment_targets(mesh, feature);
   // Without boundary the paths start across the reference feature edge, from its face.
   int reference_feature = -1;
-  for (int e = 0; loops.empty() && reference_feature < 0 && e < static_cast<int>(feature.size()); ++e)
-    if (feature[e]) reference_feature = e;
+  const std::vector<AlignmentTarget> targets = alignment_targets(mesh, feature, reference_feature);
   const Halfedge start = !loops.empty()           ? mesh.twin(loops[0])
                          : reference_feature >= 0 ? mesh.halfedge(Edge{reference_feature})
                                                   : Halfedge{0};
@@ -209,8 +230,15 @@ std::vector<HolonomyLoop> holonomy_loops(const Mesh& mesh, const EdgeData<char>&
       loop.feature_edge = target.feature_edge;
     }
     std::vector<Halfedge> exits = tree_path(mesh, tree, root, mesh.face(end));
-    exits.push_back(end);   // out through the boundary loop or across the feature edge
-    loop.strip = strip_from(mesh, start, exits);
+    // Out through the boundary loop or across the feature edge, unless the tree path reached
+    // face(end) across that very edge (then it has crossed it already).
+    if (exits.empty() || exits.back() != mesh.twin(end)) exits.push_back(end);
+    Halfedge enter = start;
+    if (exits.front() == start) {   // the path leaves the root back across the start feature edge
+      enter = mesh.twin(start);
+      exits.erase(exits.begin());
+    }
+    loop.strip = strip_from(mesh, enter, exits);
     loop.terms = strip_terms(mesh, loop.strip);
     result.push_back(std::move(loop));
   }

@@ -131,30 +131,54 @@ Skeleton trace_once(const TraceInput& in, const Layout& seamless_uv, const Trace
   return exact.all_rectangles ? exact : *first_merged;
 }
 
-/// Seeds for a skeleton that does not cut the surface into disks: a vertex node (a LoopPoint
-/// or a Feature) of every boundary loop that no separatrix starts or ends on, and vertex 0 of
-/// a surface without any node at all (a torus without cones). Empty when there is nothing to seed.
+/// Seeds for a skeleton that does not cut the surface into disks: a vertex node (a LoopPoint,
+/// a Feature or a FeatureLoopPoint) of every boundary loop or closed feature curve that no
+/// separatrix starts or ends on (a hole's rim as a feature: the cylinder between two rims), and
+/// vertex 0 of a surface without any node at all (a torus without cones). Empty when there is
+/// nothing to seed.
 std::vector<char> seeds_for(const Mesh& mesh, const Skeleton& skeleton) {
   const int n = static_cast<int>(skeleton.nodes.size());
   DisjointSets loops(n);   // the nodes of one boundary loop are joined by its boundary arcs
   for (const SkeletonArc& arc : skeleton.arcs)
-    if (arc.kind == ArcKind::Boundary) loops.unite(arc.from, arc.to);
+    if (arc.kind == ArcKind::Boundary || arc.kind == ArcKind::Feature) loops.unite(arc.from, arc.to);
   std::vector<char> reached(static_cast<std::size_t>(n), 0);
   for (int i = 0; i < n; ++i) {
     const NodeKind kind = skeleton.nodes[static_cast<std::size_t>(i)].kind;
-    if (kind == NodeKind::Corner || kind == NodeKind::BoundaryHit || kind == NodeKind::Seed)
+    if (kind == NodeKind::Corner || kind == NodeKind::BoundaryHit || kind == NodeKind::Seed ||
+        kind == NodeKind::Cone || kind == NodeKind::FeatureCorner || kind == NodeKind::FeatureHit)
       reached[static_cast<std::size_t>(loops.find(i))] = 1;
   }
   std::vector<char> seed(static_cast<std::size_t>(mesh.nVertices()), 0);
   bool any = false;
   for (int i = 0; i < n; ++i) {
     const SkeletonNode& node = skeleton.nodes[static_cast<std::size_t>(i)];
-    const bool loop_vertex = (node.kind == NodeKind::LoopPoint || node.kind == NodeKind::Feature) && node.point.vertex >= 0;
+    const bool loop_vertex = (node.kind == NodeKind::LoopPoint || node.kind == NodeKind::Feature ||
+                              node.kind == NodeKind::FeatureLoopPoint) &&
+                             node.point.vertex >= 0;
     const std::size_t root = static_cast<std::size_t>(loops.find(i));
     if (!loop_vertex || reached[root]) continue;
     seed[static_cast<std::size_t>(node.point.vertex)] = 1;
     reached[root] = 1;
     any = true;
+  }
+  // A side of a closed feature curve no separatrix enters (the wall of a hole between its two
+  // rims, hit only from outside): a seed at a vertex of the curve sends a prong into it.
+  for (const SkeletonPatch& patch : skeleton.patches) {
+    bool feature_cycle = patch.corners == 0 && !patch.arcs.empty(), on_feature = false;
+    for (const int a : patch.arcs) {
+      const ArcKind kind = skeleton.arcs[static_cast<std::size_t>(a)].kind;
+      feature_cycle = feature_cycle && (kind == ArcKind::Feature || kind == ArcKind::Boundary);
+      on_feature = on_feature || kind == ArcKind::Feature;
+    }
+    if (!feature_cycle || !on_feature) continue;
+    for (const int a : patch.arcs) {
+      const SkeletonArc& arc = skeleton.arcs[static_cast<std::size_t>(a)];
+      const auto vertex = std::find_if(arc.points.begin(), arc.points.end(), [](const SurfacePoint& p) { return p.vertex >= 0; });
+      if (arc.kind != ArcKind::Feature || vertex == arc.points.end()) continue;
+      seed[static_cast<std::size_t>(vertex->vertex)] = 1;
+      any = true;
+      break;
+    }
   }
   if (skeleton.nodes.empty() && mesh.nVertices() > 0) seed[0] = 1, any = true;
   return any ? seed : std::vector<char>{};

@@ -264,22 +264,22 @@ TEST(TraceFeatures, FeaturesThroughAConeAlongItsSpokes) {
   EXPECT_EQ(q.singular_vertices.size(), 1u + 5u);   // the cone and the five square corners
 }
 
-TEST(TraceFeatures, ClosedFeatureWithoutNodeGetsALoopPoint) {
-  // A ring of the flat torus (no cone): the feature is one closed Feature arc at a loop point.
+TEST(TraceFeatures, ClosedFeatureWithoutNodeGetsASeedThatCutsTheCylinderOpen) {
+  // A ring of the flat torus (no cone): traced once, the feature is one closed Feature arc at a
+  // loop point and the torus cut along it is a cylinder, not rectangles; a seed on the ring then
+  // sends one prong around the torus the other way on each side, which cuts it into a rectangle.
   test::SeamlessCase c = test::flat_torus(6, 5);
   SeamlessMap map = test::map_of(c);
   map.feature = feature_flags(map.mesh, map.layout.uv, [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     return a.y() == 2 && b.y() == 2;
   });
   const Skeleton s = trace_skeleton(map, c.valence);
-  EXPECT_EQ(count_nodes(s, NodeKind::FeatureLoopPoint), 1);
-  ASSERT_EQ(count_arcs(s, ArcKind::Feature), 1);
+  EXPECT_EQ(s.seeds, 1);
+  EXPECT_TRUE(s.all_rectangles);
+  double feature_length = 0;
   for (const SkeletonArc& a : s.arcs)
-    if (a.kind == ArcKind::Feature) {
-      EXPECT_EQ(a.from, a.to);
-      EXPECT_NEAR(a.uv_length, 6.0, 1e-12);
-      EXPECT_EQ(a.points.size(), 7u);
-    }
+    if (a.kind == ArcKind::Feature) feature_length += a.uv_length;
+  EXPECT_NEAR(feature_length, 6.0, 1e-12);   // the whole ring, once
 }
 
 TEST(TraceFeatures, AllZeroFlagsChangeNothing) {

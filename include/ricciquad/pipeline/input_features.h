@@ -1,31 +1,47 @@
-// The feature curves of a loaded input (docs/design.md §2a): sharp edges, CAD curves between two
-// CAD surfaces, and the edges the cone spec lists.
+// The feature curves of a loaded input (docs/design.md §2a): the edges the cone spec lists, CAD
+// curves between two CAD surfaces, and detected sharp edges.
 #pragma once
+#include "ricciquad/cones/auto_cones.h"
 #include "ricciquad/cones/cone_spec.h"
+#include "ricciquad/core/diagnostics.h"
 #include "ricciquad/mesh/feature_edges.h"
 #include "ricciquad/pipeline/load_input.h"
 
 namespace rq {
 
-/// `--features auto|ANGLE|none`: interior edges whose dihedral angle exceeds angle_degrees are
-/// feature curves — always (Angle), never (None), or by default (Auto) only when the cones are
-/// automatic: a prescribed cone set was chosen for the surface without them, and a feature corner
-/// is a cone (sector_valences.h) that would change it.
+/// `--features ANGLE|none`: interior edges whose dihedral angle exceeds angle_degrees are feature
+/// curves (Angle), or none are (None, the default: on scans and bad triangulations the detected
+/// creases still break later stages, docs/design.md §14).
 struct FeatureRequest {
-  enum class Mode { Auto, Angle, None };
-  Mode mode = Mode::Auto;
+  enum class Mode { Angle, None };
+  Mode mode = Mode::None;
   double angle_degrees = 35;
-  /// Detected curves (connected sets of sharp edges) shorter than this in input units are dropped:
-  /// the isolated sharp edges of noise, slivers or flipped triangles are not creases. flatten sets
-  /// it to two target quad edges when it is 0.
+  /// The scale below which detected curves are noise: curves shorter than this, and curves that
+  /// enclose a region of less area than its square, are dropped. flatten sets it to two target
+  /// quad edges when it is 0.
   double min_curve_length = 0;
 };
 
-/// The union of the spec's "features", the sharp edges (FeatureRequest, in curves at least
-/// min_curve_length long) and, for a CAD model, every
-/// curve between two different CAD surfaces (a seam bounds one surface on both sides and is not a
-/// feature). Throws InputError for an angle outside (0, 180) degrees or a listed pair that is not
-/// an edge of the input.
-FeatureCurves input_features(const LoadedInput& input, const ConeSpec& spec, const FeatureRequest& request);
+/// The feature curves of an input: those it states and those detected.
+struct InputFeatures {
+  FeatureCurves stated;     // the spec's "features" and a CAD model's curves between two CAD surfaces
+  FeatureCurves detected;   // sharp edges (FeatureRequest), not among `stated`
+  FeatureCurves all() const { return merge_feature_curves(stated, detected); }
+};
+
+/// The spec's "features", for a CAD model every curve between two different CAD surfaces (a seam
+/// bounds one surface on both sides and is not a feature), and the detected sharp edges: curves
+/// (sharp edges joined at shared vertices) at least min_curve_length long, and none that bounds a
+/// region (feature_regions) of less area than min_curve_length² — the isolated sharp edges and
+/// small closed creases of noise, slivers or flipped triangles are not features worth a quad.
+/// Throws InputError for an angle outside (0, 180) degrees or a listed pair that is not an edge.
+InputFeatures input_features(const LoadedInput& input, const ConeSpec& spec, const FeatureRequest& request);
+
+/// auto_cones for the input's feature curves (`options.features` is set here): all of them, or,
+/// when the detected ones leave a region no cone set fits (auto_cones' InputError: too small or
+/// too thin for its curvature), only the stated ones, with a warning in `warnings`. `used` gets
+/// the curves the cones were placed for.
+AutoCones auto_cones_for_features(const Mesh& mesh, const Eigen::MatrixXd& V, AutoConeOptions options,
+                                  const InputFeatures& features, FeatureCurves& used, Warnings& warnings);
 
 }  // namespace rq

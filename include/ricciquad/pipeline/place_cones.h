@@ -3,6 +3,7 @@
 #include <string>
 
 #include "ricciquad/cones/auto_cones.h"
+#include "ricciquad/pipeline/input_features.h"
 #include "ricciquad/pipeline/load_input.h"
 
 namespace rq {
@@ -11,6 +12,7 @@ struct PlaceConesOptions {
   double size = 0;     // target quad edge in input units (0 = not given)
   int faces = 0;       // approximate quad count (0 = not given); at most one of the two
   AutoConeOptions auto_cones;   // its target_edge is set from size / faces (target_quad_edge)
+  FeatureRequest features;      // the feature curves the cones are placed for (input_features)
 };
 
 /// Automatic cones and what the output files need.
@@ -18,6 +20,7 @@ struct PlacedCones {
   AutoCones cones;
   ConeSpec file_spec;   // for a mesh file: vertex indices of the file; for a domain: positions
   double target_edge = 0;
+  Warnings warnings;    // e.g. detected features left out (auto_cones_for_features)
 };
 
 /// auto_cones on the input's mesh at the target quad edge of `options` (target_quad_edge, which
