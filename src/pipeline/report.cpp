@@ -66,6 +66,15 @@ std::string remesh_text(const FlattenResult& r) {
   return out.str();
 }
 
+/// The summary line of the feature curves, empty without any.
+std::string features_text(const FlattenResult& r) {
+  if (r.features.empty()) return "";
+  std::ostringstream out;
+  out << "features: " << r.features.edges.size() << " feature edges, " << r.cones.sectors.size()
+      << " sectors at their vertices\n";
+  return out.str();
+}
+
 nlohmann::json flatten_report(const FlattenResult& r) {
   const ConeMetric& m = r.metric;
   nlohmann::json report = {
@@ -187,7 +196,7 @@ std::string quad_report_json(const QuadResult& r) {
 
 std::string quad_summary_text(const QuadResult& r) {
   std::ostringstream out;
-  out << remesh_text(r.flat) << "skeleton: " << r.skeleton.patches.size() << " patches, " << r.skeleton.arcs.size() << " arcs, "
+  out << remesh_text(r.flat) << features_text(r.flat) << "skeleton: " << r.skeleton.patches.size() << " patches, " << r.skeleton.arcs.size() << " arcs, "
       << r.skeleton.t_junctions << " T-junctions, " << r.skeleton.critical_arcs << " critical arcs\n"
       << "quantization: target size " << r.quantization.target_size / r.uv_per_input_unit
       << " (input units), max relative error " << r.quantization.max_relative_error
@@ -205,10 +214,7 @@ std::string flatten_summary_text(const FlattenResult& r) {
   std::ostringstream out;
   out << remesh_text(r) << "flattened " << r.V.rows() << " vertices, " << r.F.rows() << " faces (" << r.refinement_vertices
       << " added by refinement), " << r.cones.cones.size() << " cones\n";
-  if (!r.features.empty())
-    out << "features: " << r.features.edges.size() << " feature edges, " << r.cones.sectors.size()
-        << " sectors at their vertices\n";
-  out << "conformal: " << r.metric.iterations << " Newton iterations, max angle error " << r.metric.max_angle_error
+  out << features_text(r) << "conformal: " << r.metric.iterations << " Newton iterations, max angle error " << r.metric.max_angle_error
       << ", " << r.metric.seconds << " s\n"
       << "holonomy: " << r.holonomy.segments.size() << " cut segments, max rotation error "
       << r.holonomy.max_rotation_error << "; " << r.holonomy.chains.size() << " boundary chains, max alignment error "

@@ -72,6 +72,19 @@ TEST_P(FeatureQuads, EverySharpEdgeLiesOnQuadEdgesOfAValidMesh) {
   EXPECT_EQ(uncovered_feature_edges(r), 0) << GetParam();
 }
 
+TEST(FeatureQuads, EveryCurveBetweenTwoCadSurfacesLiesOnQuadEdges) {
+  const LoadedInput input = load_input(test::example("bracket.step"));   // 20+ faces, holes, fillets
+  QuadOptions options;
+  options.faces = 4000;
+  const QuadResult r = quad_pipeline(input, cone_spec_for(input, ""), options);   // CAD curves are features always
+  ASSERT_FALSE(r.flat.features.empty());
+  EXPECT_EQ(r.quality.inverted, 0);
+  EXPECT_TRUE(r.topology.conforming);
+  EXPECT_EQ(r.topology.euler, r.flat.input.euler);
+  EXPECT_GT(r.flat.seamless_metric.dependent_loops, 0);   // the holes' rims fix their handles' rotations
+  EXPECT_EQ(uncovered_feature_edges(r), 0);
+}
+
 INSTANTIATE_TEST_SUITE_P(MechanicalParts, FeatureQuads, testing::Values("fandisk.off", "joint_rem_p.obj"));
 
 }  // namespace
