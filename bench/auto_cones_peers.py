@@ -11,6 +11,13 @@ How:
 - ricciquad: `build/ricciquad quad MESH -o OUT.obj --faces N --report R.json --quiet` with no cone
   file (its automatic cone placement). A nonzero exit is a row with the exit code and the
   error line of stderr (a build without automatic cones fails Gauss–Bonnet on most meshes).
+  `--ricciquad-args "ARGS"` appends ARGS (split as a shell would, shlex) to that command line,
+  e.g. `--ricciquad-args "--features 35"` for quads that follow the sharp edges (dihedral angle
+  above 35°); the script's own -o, --report and --faces cannot be overridden. Without it the
+  command is as above (ricciquad's default, no feature curves). When a ricciquad report gives
+  a nonzero feature edge count (`features.edges`), the table gets a "feature edges" column
+  (blank for the peers and for reports without the key); results.json has it per row
+  (`features`, the report's whole `features` object) either way.
 - Instant Meshes: the `pyinstantmeshes` PyPI binding (Instant Meshes' C++ code), its
   `remesh_file`, which writes Instant Meshes' own OBJ with its polygons (the binding's array API
   returns triangles). Options as the Instant Meshes command line's defaults (extrinsic, pure
@@ -51,10 +58,12 @@ the 1-minute load average is above 1.5 at start or a compiler (ninja, cc1plus) i
 Usage (after bench/build_quadriflow.sh):
   bench/.peers/venv/bin/python bench/auto_cones_peers.py [--faces 5000] [--meshes a.off b.obj]
       [--tools ricciquad,instant-meshes,quadriflow] [--out bench/out/auto_cones] [--check-load]
+      [--ricciquad-args "--features 35"]
 """
 import argparse
 import json
 import os
+import shlex
 import signal
 import subprocess
 import sys
@@ -263,6 +272,7 @@ class Row:
     numbers: dict = field(default_factory=dict)
     notes: list = field(default_factory=list)
     report: dict = None
+    features: dict = None
     output: str = ""
 
 
@@ -280,17 +290,19 @@ def finish_row(row, process, output, timeout):
     return row
 
 
-def run_ricciquad(binary, mesh, out_dir, faces, timeout):
+def run_ricciquad(binary, mesh, out_dir, faces, timeout, extra_args=()):
     row = Row(mesh.name, "ricciquad")
     output, report = out_dir / "ricciquad.obj", out_dir / "ricciquad.report.json"
     for stale in (output, report):
         stale.unlink(missing_ok=True)
     process = run_process([str(binary), "quad", str(mesh), "-o", str(output), "--faces", str(faces),
-                           "--report", str(report), "--quiet"], timeout)
+                           "--report", str(report), "--quiet", *extra_args], timeout)
     finish_row(row, process, output, timeout)
     if row.ok and report.exists():
-        row.report = json.loads(report.read_text()).get("quad_mesh")
-        row.tool_seconds = json.loads(report.read_text()).get("seconds", {}).get("total")
+        full = json.loads(report.read_text())
+        row.report = full.get("quad_mesh")
+        row.tool_seconds = full.get("seconds", {}).get("total")
+        row.features = full.get("features")
         row.notes += cross_check(row.numbers, row.report)
     return row
 
@@ -343,6 +355,17 @@ def cross_check(numbers, report):
 
 COLUMNS = ["mesh", "tool", "quads", "non-quad", "singular", "bnd singular", "min SJ", "mean SJ", "inverted",
            "wall s", "CPU s", "note"]
+FEATURES_COLUMN = "feature edges"  # after "inverted", only when a report has feature edges
+
+
+def feature_edges(row):
+    """The report's feature edge count (features.edges), or None (peers, old reports, failed runs)."""
+    return (row.features or {}).get("edges")
+
+
+def with_features(rows):
+    """Whether the table shows the feature edges column: some ricciquad report has a nonzero count."""
+    return any(feature_edges(r) for r in rows)
 
 
 def failure(row, width=120):
@@ -351,21 +374,32 @@ def failure(row, width=120):
     return text if len(text) <= width else text[:width - 1] + "…"
 
 
-def cells(row):
+def columns(features):
+    at = COLUMNS.index("inverted") + 1
+    return COLUMNS[:at] + [FEATURES_COLUMN] + COLUMNS[at:] if features else COLUMNS
+
+
+def cells(row, features=False):
     n = row.numbers
     fmt = lambda v, spec: "" if v is None else format(v, spec)
     note = "; ".join(([failure(row)] if not row.ok else []) + row.notes)
     if not row.ok:
-        return [row.mesh, row.tool, "", "", "", "", "", "", "", fmt(row.wall, ".2f"), fmt(row.cpu, ".2f"), note]
-    return [row.mesh, row.tool, str(n["quads"]), str(n["non_quads"]), str(n["singular"]),
-            str(n["boundary_singular"]), fmt(n["min_sj"], ".3f"), fmt(n["mean_sj"], ".3f"), str(n["inverted"]),
-            fmt(row.wall, ".2f"), fmt(row.cpu, ".2f"), note]
+        out = [row.mesh, row.tool, "", "", "", "", "", "", "", fmt(row.wall, ".2f"), fmt(row.cpu, ".2f"), note]
+    else:
+        out = [row.mesh, row.tool, str(n["quads"]), str(n["non_quads"]), str(n["singular"]),
+               str(n["boundary_singular"]), fmt(n["min_sj"], ".3f"), fmt(n["mean_sj"], ".3f"), str(n["inverted"]),
+               fmt(row.wall, ".2f"), fmt(row.cpu, ".2f"), note]
+    if features:
+        out.insert(COLUMNS.index("inverted") + 1, fmt(feature_edges(row), "d"))
+    return out
 
 
 def markdown(rows):
     escape = lambda s: s.replace("|", "\\|")
-    lines = ["| " + " | ".join(COLUMNS) + " |", "|" + "---|" * len(COLUMNS)]
-    lines += ["| " + " | ".join(escape(c) for c in cells(r)) + " |" for r in rows]
+    features = with_features(rows)
+    names = columns(features)
+    lines = ["| " + " | ".join(names) + " |", "|" + "---|" * len(names)]
+    lines += ["| " + " | ".join(escape(c) for c in cells(r, features)) + " |" for r in rows]
     return "\n".join(lines)
 
 
@@ -402,10 +436,21 @@ def parse_args():
     parser.add_argument("--im-dominant", action="store_true",
                         help="Instant Meshes' quad-dominant mesh (N faces) instead of its pure quad one")
     parser.add_argument("--timeout", type=float, default=1800, help="seconds per tool run")
+    parser.add_argument("--ricciquad-args", default="", metavar="ARGS",
+                        help='extra arguments for `ricciquad quad`, one string split like a shell (shlex), '
+                             'e.g. --ricciquad-args "--features 35" (default: none)')
     parser.add_argument("--check-load", action="store_true",
                         help=f"refuse to time when the load average is > {LOAD_LIMIT} (or a build runs) at start")
     args = parser.parse_args()
     args.tools = [t.strip() for t in args.tools.split(",") if t.strip()]
+    try:
+        args.ricciquad_extra = shlex.split(args.ricciquad_args)
+    except ValueError as e:
+        parser.error(f"--ricciquad-args: {e}")
+    owned = {"-o", "--output", "--report", "--faces"}
+    clash = [a for a in args.ricciquad_extra if a.split("=")[0] in owned]
+    if clash:
+        parser.error(f"--ricciquad-args: {clash} are set by the script itself")
     unknown = set(args.tools) - set(TOOLS)
     if unknown:
         parser.error(f"unknown tools {sorted(unknown)}; choose from {TOOLS}")
@@ -433,7 +478,7 @@ def missing_tool(tool, args):
 
 def run_tool(tool, mesh, triangles, out_dir, args):
     if tool == "ricciquad":
-        return run_ricciquad(args.ricciquad, mesh, out_dir, args.faces, args.timeout)
+        return run_ricciquad(args.ricciquad, mesh, out_dir, args.faces, args.timeout, args.ricciquad_extra)
     if tool == "instant-meshes":
         return run_instant_meshes(args.python, mesh.name, triangles, out_dir, args.faces, args.im_dominant,
                                   args.timeout)
@@ -454,8 +499,8 @@ def run_mesh(mesh, args, missing, busy):
             row = run_tool(tool, mesh, triangles, out_dir, args)
         if busy:
             untime(row, busy)
-        print("  " + "  ".join(c for c in cells(row)[:11]) + ("  " + row.error if row.error else ""),
-              file=sys.stderr, flush=True)
+        progress = cells(row)[:11] + ([f"features.edges {feature_edges(row)}"] if feature_edges(row) else [])
+        print("  " + "  ".join(progress) + ("  " + row.error if row.error else ""), file=sys.stderr, flush=True)
         rows.append(row)
     return rows
 
@@ -463,6 +508,8 @@ def run_mesh(mesh, args, missing, busy):
 def header(args, busy, load_start, load_end):
     lines = [f"# ricciquad (automatic cones) vs Instant Meshes and QuadriFlow, N = {args.faces} quads", "",
              f"Load average (1 min) {load_start:.2f} at start, {load_end:.2f} at end; {os.cpu_count()} cores."]
+    if args.ricciquad_extra:
+        lines.append(f"ricciquad quad extra arguments: `{shlex.join(args.ricciquad_extra)}`.")
     if busy:
         lines.append(f"**Untimed**: {busy} at start (--check-load).")
     lines.append("Definitions and how each tool runs: bench/auto_cones_peers.py's docstring.")
