@@ -78,8 +78,15 @@ std::vector<SectorValence> carry_sector_valences(const std::vector<SectorValence
   };
   std::vector<SectorValence> out;
   if (!any_feature(feature)) return out;
-  for (int v = 0; v < mesh.nVertices(); ++v)
-    for (const Sector& sector : feature_sectors(mesh, feature, Vertex{v})) {
+  for (int v = 0; v < mesh.nVertices(); ++v) {
+    const std::vector<Sector> sectors = feature_sectors(mesh, feature, Vertex{v});
+    if (sectors.empty()) continue;
+    if (!ends.count(v)) {   // a vertex new on a feature (a midpoint split): rounded, 2 and 2 on a straight curve
+      const std::vector<int> k = rounded_sector_valences(mesh, V, sectors);
+      for (std::size_t s = 0; s < sectors.size(); ++s) out.push_back({v, sectors[s].after, k[s]});
+      continue;
+    }
+    for (const Sector& sector : sectors) {
       auto it = known.find({v, sector.after});
       for (const int a : ends[v])
         if (it == known.end() && on_segment(v, a, sector.after)) it = known.find({v, a});
@@ -88,6 +95,7 @@ std::vector<SectorValence> carry_sector_valences(const std::vector<SectorValence
                                std::to_string(sector.after) + " has no predecessor");
       out.push_back({v, sector.after, it->second});
     }
+  }
   return out;
 }
 

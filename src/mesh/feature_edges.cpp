@@ -3,6 +3,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -90,11 +91,8 @@ FeatureCurves merge_feature_curves(const FeatureCurves& a, const FeatureCurves& 
 FeatureCurves carry_features_through_splits(const FeatureCurves& features, const Mesh& mesh, const Eigen::MatrixXd& V) {
   if (features.empty()) return features;
   const auto index = edge_index(mesh);
-  std::vector<std::vector<int>> neighbours(static_cast<std::size_t>(mesh.nVertices()));
-  for (const auto& [pair, e] : index) {
-    neighbours[static_cast<std::size_t>(pair.first)].push_back(pair.second);
-    neighbours[static_cast<std::size_t>(pair.second)].push_back(pair.first);
-  }
+  std::map<std::array<double, 3>, int> at;   // vertex by exact position: a midpoint split is found by its point
+  for (int v = 0; v < static_cast<int>(V.rows()); ++v) at.emplace(std::array<double, 3>{V(v, 0), V(v, 1), V(v, 2)}, v);
   std::vector<std::pair<int, int>> out;
   std::vector<std::pair<int, int>> todo(features.edges.rbegin(), features.edges.rend());
   while (!todo.empty()) {
@@ -105,12 +103,9 @@ FeatureCurves carry_features_through_splits(const FeatureCurves& features, const
       continue;
     }
     const Eigen::RowVector3d mid = 0.5 * (V.row(a) + V.row(b));
-    int split = -1;
-    for (int m : neighbours[static_cast<std::size_t>(a)])
-      if (m >= 0 && V.row(m) == mid && index.count(std::minmax(m, b))) split = m;
-    for (int m : neighbours[static_cast<std::size_t>(a)])
-      if (split < 0 && V.row(m) == mid) split = m;
-    if (split < 0)
+    const auto found = at.find({mid[0], mid[1], mid[2]});
+    const int split = found == at.end() ? -1 : found->second;
+    if (split < 0 || split == a || split == b)
       throw std::logic_error("internal error: feature edge " + pair_text({a, b}) +
                              " is neither an edge of the mesh nor split at its midpoint (a stage flipped it)");
     todo.emplace_back(split, b);

@@ -20,24 +20,21 @@
 namespace rq {
 namespace {
 
-/// The resolved cones as an explicit spec (vertex indices, corners listed), to re-resolve them
-/// on a refined mesh whose original vertices kept their indices.
-ConeSpec explicit_spec(const ConeSet& cones) {
-  ConeSpec spec;
-  spec.corners = ConeSpec::Corners::List;
-  for (const Cone& c : cones.cones) {
-    ConeEntry entry;
-    entry.vertex = c.vertex;
-    entry.valence = c.valence;
-    (c.boundary ? spec.corner_list : spec.cones).push_back(entry);
-  }
-  return spec;
-}
-
-/// The cones on a rebuilt, refined or flipped triangulation over the same first vertices, with
-/// the sector valences they had (the sectors' input angles change with the triangles).
+/// The cones on a rebuilt, refined or flipped triangulation over the same first vertices: the
+/// same cones and valences (new vertices are regular), the sectors with the valences they had.
+/// Nothing is rounded again: input angles on other triangles (intrinsic chords after flips)
+/// could round a sector, and with it a vertex's valence, differently.
 ConeSet resolve_again(const ConeSet& cones, const Mesh& mesh, const Eigen::MatrixXd& V, const EdgeData<char>& feature) {
-  ConeSet again = resolve_cones(explicit_spec(cones), mesh, V, feature);
+  ConeSet again;
+  again.cones = cones.cones;
+  for (Cone& c : again.cones) c.position = V.row(c.vertex).transpose();
+  again.valence = VertexData<int>(static_cast<std::size_t>(mesh.nVertices()), 4);
+  again.target_angle = VertexData<double>(static_cast<std::size_t>(mesh.nVertices()), 0.0);
+  for (int v = 0; v < mesh.nVertices(); ++v) {
+    if (v < static_cast<int>(cones.valence.size())) again.valence[v] = cones.valence[v];
+    else if (mesh.isBoundary(Vertex{v})) again.valence[v] = 2;
+    again.target_angle[v] = again.valence[v] * M_PI / 2;
+  }
   again.sectors = carry_sector_valences(cones.sectors, mesh, V, feature);
   return again;
 }

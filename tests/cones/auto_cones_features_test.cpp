@@ -15,18 +15,11 @@
 #include "ricciquad/mesh/intrinsic_geometry.h"
 #include "ricciquad/mesh/topology.h"
 #include "ricciquad/mesh/validate.h"
+#include "cone_sets.h"
 #include "test_support.h"
 
 namespace rq {
 namespace {
-
-/// Gauss–Bonnet in quarter turns: Σ_inside (4 − k) + Σ_corners (2 − k).
-int curvature_units(const ConeSpec& spec) {
-  int total = 0;
-  for (const ConeEntry& c : spec.cones) total += 4 - c.valence;
-  for (const ConeEntry& c : spec.corner_list) total += 2 - c.valence;
-  return total;
-}
 
 TEST(AutoConesFeatures, ABoxWithItsTwelveEdgesAsFeaturesGetsItsEightCornersOfThreeQuarterSectors) {
   const TriangleArrays cube = cube_surface(6, false);
@@ -43,7 +36,7 @@ TEST(AutoConesFeatures, ABoxWithItsTwelveEdgesAsFeaturesGetsItsEightCornersOfThr
     EXPECT_EQ(c.valence, 3);
     EXPECT_EQ(feature_sectors(mesh, feature, Vertex{*c.vertex}).size(), 3u) << *c.vertex;   // a box corner
   }
-  EXPECT_EQ(curvature_units(a.spec), 8);
+  EXPECT_EQ(test::curvature_units(a.spec), 8);
   const ConeSet set = resolve_cones(a.spec, mesh, cube.V, feature);
   for (const SectorValence& s : set.sectors)
     EXPECT_EQ(s.valence, set.valence[s.vertex] == 3 ? 1 : 2) << "vertex " << s.vertex;
@@ -85,7 +78,7 @@ TEST(AutoConesFeatures, FandiskBalancesEveryRegionAndKeepsItsConesOffTheSharpEdg
   options.target_edge = 3 * mean;
   options.features = sharp_edges(mesh, m.V, 35 * M_PI / 180);
   const AutoCones a = auto_cones(mesh, m.V, options);
-  EXPECT_EQ(curvature_units(a.spec), 4 * topology(mesh, m.V).euler);
+  EXPECT_EQ(test::curvature_units(a.spec), 4 * topology(mesh, m.V).euler);
   const EdgeData<char> feature = feature_edge_flags(mesh, options.features);
   const ConeSet set = resolve_cones(a.spec, mesh, m.V, feature);
   EXPECT_NO_THROW(require_region_gauss_bonnet(mesh, set, feature));
@@ -122,7 +115,7 @@ TEST(AutoConesFeatures, SharedMeshesWithTheirSharpEdgesBalanceEveryRegion) {
     options.target_edge = 3 * mean / static_cast<double>(lengths.size());
     try {
       const AutoCones a = auto_cones(mesh, m.V, options);
-      EXPECT_EQ(curvature_units(a.spec), 4 * topology(mesh, m.V).euler) << name;
+      EXPECT_EQ(test::curvature_units(a.spec), 4 * topology(mesh, m.V).euler) << name;
       const EdgeData<char> feature = feature_edge_flags(mesh, options.features);
       EXPECT_NO_THROW(require_region_gauss_bonnet(mesh, resolve_cones(a.spec, mesh, m.V, feature), feature)) << name;
       ++checked;

@@ -9,6 +9,7 @@
 #include "ricciquad/mesh/intrinsic_geometry.h"
 #include "ricciquad/mesh/topology.h"
 #include "ricciquad/mesh/validate.h"
+#include "cone_sets.h"
 #include "test_support.h"
 
 namespace rq {
@@ -68,14 +69,6 @@ TEST(AutoCones, NonPositiveTargetEdgeIsAnInputError) {
   EXPECT_THROW(place(grid_rectangle(2, 2, 1.0, 1.0), -1.0), InputError);
 }
 
-/// Gauss–Bonnet in quarter turns: Σ_inside (4 − k) + Σ_corners (2 − k).
-int curvature_units(const ConeSpec& spec) {
-  int total = 0;
-  for (const ConeEntry& c : spec.cones) total += 4 - c.valence;
-  for (const ConeEntry& c : spec.corner_list) total += 2 - c.valence;
-  return total;
-}
-
 TEST(AutoCones, SharedMeshesBalanceGaussBonnetAndKeepTheirDistances) {
   int checked = 0, removed = 0;
   for (const std::string& name : test::shared_mesh_names()) {
@@ -89,7 +82,7 @@ TEST(AutoCones, SharedMeshesBalanceGaussBonnetAndKeepTheirDistances) {
     AutoConeOptions options;
     options.target_edge = 3 * mean;
     const AutoCones a = auto_cones(mesh, m.V, options);
-    EXPECT_EQ(curvature_units(a.spec), 4 * topology(mesh, m.V).euler) << name;
+    EXPECT_EQ(test::curvature_units(a.spec), 4 * topology(mesh, m.V).euler) << name;
     std::vector<int> boundary;
     for (int v = 0; v < mesh.nVertices(); ++v)
       if (mesh.isBoundary(Vertex{v})) boundary.push_back(v);

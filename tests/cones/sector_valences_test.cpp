@@ -82,7 +82,14 @@ TEST(SectorValences, CarriedThroughARebuildKeepTheirValences) {
   const std::vector<SectorValence> carried = carry_sector_valences(previous, mesh, grid.V, flags);
   ASSERT_EQ(carried.size(), previous.size());
   for (std::size_t i = 0; i < carried.size(); ++i) EXPECT_EQ(carried[i].valence, previous[i].valence);
-  EXPECT_THROW(carry_sector_valences({}, mesh, grid.V, flags), std::logic_error);
+  // A vertex that had sectors keeps them, so one whose edges are not its old ones is a bug.
+  std::vector<SectorValence> moved = previous;
+  for (SectorValence& s : moved)
+    if (s.vertex == 12) s.after = 0;   // toward the far corner, no feature edge of 12 on it
+  EXPECT_THROW(carry_sector_valences(moved, mesh, grid.V, flags), std::logic_error);
+  // A vertex without sectors before (a midpoint put on the curve) gets its rounded ones.
+  const std::vector<SectorValence> fresh = carry_sector_valences({}, mesh, grid.V, flags);
+  EXPECT_EQ(fresh.size(), previous.size());
 }
 
 }  // namespace

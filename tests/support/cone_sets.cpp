@@ -27,4 +27,11 @@ ConeSpec farthest_point_cones(const LoadedInput& input) {
   return spec;
 }
 
+int curvature_units(const ConeSpec& spec) {
+  int total = 0;
+  for (const ConeEntry& c : spec.cones) total += 4 - c.valence;
+  for (const ConeEntry& c : spec.corner_list) total += 2 - c.valence;
+  return total;
+}
+
 }  // namespace rq::test

@@ -10,4 +10,7 @@ namespace rq::test {
 /// valence 5 (straight boundary) on other surfaces with boundary.
 ConeSpec farthest_point_cones(const LoadedInput& input);
 
+/// Gauss–Bonnet of an explicit spec in quarter turns: Σ_inside (4 − k) + Σ_corners (2 − k).
+int curvature_units(const ConeSpec& spec);
+
 }  // namespace rq::test

@@ -26,8 +26,9 @@ std::vector<SectorValence> sector_valences(const Mesh& mesh, const Eigen::Matrix
 /// `previous` sector valences (of a triangulation before a rebuild, refinement or flips over the
 /// same vertices) for the sectors of `mesh` with features `feature`: a sector keeps the valence
 /// of the one bounded by the same edge, or by the edge it is a piece of (its far end lies on that
-/// edge in V, #V×3, after a midpoint split). Throws std::logic_error when a sector has no such
-/// predecessor (a bug: a stage moved a feature edge).
+/// edge in V, #V×3, after a midpoint split); a vertex that had no sectors (a midpoint on a feature)
+/// gets its rounded ones. Throws std::logic_error when a sector of a vertex that had sectors has
+/// no such predecessor (a bug: a stage moved a feature edge).
 std::vector<SectorValence> carry_sector_valences(const std::vector<SectorValence>& previous, const Mesh& mesh,
                                                  const Eigen::MatrixXd& V, const EdgeData<char>& feature);
 
