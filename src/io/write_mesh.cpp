@@ -105,7 +105,7 @@ void write_text(const std::string& path, const std::string& text) {
 }  // namespace
 
 void write_mesh(const std::string& path, const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
-                const std::vector<int>& surface_tags) {
+                const std::vector<int>& surface_tags, const std::vector<CadCurveEdges>& curve_edges) {
   const std::string extension = lowercase_extension(path);
   const bool element_format = is_element_format(extension);
   if (extension != ".obj" && extension != ".off" && extension != ".ply" && !element_format)
@@ -120,6 +120,12 @@ void write_mesh(const std::string& path, const Eigen::MatrixXd& V, const Eigen::
   if (element_format) {
     MeshGroups groups = group_boundary_loops(path, V, F);
     groups.face_surface = surface_tags;
+    groups.cad_curves = curve_edges;
+    for (const CadCurveEdges& curve : curve_edges)
+      for (const auto& e : curve.edges)
+        if (e[0] < 0 || e[1] < 0 || e[0] >= V.rows() || e[1] >= V.rows() || e[0] == e[1])
+          throw std::logic_error("internal error: cannot write " + path + ": CAD curve " + std::to_string(curve.tag) +
+                                 " has an edge that is not between two vertices of the mesh");
     if (extension == ".msh")
       write_text(path, msh_text(V, groups));
     else if (extension == ".vtk")

@@ -237,6 +237,7 @@ QuadResult quad_pipeline(const LoadedInput& input, const ConeSpec& cones, const 
   if (options.hausdorff) measure_hausdorff(r, input);
   require_valid_quad_mesh(r);
   r.quad_cad_surface = quad_cad_surfaces(r.quads, input);
+  r.quad_cad_curves = quad_cad_curves(r.quads, input);
   return r;
 }
 
@@ -292,7 +293,7 @@ void write_quad_outputs(const QuadResult& result, const std::string& quad_path, 
   const std::string report = quad_report_json(result);   // refuses non-finite values before any write
   std::vector<std::string> written;
   try {
-    write_mesh(quad_path, result.quads.V, result.quads.Q, result.quad_cad_surface);
+    write_mesh(quad_path, result.quads.V, result.quads.Q, result.quad_cad_surface, result.quad_cad_curves);
     written.push_back(quad_path);
     if (!skeleton_path.empty()) {
       write_polylines_obj(skeleton_path, skeleton_polylines(on_input_surface(result.flat, result.skeleton), result.flat.V));

@@ -1,4 +1,8 @@
-// The CAD surface of each quad of a CAD input, for the physical groups of .msh output (docs/design.md §2).
+// The CAD surface of each quad and the quad edges on each CAD curve of a CAD input, for the
+// physical groups of .msh output (docs/design.md §2).
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <set>
 #include <stdexcept>
 
 #include "ricciquad/metrics/triangle_tree.h"
@@ -20,6 +24,50 @@ std::vector<int> quad_cad_surfaces(const QuadMesh& quads, const LoadedInput& inp
     surface[static_cast<std::size_t>(q)] = input.cad_surface[static_cast<std::size_t>(hint)];
   }
   return surface;
+}
+
+namespace {
+
+/// Distance from p to the segment a–b.
+double segment_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d d = b - a;
+  const double t = d.squaredNorm() > 0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+  return (a + t * d - p).norm();
+}
+
+/// Distance from p to the polyline of one CAD curve (its edges between vertices of V).
+double curve_distance(const Eigen::Vector3d& p, const CadCurve& curve, const Eigen::MatrixXd& V) {
+  double best = INFINITY;
+  for (const auto& e : curve.edges) best = std::min(best, segment_distance(p, V.row(e[0]), V.row(e[1])));
+  return best;
+}
+
+}  // namespace
+
+std::vector<CadCurveEdges> quad_cad_curves(const QuadMesh& quads, const LoadedInput& input) {
+  std::vector<CadCurveEdges> out;
+  if (!input.from_cad()) return out;
+  const double tolerance = 1e-9 * (input.V.colwise().maxCoeff() - input.V.colwise().minCoeff()).norm();
+  std::set<std::pair<int, int>> quad_edges;
+  for (Eigen::Index q = 0; q < quads.Q.rows(); ++q)
+    for (Eigen::Index k = 0; k < quads.Q.cols(); ++k) {
+      const int a = quads.Q(q, k), b = quads.Q(q, (k + 1) % quads.Q.cols());
+      quad_edges.emplace(std::min(a, b), std::max(a, b));
+    }
+  for (const CadCurve& curve : input.cad_curves) {
+    if (std::set<int>(curve.surfaces.begin(), curve.surfaces.end()).size() < 2) continue;   // a seam: no feature
+    std::vector<char> on(static_cast<std::size_t>(quads.V.rows()), 0);
+    for (Eigen::Index v = 0; v < quads.V.rows(); ++v)
+      on[static_cast<std::size_t>(v)] = curve_distance(quads.V.row(v), curve, input.V) <= tolerance;
+    CadCurveEdges edges{curve.tag, {}};
+    for (const auto& [a, b] : quad_edges) {
+      if (!on[static_cast<std::size_t>(a)] || !on[static_cast<std::size_t>(b)]) continue;
+      const Eigen::Vector3d pa = quads.V.row(a), pb = quads.V.row(b);
+      if (curve_distance(0.5 * (pa + pb), curve, input.V) <= 0.5 * (pb - pa).norm()) edges.edges.push_back({a, b});
+    }
+    if (!edges.edges.empty()) out.push_back(std::move(edges));
+  }
+  return out;
 }
 
 }  // namespace rq

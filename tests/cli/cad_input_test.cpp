@@ -1,6 +1,6 @@
 // End-to-end CAD input (docs/cli.md, "CAD input"): `info` on the example's STEP and .geo, `quad`
-// of the STEP to a .msh with one physical surface per CAD surface (read back through the Gmsh
-// API), the size options reaching the triangulation, and bad CAD files refused with exit 3 and
+// of the STEP to a .msh with one physical surface per CAD surface and one physical curve per CAD
+// curve (read back through the Gmsh API), the size options reaching the triangulation, and bad CAD files refused with exit 3 and
 // no output file.
 #include <gtest/gtest.h>
 
@@ -64,6 +64,15 @@ TEST(CadInput, QuadOfTheBracketStepGivesAPhysicalSurfacePerCadSurface) {
   EXPECT_EQ(cad_groups, 21);
   EXPECT_EQ(total, static_cast<std::size_t>(quads));
   EXPECT_EQ(all, groups.at("surface"));
+  // The CAD curves between two surfaces are physical curves of quad edges: the quads follow them.
+  int cad_curves = 0;
+  for (const auto& [name, edges] : file.edges) {
+    if (name.rfind("cad_curve_", 0) != 0) continue;
+    ++cad_curves;
+    EXPECT_FALSE(edges.empty()) << name;
+  }
+  EXPECT_GE(cad_curves, 30);
+  EXPECT_LE(cad_curves, 51);
 }
 
 TEST(CadInput, TheSizeOptionsReachTheTriangulationAndATinySizeIsRefused) {

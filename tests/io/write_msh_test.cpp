@@ -1,7 +1,9 @@
 // The MSH writer's CAD surface groups (src/io/write_msh.cpp): read back through the Gmsh API,
-// every CAD surface is a physical surface of exactly its faces, besides "surface" and the loops.
+// every CAD surface is a physical surface of exactly its faces, besides "surface" and the loops,
+// and every CAD curve a physical curve of exactly its edges.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <set>
 #include <stdexcept>
 
@@ -44,6 +46,24 @@ TEST(WriteMsh, OnePhysicalSurfacePerCadSurfaceBesidesTheWholeSurface) {
   EXPECT_EQ(g.surface_elements.at("cad_surface_3"), (std::set<std::size_t>{2}));
   EXPECT_EQ(g.surface_elements.size(), 3u);
   EXPECT_EQ(curve_groups(g), std::set<std::string>{"boundary_1"});
+}
+
+TEST(WriteMsh, OnePhysicalCurvePerCadCurveOfItsEdges) {
+  Eigen::MatrixXd V;
+  Eigen::MatrixXi Q;
+  strip(V, Q);
+  const std::string path = temp_dir() + "/strip.msh";
+  // The inner edges x = 1 and x = 2 between the three quads, each on its own CAD curve.
+  write_mesh(path, V, Q, {7, 3, 7}, {{11, {{1, 5}}}, {12, {{2, 6}}}});
+  const ElementFile g = read_msh(path);
+  EXPECT_EQ(g.nodes.size(), 8u);   // every node once, whichever entity holds it
+  EXPECT_EQ(g.faces.size(), 3u);
+  EXPECT_EQ(curve_groups(g), (std::set<std::string>{"boundary_1", "cad_curve_11", "cad_curve_12"}));
+  ASSERT_EQ(g.edges.at("cad_curve_11").size(), 1u);
+  EXPECT_EQ(g.edges.at("cad_curve_11")[0], (std::array<int, 2>{1, 5}));
+  EXPECT_EQ(g.group_nodes.at("cad_curve_12"), (std::set<int>{2, 6}));
+  EXPECT_EQ(g.surface_elements.at("cad_surface_7"), (std::set<std::size_t>{1, 3}));
+  EXPECT_THROW(write_mesh(path, V, Q, {7, 3, 7}, {{11, {{1, 1}}}}), std::logic_error);
 }
 
 TEST(WriteMsh, WithoutTagsTheSurfaceIsOneEntityAsBefore) {

@@ -2,6 +2,7 @@
 // attach boundary conditions to (docs/formats.md, "Finite-element meshes").
 #pragma once
 #include <Eigen/Core>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,12 @@ struct BoundaryLoop {
   std::vector<int> halfedges;
 };
 
+/// The edges of a mesh on one CAD curve: its entity tag and vertex pairs of the written mesh.
+struct CadCurveEdges {
+  int tag = 0;
+  std::vector<std::array<int, 2>> edges;
+};
+
 /// A mesh's faces as the finite-element writers write them, with its named groups.
 struct MeshGroups {
   Eigen::MatrixXi F;                // the input faces; a clockwise planar mesh reversed to counter-clockwise
@@ -23,6 +30,9 @@ struct MeshGroups {
   /// Empty, or per face (row of F) the tag of the CAD surface it lies on: the MSH writer then
   /// writes one surface entity per tag, each also in its physical surface "cad_surface_<tag>".
   std::vector<int> face_surface;
+  /// Empty, or the mesh's edges on each CAD curve: the MSH writer then writes a curve entity per
+  /// CAD curve, its edges as line elements in the physical curve "cad_curve_<tag>".
+  std::vector<CadCurveEdges> cad_curves;
 };
 
 /// The boundary loops of the #F×k polygons F over the #V×3 vertices V, traced along their

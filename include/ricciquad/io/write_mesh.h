@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "ricciquad/io/boundary_groups.h"
+
 namespace rq {
 
 /// Writes a file atomically: `write` fills a temporary file next to `path`, which is renamed
@@ -21,9 +23,11 @@ void write_file_atomically(const std::string& path, const std::function<void(std
 /// finite-element formats a mesh without well-defined boundary loops, are refused with
 /// InputError before anything is written. `surface_tags` is empty or holds per face the CAD
 /// surface it lies on (MeshGroups::face_surface): .msh then writes a physical surface per CAD
-/// surface besides the whole surface's; the other formats ignore it.
+/// surface besides the whole surface's; `curve_edges` the edges on each CAD curve
+/// (MeshGroups::cad_curves), which .msh writes as a physical curve per CAD curve; the other
+/// formats ignore both.
 void write_mesh(const std::string& path, const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
-                const std::vector<int>& surface_tags = {});
+                const std::vector<int>& surface_tags = {}, const std::vector<CadCurveEdges>& curve_edges = {});
 
 /// Writes an OBJ with per-corner texture coordinates: #F·k × 2 `uv`, row 3f+j (k·f+j) for
 /// corner j of face f, emitted as `vt` lines and `f v/vt` faces. A finite-element extension

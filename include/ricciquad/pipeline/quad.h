@@ -10,6 +10,7 @@
 #include "ricciquad/extract/extract_quads.h"
 #include "ricciquad/extract/grid_transitions.h"
 #include "ricciquad/extract/untangle.h"
+#include "ricciquad/io/boundary_groups.h"
 #include "ricciquad/metrics/hausdorff.h"
 #include "ricciquad/metrics/quad_quality.h"
 #include "ricciquad/metrics/quad_topology.h"
@@ -58,6 +59,8 @@ struct QuadResult {
   Warnings warnings;                    // of the quad stages (a density raise)
   /// For a CAD input, the CAD surface tag of each quad (quad_cad_surfaces); empty otherwise.
   std::vector<int> quad_cad_surface;
+  /// For a CAD input, the quad edges on each CAD curve between two CAD surfaces (quad_cad_curves).
+  std::vector<CadCurveEdges> quad_cad_curves;
   std::vector<std::pair<std::string, double>> seconds;   // flatten's stages, then the quad stages
   double total_seconds = 0;
 };
@@ -84,9 +87,15 @@ QuadResult quad_pipeline(const LoadedInput& input, const ConeSpec& cones, const 
 void measure_hausdorff(QuadResult& result, const LoadedInput& input);
 
 /// The CAD surface tag of each quad of a CAD input (empty when `input` is not CAD): that of the
-/// input triangle nearest to the quad's centre (the mean of its four vertices). Quads are not
-/// aligned to the CAD curves yet, so a quad across a CAD edge goes to the side holding its centre.
+/// input triangle nearest to the quad's centre (the mean of its four vertices); the CAD curves are
+/// feature curves, so no quad lies across one.
 std::vector<int> quad_cad_surfaces(const QuadMesh& quads, const LoadedInput& input);
+
+/// The quad edges on each CAD curve between two CAD surfaces of a CAD input (empty otherwise):
+/// both ends on the curve's polyline (within 1e-9 of the bounding-box diagonal) and the edge's
+/// midpoint within half its length of it — a chord of the curve, as the feature arcs make them.
+/// Curves without such an edge are left out.
+std::vector<CadCurveEdges> quad_cad_curves(const QuadMesh& quads, const LoadedInput& input);
 
 /// Throws NumericalError saying what is wrong unless the quad mesh is conforming and manifold,
 /// has the input's Euler characteristic and boundary-loop count and no inverted quad (naming
@@ -95,7 +104,8 @@ std::vector<int> quad_cad_surfaces(const QuadMesh& quads, const LoadedInput& inp
 void require_valid_quad_mesh(const QuadResult& result);
 
 /// Writes the quad mesh (by extension, write_mesh: .obj .off .ply .msh .vtk .vtu .inp; a .msh of a
-/// CAD input with a physical surface per CAD surface, quad_cad_surface) and, when
+/// CAD input with a physical surface per CAD surface, quad_cad_surface, and a physical curve per CAD
+/// curve, quad_cad_curves) and, when
 /// the paths are not empty, the skeleton polylines (OBJ) and the JSON report; the report is
 /// checked for non-finite values first, every file is written atomically and a failure removes
 /// the files already written.
