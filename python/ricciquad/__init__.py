@@ -17,6 +17,7 @@ C++ pipeline runs; ``progress`` is an optional callable receiving one line per s
 from __future__ import annotations
 
 import json
+import numbers
 import os
 import warnings
 from dataclasses import dataclass, field
@@ -116,21 +117,29 @@ def info(V, F) -> dict:
 
 
 def cones(mesh: MeshLike, F=None, *, faces: Optional[int] = None, size: Optional[float] = None,
-          align: str = "boundary", max_spread: Optional[float] = None, progress: Progress = None) -> dict:
-    """Automatic cones as a cone spec dict (docs/formats.md), vertex indices of the arrays as given."""
+          align: str = "boundary", max_spread: Optional[float] = None, features: Optional[float] = None,
+          progress: Progress = None) -> dict:
+    """Automatic cones as a cone spec dict (docs/formats.md), vertex indices of the arrays as given.
+
+    ``features``: a dihedral angle in degrees whose sharper edges are feature curves (the CLI's
+    ``--features``), listed in the spec's "features"; None for none.
+    """
     source = _input_of(mesh, F)
     size_value, faces_value = _size_arguments(size, faces)
-    text = _core.cones(source, size_value, faces_value, _align_curvature(align), _spread(max_spread), progress)
+    text = _core.cones(source, size_value, faces_value, _align_curvature(align), _spread(max_spread),
+                       _feature_angle(features), progress)
     return json.loads(text)
 
 
 def flatten(mesh: MeshLike, F=None, *, cones: Cones = None, layout: str = "seamless",
             faces: Optional[int] = None, size: Optional[float] = None, align: str = "boundary",
-            max_spread: Optional[float] = None, progress: Progress = None) -> Flattening:
+            max_spread: Optional[float] = None, features: Optional[float] = None,
+            progress: Progress = None) -> Flattening:
     """Flattens with the given cones: a flat cone metric by Ricci flow and its (seamless) uv layout.
 
     ``cones``: None (a domain's own cones, else automatic), "auto", "none" (no interior cones),
     a cone-spec dict or the path of a cone file. ``faces``/``size`` set the automatic cones' spacing.
+    ``features``: as for :func:`cones`; each feature curve becomes an axis-aligned iso-line.
     """
     if layout not in ("seamless", "ricci"):
         raise InputError(f"layout must be 'seamless' or 'ricci', got {layout!r}")
@@ -138,25 +147,26 @@ def flatten(mesh: MeshLike, F=None, *, cones: Cones = None, layout: str = "seaml
     kind, value = _cone_argument(cones)
     size_value, faces_value = _size_arguments(size, faces)
     out = _core.flatten(source, kind, value, layout, size_value, faces_value, _align_curvature(align),
-                        _spread(max_spread), progress)
+                        _spread(max_spread), _feature_angle(features), progress)
     return Flattening(V=out["V"], F=out["F"], uv=out["uv"], report=json.loads(out["report"]),
                       summary=out["summary"], warnings=list(out["warnings"]))
 
 
 def quad(mesh: MeshLike, F=None, *, cones: Cones = None, faces: Optional[int] = None,
          size: Optional[float] = None, align: str = "boundary", max_spread: Optional[float] = None,
-         progress: Progress = None) -> QuadResult:
+         features: Optional[float] = None, progress: Progress = None) -> QuadResult:
     """The quad pipeline: a conforming all-quad mesh whose singular vertices are the cones.
 
     ``faces`` asks for about that many quads, ``size`` for that quad edge in input units (at most
-    one of the two). ``cones`` as for :func:`flatten`. Raises NumericalError when no valid quad mesh
-    is found, with the CLI's message naming where and what to change.
+    one of the two). ``cones`` and ``features`` as for :func:`flatten`: every feature curve lies on
+    quad edges. Raises NumericalError when no valid quad mesh is found, with the CLI's message
+    naming where and what to change.
     """
     source = _input_of(mesh, F)
     kind, value = _cone_argument(cones)
     size_value, faces_value = _size_arguments(size, faces)
     out = _core.quad(source, kind, value, size_value, faces_value, _align_curvature(align), _spread(max_spread),
-                     progress)
+                     _feature_angle(features), progress)
     return QuadResult(V=out["V"], Q=out["Q"], singular=np.asarray(out["singular"], dtype=np.int32),
                       skeleton=list(out["skeleton"]), report=json.loads(out["report"]), summary=out["summary"],
                       warnings=list(out["warnings"]))
@@ -219,6 +229,14 @@ def _align_curvature(align: str) -> bool:
     if align not in ("boundary", "curvature"):
         raise InputError(f"align must be 'boundary' or 'curvature', got {align!r}")
     return align == "curvature"
+
+
+def _feature_angle(features) -> float:
+    if features is None:
+        return 0.0
+    if isinstance(features, bool) or not isinstance(features, numbers.Real) or not (0 < features < 180):
+        raise InputError(f"features must be a dihedral angle in degrees between 0 and 180, or None; got {features!r}")
+    return float(features)
 
 
 def _spread(max_spread) -> float:

@@ -41,6 +41,16 @@ ConeSpec cone_spec_of(const LoadedInput& input, const std::string& kind, const s
   throw std::logic_error("cones: unknown cone argument kind " + kind);
 }
 
+/// `features` as the Python module passes it: a dihedral threshold in degrees, or 0 for none.
+FeatureRequest feature_request(double feature_angle) {
+  FeatureRequest request;
+  if (feature_angle > 0) {
+    request.mode = FeatureRequest::Mode::Angle;
+    request.angle_degrees = feature_angle;
+  }
+  return request;
+}
+
 AutoConeOptions auto_cone_options(bool align_curvature, double max_spread, const ProgressSink& progress) {
   AutoConeOptions options;
   options.align_curvature = align_curvature;
@@ -67,9 +77,10 @@ nb::tuple read_mesh_arrays(const std::string& path) {
 
 nb::dict flatten_arrays(const LoadedInput& input, const std::string& cones_kind, const std::string& cones_value,
                         const std::string& layout, double size, int faces, bool align_curvature, double max_spread,
-                        const nb::object& progress) {
+                        double feature_angle, const nb::object& progress) {
   FlattenOptions options;
   options.layout = layout;
+  options.features = feature_request(feature_angle);
   options.progress = python_progress(progress);
   options.auto_cones = auto_cone_options(align_curvature, max_spread, options.progress);
   std::optional<FlattenResult> result;
@@ -92,10 +103,12 @@ nb::dict flatten_arrays(const LoadedInput& input, const std::string& cones_kind,
 }
 
 nb::dict quad_arrays(const LoadedInput& input, const std::string& cones_kind, const std::string& cones_value,
-                     double size, int faces, bool align_curvature, double max_spread, const nb::object& progress) {
+                     double size, int faces, bool align_curvature, double max_spread, double feature_angle,
+                     const nb::object& progress) {
   QuadOptions options;
   options.size = size;
   options.faces = faces;
+  options.flatten.features = feature_request(feature_angle);
   options.flatten.progress = python_progress(progress);
   options.flatten.auto_cones = auto_cone_options(align_curvature, max_spread, options.flatten.progress);
   std::optional<QuadResult> result;
@@ -142,21 +155,22 @@ void bind_pipeline(nb::module_& m) {
   m.def(
       "cones",
       [](const LoadedInput& input, double size, int faces, bool align_curvature, double max_spread,
-         const nb::object& progress) {
+         double feature_angle, const nb::object& progress) {
         PlaceConesOptions options;
         options.size = size;
         options.faces = faces;
+        options.features = feature_request(feature_angle);
         options.auto_cones = auto_cone_options(align_curvature, max_spread, python_progress(progress));
         nb::gil_scoped_release release;
         return cone_spec_json(place_cones(input, options).file_spec);
       },
-      "input"_a, "size"_a, "faces"_a, "align_curvature"_a, "max_spread"_a, "progress"_a.none(),
+      "input"_a, "size"_a, "faces"_a, "align_curvature"_a, "max_spread"_a, "feature_angle"_a, "progress"_a.none(),
       "Automatic cones as cone-spec JSON text (vertex indices of the input as given).");
   m.def("flatten", &flatten_arrays, "input"_a, "cones_kind"_a, "cones_value"_a, "layout"_a, "size"_a, "faces"_a,
-        "align_curvature"_a, "max_spread"_a, "progress"_a.none(),
+        "align_curvature"_a, "max_spread"_a, "feature_angle"_a, "progress"_a.none(),
         "The flatten pipeline: dict with V, F, per-corner uv, report (JSON text), summary, warnings.");
   m.def("quad", &quad_arrays, "input"_a, "cones_kind"_a, "cones_value"_a, "size"_a, "faces"_a,
-        "align_curvature"_a, "max_spread"_a, "progress"_a.none(),
+        "align_curvature"_a, "max_spread"_a, "feature_angle"_a, "progress"_a.none(),
         "The quad pipeline: dict with V, Q, singular, skeleton, report (JSON text), summary, warnings.");
 #ifdef RQ_PYTHON_PICTURES
   m.def(

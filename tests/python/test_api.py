@@ -91,7 +91,8 @@ def test_a_non_manifold_mesh_is_refused_with_the_validators_message():
 def test_options_are_checked():
     V, F = eight()
     for kwargs in [dict(faces=10, size=0.1), dict(faces=0), dict(faces=2.5), dict(size=-1.0), dict(size=float("nan")),
-                   dict(align="normal"), dict(max_spread=0), dict(cones=3)]:
+                   dict(align="normal"), dict(max_spread=0), dict(cones=3), dict(features=0),
+                   dict(features=180), dict(features="35"), dict(features=True), dict(features=float("nan"))]:
         with pytest.raises(rq.InputError):
             rq.quad(V, F, **kwargs)
     with pytest.raises(rq.InputError, match="faces F are missing"):
@@ -150,6 +151,40 @@ def test_automatic_cones_fed_back_give_the_same_quads():
     given = rq.quad(V, F, cones=spec, faces=400)
     assert given.report["quad_mesh"]["singularities"] == automatic.report["quad_mesh"]["singularities"]
     assert given.report["cones_source"] == "python"
+
+
+def box():
+    """A box [-1, 1]^3 with 4x4 squares per side, two triangles each."""
+    index, V, F = {}, [], []
+    def vertex(p):
+        if p not in index:
+            index[p] = len(V)
+            V.append([2.0 * c / 4 - 1 for c in p])
+        return index[p]
+    for axis in range(3):
+        for side in (0, 4):
+            a1, a2 = (axis + 1) % 3, (axis + 2) % 3
+            for i in range(4):
+                for j in range(4):
+                    def at(s, t):
+                        c = [0, 0, 0]
+                        c[axis], c[a1], c[a2] = side, (s if side else t), (t if side else s)
+                        return vertex(tuple(c))
+                    p00, p10, p01, p11 = at(i, j), at(i + 1, j), at(i, j + 1), at(i + 1, j + 1)
+                    F += [[p00, p10, p11], [p00, p11, p01]]
+    return np.array(V), np.array(F, dtype=np.int32)
+
+
+def test_features_put_the_boxs_edges_on_quad_edges_and_reach_the_cone_spec():
+    V, F = box()
+    q = rq.quad(V, F, features=35)
+    assert q.report["features"]["edges"] == 48
+    assert q.report["quad_mesh"]["singularities"] == {"3": 8}
+    assert q.report["quad_mesh"]["inverted"] == 0
+    assert rq.flatten(V, F, features=None).report["features"]["edges"] == 0
+    spec = rq.cones(V, F, features=35)
+    assert len(spec["features"]) == 48
+    assert rq.flatten(V, F, cones=spec).report["features"]["edges"] == 48
 
 
 def test_flatten_gives_per_corner_uv_with_the_requested_cones():
