@@ -13,6 +13,7 @@
 #include "ricciquad/mesh/feature_edges.h"
 #include "ricciquad/mesh/generators.h"
 #include "ricciquad/mesh/intrinsic_geometry.h"
+#include "ricciquad/mesh/isotropic_remesh.h"
 #include "ricciquad/mesh/topology.h"
 #include "ricciquad/mesh/validate.h"
 #include "cone_sets.h"
@@ -70,12 +71,8 @@ TEST(AutoConesFeatures, FandiskBalancesEveryRegionAndKeepsItsConesOffTheSharpEdg
   const ValidatedMesh m = validate(read_mesh(test::shared_mesh("fandisk.off")));
   ASSERT_TRUE(m.ok());
   const Mesh mesh(static_cast<int>(m.V.rows()), m.F);
-  const EdgeData<double> lengths = edge_lengths(mesh, m.V);
-  double mean = 0;
-  for (double l : lengths.raw()) mean += l;
-  mean /= static_cast<double>(lengths.size());
   AutoConeOptions options;
-  options.target_edge = 3 * mean;
+  options.target_edge = 3 * mean_edge_length(m.V, m.F);
   options.features = sharp_edges(mesh, m.V, 35 * M_PI / 180);
   const AutoCones a = auto_cones(mesh, m.V, options);
   EXPECT_EQ(test::curvature_units(a.spec), 4 * topology(mesh, m.V).euler);
@@ -85,7 +82,7 @@ TEST(AutoConesFeatures, FandiskBalancesEveryRegionAndKeepsItsConesOffTheSharpEdg
   std::vector<int> on_feature;
   for (int v = 0; v < mesh.nVertices(); ++v)
     if (!feature_sectors(mesh, feature, Vertex{v}).empty()) on_feature.push_back(v);
-  const VertexData<double> to_feature = edge_distance(mesh, lengths, on_feature);
+  const VertexData<double> to_feature = edge_distance(mesh, edge_lengths(mesh, m.V), on_feature);
   int feature_corners = 0;
   for (const ConeEntry& c : a.spec.cones) {
     const std::vector<Sector> sectors = feature_sectors(mesh, feature, Vertex{*c.vertex});
