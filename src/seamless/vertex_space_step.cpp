@@ -79,14 +79,29 @@ void VertexSpaceSolver::factorize(const Eigen::VectorXd& m, const Eigen::SparseM
 }
 
 std::vector<int> VertexSpaceSolver::dependent_dense_rows() const {
+  // Cholesky of the (positive semidefinite) Schur complement with diagonal pivoting: the largest
+  // remaining pivot is taken next, and once it falls below 1e-9 of the largest initial one the
+  // rows left are dependent on those taken. Written out rather than with an Eigen decomposition
+  // whose template instance a linked library (Gmsh's fullMatrix) would share at run time.
   const Impl& s = *impl_;
+  const Eigen::Index n = s.dense;
+  Eigen::MatrixXd a = s.schur_matrix;
+  std::vector<char> taken(static_cast<std::size_t>(n), 0);
+  const double scale = n > 0 ? a.diagonal().cwiseAbs().maxCoeff() : 0.0;
+  for (Eigen::Index step = 0; step < n; ++step) {
+    Eigen::Index pivot = -1;
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (!taken[static_cast<std::size_t>(i)] && (pivot < 0 || a(i, i) > a(pivot, pivot))) pivot = i;
+    if (!(a(pivot, pivot) > 1e-9 * scale)) break;
+    taken[static_cast<std::size_t>(pivot)] = 1;
+    const double d = a(pivot, pivot);
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (Eigen::Index j = 0; j < n; ++j)
+        if (!taken[static_cast<std::size_t>(i)] && !taken[static_cast<std::size_t>(j)]) a(i, j) -= a(i, pivot) * a(pivot, j) / d;
+  }
   std::vector<int> dependent;
-  if (s.dense == 0) return dependent;
-  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(s.schur_matrix);
-  qr.setThreshold(1e-9);
-  const Eigen::Index rank = qr.rank();
-  for (Eigen::Index i = rank; i < s.dense; ++i) dependent.push_back(static_cast<int>(qr.colsPermutation().indices()[i]));
-  std::sort(dependent.begin(), dependent.end());
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (!taken[static_cast<std::size_t>(i)]) dependent.push_back(static_cast<int>(i));
   return dependent;
 }
 

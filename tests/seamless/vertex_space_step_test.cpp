@@ -108,5 +108,24 @@ TEST(VertexSpaceStep, BadArgumentsAndDependentConstraintsAreRefused) {
       NumericalError);
 }
 
+TEST(VertexSpaceStep, DenseRowsImpliedByTheOthersAreFound) {
+  // Over 4 edges: one sparse row e0 + e1, dense rows e2, e0 + e1 + e2 (the sum of the two rows
+  // before it) and e3. Only the middle dense row is dependent; a full-rank system has none.
+  Eigen::SparseMatrix<double> J(4, 4);
+  std::vector<Eigen::Triplet<double>> t{{0, 0, 1}, {0, 1, 1}, {1, 2, 1}, {2, 0, 1}, {2, 1, 1}, {2, 2, 1}, {3, 3, 1}};
+  J.setFromTriplets(t.begin(), t.end());
+  VertexSpaceSolver solver;
+  solver.factorize(Eigen::VectorXd::Constant(4, 2.0), J, 3);
+  const std::vector<int> dependent = solver.dependent_dense_rows();
+  ASSERT_EQ(dependent.size(), 1u);
+  EXPECT_TRUE(dependent[0] == 0 || dependent[0] == 1);   // e2 or the sum: either one is implied by the rest
+  Eigen::SparseMatrix<double> independent(3, 4);
+  std::vector<Eigen::Triplet<double>> u{{0, 0, 1}, {0, 1, 1}, {1, 2, 1}, {2, 3, 1}};
+  independent.setFromTriplets(u.begin(), u.end());
+  VertexSpaceSolver full;
+  full.factorize(Eigen::VectorXd::Constant(4, 2.0), independent, 2);
+  EXPECT_TRUE(full.dependent_dense_rows().empty());
+}
+
 }  // namespace
 }  // namespace rq

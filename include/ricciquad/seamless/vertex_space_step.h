@@ -30,8 +30,9 @@ class VertexSpaceSolver {
   /// call must use the same pattern of J and `dense_rows`. Throws NumericalError when J lost rank.
   void factorize(const Eigen::VectorXd& m, const Eigen::SparseMatrix<double>& J, int dense_rows = 0);
   /// Indices (0-based within the last `dense_rows`) of dense rows whose removal leaves J with full
-  /// rank: the columns a column-pivoted QR of their Schur complement (relative threshold 1e-9)
-  /// finds dependent on the others and on the sparse rows. Empty when J has full rank.
+  /// rank: those a diagonally pivoted Cholesky of their Schur complement (relative threshold
+  /// 1e-9) finds dependent on the others and on the sparse rows, in increasing order. Empty when
+  /// J has full rank.
   std::vector<int> dependent_dense_rows() const;
   /// The step for gradient g (#E) and residual F (#rows); throws NumericalError when inaccurate.
   Eigen::VectorXd solve(const Eigen::VectorXd& g, const Eigen::VectorXd& F) const;
