@@ -56,14 +56,17 @@ FeatureCurves make_feature_curves(std::vector<std::pair<int, int>> pairs) {
   return {std::move(pairs)};
 }
 
+double dihedral_angle(const Mesh& mesh, const Eigen::MatrixXd& V, Edge e) {
+  if (mesh.isBoundary(e)) return 0;
+  const Halfedge h = mesh.halfedge(e);
+  return angle_between(face_normal(mesh, V, mesh.face(h)), face_normal(mesh, V, mesh.face(mesh.twin(h))));
+}
+
 FeatureCurves sharp_edges(const Mesh& mesh, const Eigen::MatrixXd& V, double dihedral_threshold) {
   std::vector<std::pair<int, int>> pairs;
   for (int e = 0; e < mesh.nEdges(); ++e) {
-    if (mesh.isBoundary(Edge{e})) continue;
     const Halfedge h = mesh.halfedge(Edge{e});
-    if (angle_between(face_normal(mesh, V, mesh.face(h)), face_normal(mesh, V, mesh.face(mesh.twin(h)))) >
-        dihedral_threshold)
-      pairs.emplace_back(mesh.tail(h).idx, mesh.head(h).idx);
+    if (dihedral_angle(mesh, V, Edge{e}) > dihedral_threshold) pairs.emplace_back(mesh.tail(h).idx, mesh.head(h).idx);
   }
   return make_feature_curves(std::move(pairs));
 }

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "ricciquad/mesh/feature_edges.h"
+
 namespace rq::remesh {
 namespace {
 
@@ -14,11 +16,6 @@ double angle_between(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   const double na = a.norm(), nb = b.norm();
   if (!(na > 0) || !(nb > 0)) return 0;
   return std::acos(std::clamp(a.dot(b) / (na * nb), -1.0, 1.0));
-}
-
-Eigen::Vector3d face_normal(const Mesh& mesh, const Eigen::MatrixXd& V, Face f) {
-  const Eigen::Vector3d a = V.row(mesh.vertex(f, 0).idx), b = V.row(mesh.vertex(f, 1).idx), c = V.row(mesh.vertex(f, 2).idx);
-  return (b - a).cross(c - a);
 }
 
 }  // namespace
@@ -30,8 +27,7 @@ InputFeatures mark_features(RemeshMesh& mesh, const Mesh& input, const Eigen::Ma
   for (int e = 0; e < input.nEdges(); ++e) {
     const Halfedge h = input.halfedge(Edge{e});
     const bool boundary = input.isBoundary(Edge{e});
-    const bool sharp = !boundary && angle_between(face_normal(input, V, input.face(h)),
-                                                  face_normal(input, V, input.face(input.twin(h)))) > sharp_angle;
+    const bool sharp = !boundary && dihedral_angle(input, V, Edge{e}) > sharp_angle;
     if (!boundary && !sharp) continue;
     out.edges.emplace_back(input.tail(h).idx, input.head(h).idx);
     mesh.set_feature(input.tail(h).idx, input.head(h).idx);

@@ -116,9 +116,7 @@ FlattenResult flatten(const LoadedInput& input, const ConeSpec& spec, const Flat
   r.cones_source = spec.source.empty() ? "spec" : spec.source;
   const double target_edge =
       options.auto_cones.target_edge > 0 ? options.auto_cones.target_edge : target_quad_edge(input.V, input.F, 0, 0);
-  FeatureRequest features = options.features;
-  if (!(features.min_curve_length > 0)) features.min_curve_length = 2 * target_edge;
-  const InputFeatures found = input_features(input, spec, features);
+  const InputFeatures found = input_features(input, spec, options.features, target_edge);
   r.features = found.all();
   ConeSpec chosen = spec;
   if (spec.automatic) {

@@ -59,7 +59,8 @@ FeatureCurves without_small_regions(const Mesh& mesh, const Eigen::MatrixXd& V, 
 
 }  // namespace
 
-InputFeatures input_features(const LoadedInput& input, const ConeSpec& spec, const FeatureRequest& request) {
+InputFeatures input_features(const LoadedInput& input, const ConeSpec& spec, const FeatureRequest& request,
+                             double target_edge) {
   const Mesh mesh(static_cast<int>(input.V.rows()), input.F);
   std::vector<std::pair<int, int>> stated = spec.features;
   for (const CadCurve& curve : input.cad_curves) {
@@ -78,7 +79,7 @@ InputFeatures input_features(const LoadedInput& input, const ConeSpec& spec, con
   FeatureCurves sharp;
   for (const auto& e : sharp_edges(mesh, input.V, request.angle_degrees * M_PI / 180).edges)
     if (!known.count(e)) sharp.edges.push_back(e);
-  const double scale = request.min_curve_length;
+  const double scale = request.min_curve_length > 0 ? request.min_curve_length : 2 * target_edge;
   out.detected = long_curves(
       without_small_regions(mesh, input.V, out.stated, long_curves(sharp, input.V, scale), scale * scale), input.V, scale);
   return out;

@@ -18,10 +18,8 @@ PlacedCones place_cones(const LoadedInput& input, const PlaceConesOptions& optio
   const Mesh mesh(static_cast<int>(input.V.rows()), input.F);
   ConeSpec automatic_spec;
   automatic_spec.automatic = true;
-  FeatureRequest features = options.features;
-  if (!(features.min_curve_length > 0)) features.min_curve_length = 2 * placed.target_edge;
   FeatureCurves used;
-  placed.cones = auto_cones_for_features(mesh, input.V, automatic, input_features(input, automatic_spec, features), used,
+  placed.cones = auto_cones_for_features(mesh, input.V, automatic, input_features(input, automatic_spec, options.features, placed.target_edge), used,
                                          placed.warnings);
   // The spec lists the features the cones were placed for, so `--cones` on it keeps them.
   placed.cones.spec.features = used.edges;

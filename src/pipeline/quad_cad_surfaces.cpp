@@ -5,6 +5,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "ricciquad/metrics/point_triangle_distance.h"
 #include "ricciquad/metrics/triangle_tree.h"
 #include "ricciquad/pipeline/quad.h"
 
@@ -28,17 +29,11 @@ std::vector<int> quad_cad_surfaces(const QuadMesh& quads, const LoadedInput& inp
 
 namespace {
 
-/// Distance from p to the segment a–b.
-double segment_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  const Eigen::Vector3d d = b - a;
-  const double t = d.squaredNorm() > 0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-  return (a + t * d - p).norm();
-}
-
 /// Distance from p to the polyline of one CAD curve (its edges between vertices of V).
 double curve_distance(const Eigen::Vector3d& p, const CadCurve& curve, const Eigen::MatrixXd& V) {
   double best = INFINITY;
-  for (const auto& e : curve.edges) best = std::min(best, segment_distance(p, V.row(e[0]), V.row(e[1])));
+  for (const auto& e : curve.edges)
+    best = std::min(best, (closest_point_on_segment(p, V.row(e[0]).transpose(), V.row(e[1]).transpose()) - p).norm());
   return best;
 }
 

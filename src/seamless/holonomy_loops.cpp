@@ -227,7 +227,6 @@ std::vector<HolonomyLoop> holonomy_loops(const Mesh& mesh, const EdgeData<char>&
     } else {
       end = mesh.halfedge(Edge{target.feature_edge});
       loop.kind = HolonomyLoop::Kind::FeaturePath;
-      loop.feature_edge = target.feature_edge;
     }
     std::vector<Halfedge> exits = tree_path(mesh, tree, root, mesh.face(end));
     // Out through the boundary loop or across the feature edge, unless the tree path reached

@@ -13,6 +13,7 @@
 #include "ricciquad/conformal/degenerate_triangles.h"
 #include "ricciquad/conformal/delaunay_flips.h"
 #include "ricciquad/core/error.h"
+#include "ricciquad/mesh/feature_edges.h"
 #include "ricciquad/mesh/intrinsic_geometry.h"
 #include "ricciquad/mesh/topology.h"
 #include "ricciquad/seamless/angle_barrier.h"
@@ -193,8 +194,8 @@ std::string failure_message(const Constraints& k, const Eigen::VectorXd& F, int 
 /// rank. Without features nothing is removed and nothing is factorized.
 std::vector<HolonomyLoop> split_dependent_loops(const Mesh& mesh, const EdgeData<double>& lengths,
                                                 const CornerData<double>& angles, const Constraints& k,
-                                                std::vector<HolonomyLoop>& loops) {
-  if (loops.empty() || k.angles.kept.size() + 1 == static_cast<std::size_t>(mesh.nVertices())) return {};
+                                                const EdgeData<char>& feature, std::vector<HolonomyLoop>& loops) {
+  if (loops.empty() || feature.raw().empty() || !any_feature(feature)) return {};
   const SparseMatrix D = corner_angle_jacobian(mesh, lengths);
   const AngleBarrier barrier = small_angle_barrier(angles, kBarrierAngle);
   VertexSpaceSolver solver;
@@ -391,7 +392,7 @@ SeamlessMetric seamless_metric(const Mesh& mesh, const EdgeData<double>& ricci_l
   std::vector<HolonomyLoop> loops = holonomy_loops(mesh, options.feature);
   CornerData<double> angles = corner_angles(mesh, ricci_lengths);
   Constraints k = build_constraints(mesh, target_angles, loops, angles, options.holonomy_field, options);
-  std::vector<HolonomyLoop> implied = split_dependent_loops(mesh, ricci_lengths, angles, k, loops);
+  std::vector<HolonomyLoop> implied = split_dependent_loops(mesh, ricci_lengths, angles, k, options.feature, loops);
   if (!implied.empty()) k = build_constraints(mesh, target_angles, loops, angles, options.holonomy_field, options);
   Mesh working = mesh;
   SeamlessMetric result = newton(working, ricci_lengths, std::move(angles), target_angles, options, std::move(loops),

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "ricciquad/mesh/feature_edges.h"
+#include "ricciquad/metrics/point_triangle_distance.h"
 #include "ricciquad/pipeline/load_input.h"
 #include "ricciquad/pipeline/quad.h"
 #include "test_support.h"
@@ -16,9 +17,7 @@ namespace {
 
 /// Distance from p to the segment a–b.
 double segment_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  const Eigen::Vector3d d = b - a;
-  const double t = d.squaredNorm() > 0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-  return (a + t * d - p).norm();
+  return (closest_point_on_segment(p, a, b) - p).norm();
 }
 
 /// Whether point p lies on one of the feature edges of the result (to round-off of the diagonal).

@@ -21,6 +21,10 @@ struct FeatureCurves {
 /// InputError for a pair with equal or negative vertices.
 FeatureCurves make_feature_curves(std::vector<std::pair<int, int>> pairs);
 
+/// The angle (radians) between the normals in V (#V×3) of the two faces of edge e: 0 where the
+/// surface is flat across it, and 0 on a boundary edge (or where a face has no normal).
+double dihedral_angle(const Mesh& mesh, const Eigen::MatrixXd& V, Edge e);
+
 /// Interior edges of `mesh` whose two face normals in V (#V×3) differ by more than
 /// `dihedral_threshold` radians (the angle between the normals, 0 on a flat surface).
 FeatureCurves sharp_edges(const Mesh& mesh, const Eigen::MatrixXd& V, double dihedral_threshold);

@@ -17,8 +17,7 @@ struct FeatureRequest {
   Mode mode = Mode::None;
   double angle_degrees = 35;
   /// The scale below which detected curves are noise: curves shorter than this, and curves that
-  /// enclose a region of less area than its square, are dropped. flatten sets it to two target
-  /// quad edges when it is 0.
+  /// enclose a region of less area than its square, are dropped; 0: two target quad edges.
   double min_curve_length = 0;
 };
 
@@ -34,8 +33,10 @@ struct InputFeatures {
 /// (sharp edges joined at shared vertices) at least min_curve_length long, and none that bounds a
 /// region (feature_regions) of less area than min_curve_length² — the isolated sharp edges and
 /// small closed creases of noise, slivers or flipped triangles are not features worth a quad.
+/// `target_edge` is the target quad edge (input units) that sets the default min_curve_length.
 /// Throws InputError for an angle outside (0, 180) degrees or a listed pair that is not an edge.
-InputFeatures input_features(const LoadedInput& input, const ConeSpec& spec, const FeatureRequest& request);
+InputFeatures input_features(const LoadedInput& input, const ConeSpec& spec, const FeatureRequest& request,
+                             double target_edge);
 
 /// auto_cones for the input's feature curves (`options.features` is set here): all of them, or,
 /// when the detected ones leave a region no cone set fits (auto_cones' InputError: too small or

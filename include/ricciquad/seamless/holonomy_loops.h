@@ -20,7 +20,6 @@ struct HolonomyLoop {
   enum class Kind { Handle, BoundaryPath, FeaturePath };
   Kind kind = Kind::Handle;
   int boundary_loop = -1;            // BoundaryPath: the loop j it joins to loop 0
-  int feature_edge = -1;             // FeaturePath: the feature edge it ends on
   /// One face of the strip: the interior halfedges (of that face) through which the strip
   /// enters and leaves it; consecutive steps share an edge (next.enter == twin(leave)).
   struct Step {
